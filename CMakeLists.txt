@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(nile VERSION 0.1.0 DESCRIPTION "NILE samplers: nested low-dimensional elements driven by SZ" LANGUAGES CXX)
+
+option(NILE_BUILD_CLI "Build the nile command-line tool" ON)
+option(NILE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(NILE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(NILE_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+option(NILE_FUZZ "Build libFuzzer targets (clang only)" OFF)
+
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Boost 1.81 REQUIRED)
+
+# nile::nile — the header-only library.
+add_library(nile INTERFACE)
+add_library(nile::nile ALIAS nile)
+target_include_directories(nile INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(nile INTERFACE cxx_std_20)
+target_link_libraries(nile INTERFACE Boost::headers)
+
+# Warnings for the project's own targets; -Werror comes only from the CI preset.
+add_library(nile_warnings INTERFACE)
+target_compile_options(nile_warnings INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion>)
+
+add_subdirectory(dsl)
+
+if(NILE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(NILE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+if(NILE_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()

@@ -1,0 +1,13 @@
+# Google Benchmark programs, one per layer (bench/<layer>_bench.cpp). Switches itself off when
+# Google Benchmark is not installed.
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "nile: Google Benchmark not found, bench/ is skipped")
+  return()
+endif()
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source IN LISTS bench_sources)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(nile_${name} ${source})
+  target_link_libraries(nile_${name} PRIVATE nile::nile nile_warnings benchmark::benchmark_main)
+endforeach()

@@ -1,0 +1,28 @@
+// The nile command line: one function per subcommand registers its options on the app and returns
+// the action to run once parsing succeeded. Exit codes follow DESIGN §8.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace nile::cli {
+
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_input_error = 1; // a bad spec, a missing file
+inline constexpr int exit_usage = 2;       // a bad command line
+
+/// Thrown by a command for a value CLI11 cannot validate by itself (e.g. spp not a power of two):
+/// reported like a parse error, with usage and exit 2.
+struct usage_error : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+using action = std::function<int()>;
+
+action add_matrices_command(CLI::App& app);
+action add_sample_command(CLI::App& app);
+
+} // namespace nile::cli

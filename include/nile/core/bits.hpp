@@ -1,0 +1,74 @@
+// Bit utilities: reversal, 2D Morton codes, powers of two.
+// Morton convention (as in pbrt-v4 and DESIGN §2): x occupies the even bits, y the odd bits, so a
+// base-4 digit of a Morton code is (y bit, x bit) with the x bit lower.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+
+namespace nile {
+
+constexpr std::uint32_t reverse_bits(std::uint32_t v) noexcept {
+    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
+    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+    v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
+    v = ((v >> 8) & 0x00ff00ffu) | ((v & 0x00ff00ffu) << 8);
+    return (v >> 16) | (v << 16);
+}
+
+constexpr std::uint64_t reverse_bits(std::uint64_t v) noexcept {
+    return (std::uint64_t{reverse_bits(static_cast<std::uint32_t>(v))} << 32) |
+           reverse_bits(static_cast<std::uint32_t>(v >> 32));
+}
+
+/// Inserts a zero bit above every bit of a 32-bit value.
+constexpr std::uint64_t spread_bits(std::uint32_t x) noexcept {
+    std::uint64_t v = x;
+    v = (v | (v << 16)) & 0x0000ffff0000ffffull;
+    v = (v | (v << 8)) & 0x00ff00ff00ff00ffull;
+    v = (v | (v << 4)) & 0x0f0f0f0f0f0f0f0full;
+    v = (v | (v << 2)) & 0x3333333333333333ull;
+    v = (v | (v << 1)) & 0x5555555555555555ull;
+    return v;
+}
+
+/// Inverse of spread_bits: gathers the even bits of v.
+constexpr std::uint32_t compact_bits(std::uint64_t v) noexcept {
+    v &= 0x5555555555555555ull;
+    v = (v | (v >> 1)) & 0x3333333333333333ull;
+    v = (v | (v >> 2)) & 0x0f0f0f0f0f0f0f0full;
+    v = (v | (v >> 4)) & 0x00ff00ff00ff00ffull;
+    v = (v | (v >> 8)) & 0x0000ffff0000ffffull;
+    v = (v | (v >> 16)) & 0x00000000ffffffffull;
+    return static_cast<std::uint32_t>(v);
+}
+
+constexpr std::uint64_t morton_encode(std::uint32_t x, std::uint32_t y) noexcept {
+    return spread_bits(x) | (spread_bits(y) << 1);
+}
+
+struct morton_point {
+    std::uint32_t x, y;
+    friend constexpr bool operator==(morton_point, morton_point) = default;
+};
+
+constexpr morton_point morton_decode(std::uint64_t code) noexcept {
+    return {compact_bits(code), compact_bits(code >> 1)};
+}
+
+constexpr int popcount(std::uint64_t v) noexcept { return std::popcount(v); }
+
+constexpr bool is_power_of_two(std::uint64_t v) noexcept { return std::has_single_bit(v); }
+
+/// floor(log2 v) for v > 0.
+constexpr int log2_floor(std::uint64_t v) noexcept { return static_cast<int>(std::bit_width(v)) - 1; }
+
+/// ceil(log2 v) for v > 0: the exponent of the smallest power of two >= v.
+constexpr int log2_ceil(std::uint64_t v) noexcept { return v <= 1 ? 0 : static_cast<int>(std::bit_width(v - 1)); }
+
+/// Mask of the low `bits` bits, valid for bits in [0, 64].
+constexpr std::uint64_t low_mask(int bits) noexcept {
+    return bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1;
+}
+
+} // namespace nile

@@ -1,0 +1,57 @@
+// Hashing and mixing: the single source of pseudo-randomness in nile.
+// Every seed an element, provider or scrambler uses comes from derive_seed(), so typed, dynamic and
+// command-line samplers agree bit for bit.
+#pragma once
+
+#include <cstdint>
+#include <initializer_list>
+
+namespace nile {
+
+/// A 64-bit bijective finaliser (the SplitMix64 output function): every input bit affects every
+/// output bit, and distinct inputs never collide.
+constexpr std::uint64_t mix64(std::uint64_t v) noexcept {
+    v ^= v >> 30;
+    v *= 0xbf58476d1ce4e5b9ull;
+    v ^= v >> 27;
+    v *= 0x94d049bb133111ebull;
+    v ^= v >> 31;
+    return v;
+}
+
+/// A 32-bit bijective finaliser (lowbias32 family), for hot paths that hash 32-bit keys.
+constexpr std::uint32_t mix32(std::uint32_t v) noexcept {
+    v ^= v >> 16;
+    v *= 0x7feb352du;
+    v ^= v >> 15;
+    v *= 0x846ca68bu;
+    v ^= v >> 16;
+    return v;
+}
+
+/// Order-dependent combination of a running hash with one more word.
+constexpr std::uint64_t hash_combine(std::uint64_t h, std::uint64_t v) noexcept {
+    return mix64(h ^ (v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2)));
+}
+
+/// Hash of a sequence of words; the empty sequence and its prefixes all hash differently because
+/// the length is mixed in last.
+constexpr std::uint64_t hash_words(std::initializer_list<std::uint64_t> words) noexcept {
+    std::uint64_t h = 0x6a09e667f3bcc908ull;
+    std::uint64_t n = 0;
+    for (std::uint64_t w : words) {
+        h = hash_combine(h, w);
+        ++n;
+    }
+    return hash_combine(h, n);
+}
+
+/// The documented seed function (DESIGN §4): the seed of the element or provider at `role_path`
+/// (0 for the element itself; a provider's role id appended per nesting level, see the spec
+/// registry) bound to SZ dimension `dimension`, under the sampler's global seed.
+constexpr std::uint64_t derive_seed(std::uint64_t global_seed, std::uint64_t dimension,
+                                    std::uint64_t role_path = 0) noexcept {
+    return hash_words({global_seed, dimension, role_path});
+}
+
+} // namespace nile
