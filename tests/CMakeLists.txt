@@ -37,3 +37,8 @@ endif()
 if(NILE_BUILD_CLI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+
+# Programs that must not compile, each with the diagnostic it must produce.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/CMakeLists.txt)
+  add_subdirectory(compile_fail)
+endif()

@@ -24,5 +24,6 @@ using action = std::function<int()>;
 
 action add_matrices_command(CLI::App& app);
 action add_sample_command(CLI::App& app);
+action add_check_command(CLI::App& app);
 
 } // namespace nile::cli

@@ -41,6 +41,16 @@ constexpr gf2_matrix32 gf2_identity() noexcept {
     return m;
 }
 
+/// The binary Pascal matrix P (Sobol' dimension 1): entry (r, j) = C(j, r) mod 2, which by Lucas'
+/// theorem is 1 iff the bits of r are a subset of the bits of j.
+template <std::size_t Columns = 32>
+constexpr gf2_matrix<Columns> gf2_pascal() noexcept {
+    gf2_matrix<Columns> m;
+    for (int j = 0; j < static_cast<int>(Columns); ++j)
+        for (int r = 0; r < 32; ++r) m.set(r, j, (r & ~j) == 0);
+    return m;
+}
+
 /// V = C · n: the XOR of the columns selected by the set bits of the index (branch-free).
 template <std::size_t Columns>
 constexpr std::uint32_t gf2_apply_index(const gf2_matrix<Columns>& m, std::uint64_t index) noexcept {

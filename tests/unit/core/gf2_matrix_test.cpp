@@ -6,14 +6,6 @@ namespace {
 
 using nile::gf2_matrix32;
 
-// The binary Pascal matrix P: entry (r, j) = C(j, r) mod 2 = 1 iff (r & ~j) == 0 (Lucas).
-constexpr gf2_matrix32 pascal() {
-    gf2_matrix32 m;
-    for (int j = 0; j < 32; ++j)
-        for (int r = 0; r < 32; ++r) m.set(r, j, (r & ~j) == 0);
-    return m;
-}
-
 TEST(Gf2Matrix, IdentityEvaluatesToTheRadicalInverse) {
     constexpr auto id = nile::gf2_identity();
     EXPECT_EQ(nile::gf2_apply_index(id, 1), 0x80000000u);
@@ -22,7 +14,7 @@ TEST(Gf2Matrix, IdentityEvaluatesToTheRadicalInverse) {
 }
 
 TEST(Gf2Matrix, PascalIsAnInvolutionWithKnownColumns) {
-    constexpr auto p = pascal();
+    constexpr auto p = nile::gf2_pascal();
     EXPECT_EQ(p.columns[0], 0x80000000u);
     EXPECT_EQ(p.columns[1], 0xc0000000u);
     EXPECT_EQ(p.columns[2], 0xa0000000u);
@@ -33,7 +25,7 @@ TEST(Gf2Matrix, PascalIsAnInvolutionWithKnownColumns) {
 }
 
 TEST(Gf2Matrix, ProductMatchesComposedEvaluation) {
-    constexpr auto p = pascal();
+    constexpr auto p = nile::gf2_pascal();
     gf2_matrix32 a;
     for (int j = 0; j < 32; ++j) a.columns[static_cast<std::size_t>(j)] = 0x9e3779b9u * static_cast<std::uint32_t>(j + 1) ^ 0x7f4a7c15u;
     const auto pa = p * a;
@@ -43,7 +35,7 @@ TEST(Gf2Matrix, ProductMatchesComposedEvaluation) {
 }
 
 TEST(Gf2Matrix, RankOfLeadingBlocks) {
-    constexpr auto p = pascal();
+    constexpr auto p = nile::gf2_pascal();
     EXPECT_EQ(nile::gf2_rank(p), 32);
     EXPECT_EQ(nile::gf2_rank(nile::gf2_identity(), 5, 5), 5);
     EXPECT_EQ(nile::gf2_rank(nile::gf2_identity(), 5, 3), 3);
@@ -56,7 +48,7 @@ TEST(Gf2Matrix, RankOfLeadingBlocks) {
 }
 
 TEST(Gf2Matrix, InverseOfPascalIsPascalAndSingularIsReported) {
-    constexpr auto p = pascal();
+    constexpr auto p = nile::gf2_pascal();
     constexpr auto inv = nile::gf2_inverse(p);
     static_assert(inv.invertible);
     EXPECT_EQ(inv.inverse, p);

@@ -1,0 +1,23 @@
+# Command-line tests: run the nile tool, check its exit code and what it prints.
+# Each *_tests.cmake file in this folder registers tests with nile_cli_test().
+#
+# nile_cli_test(<name> EXIT <code> [STDOUT <regex>] [STDERR <regex>] [LINES <n>] ARGS <args>...)
+#   LINES: the exact number of lines stdout must have.
+function(nile_cli_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDOUT;STDERR;LINES" "ARGS")
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DNILE=$<TARGET_FILE:nile_cli>
+      "-DARGS=${arg_ARGS}"
+      -DEXPECT_EXIT=${arg_EXIT}
+      "-DEXPECT_STDOUT=${arg_STDOUT}"
+      "-DEXPECT_STDERR=${arg_STDERR}"
+      "-DEXPECT_LINES=${arg_LINES}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+file(GLOB cli_test_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_tests.cmake)
+foreach(file IN LISTS cli_test_files)
+  include(${file})
+endforeach()
