@@ -1,0 +1,34 @@
+// The image a sampler serves: width × height pixels, each side in [1, 65536] (DESIGN §2).
+// Sizes come from any integral type and are range-checked, so a negative or oversized size is an
+// error instead of a wrapped value.
+#pragma once
+
+#include <concepts>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace nile {
+
+inline constexpr std::uint32_t max_image_side = 65536;
+
+struct image {
+    std::uint32_t width;
+    std::uint32_t height;
+
+    template <std::integral W, std::integral H>
+    constexpr image(W w, H h) : width{checked_side(w, "width")}, height{checked_side(h, "height")} {}
+
+private:
+    template <std::integral T>
+    static constexpr std::uint32_t checked_side(T side, const char* what) {
+        if (!std::in_range<std::uint32_t>(side) || side < T{1} ||
+            static_cast<std::uint32_t>(side) > max_image_side)
+            throw std::invalid_argument(std::string{"nile::image: "} + what + " " +
+                                        std::to_string(side) + " is outside [1, 65536]");
+        return static_cast<std::uint32_t>(side);
+    }
+};
+
+} // namespace nile

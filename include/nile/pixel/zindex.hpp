@@ -1,0 +1,129 @@
+// The Z-indexing unit (DESIGN §2): maps (pixel, sample) to the composite index n that every SZ
+// dimension reads. z = (pass << (2r + m)) | (morton(p) << m) | (s mod spp); n is z with its
+// Morton-plus-sample digits base-4 Owen scrambled under one global seed (the shuffled quad-tree of
+// the Z sampler, Ahmed & Wonka 2020), so each pixel and each aligned pixel block keep an aligned
+// block of indices while the assignment of blocks to pixels is isotropic blue noise.
+#pragma once
+
+#include "nile/core/bits.hpp"
+#include "nile/core/hash.hpp"
+#include "nile/pixel/image.hpp"
+#include "nile/scramble/agl2.hpp"
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace nile {
+
+/// How pixels are assigned their index blocks.
+enum class pixel_order {
+    zorder, ///< base-4 Owen scrambled Morton order (default)
+    morton, ///< plain Morton order, unscrambled (structured error; for comparison and tests)
+};
+
+inline constexpr int max_log2_spp = 20;
+
+/// Checks a design sample count and returns its log2: spp must be a power of two in [1, 2^20].
+inline int checked_log2_spp(std::uint64_t spp) {
+    if (spp == 0 || !is_power_of_two(spp) || spp > (std::uint64_t{1} << max_log2_spp))
+        throw std::invalid_argument("nile: spp " + std::to_string(spp) +
+                                    " must be a power of two in [1, 2^20]");
+    return log2_floor(spp);
+}
+
+class zindex {
+public:
+    /// The per-pixel part of the scramble, computed once per pixel (DESIGN §7's pixel handle).
+    struct pixel_key {
+        std::uint64_t morton;        ///< morton(p), unscrambled
+        std::uint64_t pass0_digits;  ///< the scrambled pixel digits of pass 0, already shifted
+    };
+
+    zindex(nile::image img, std::uint64_t spp, std::uint64_t seed, pixel_order order = pixel_order::zorder)
+        : image_{img}, log2_spp_{checked_log2_spp(spp)},
+          log2_resolution_{log2_ceil(img.width > img.height ? img.width : img.height)},
+          seed_{seed}, pass0_key_{pass_key(0)}, order_{order} {}
+
+    const nile::image& frame() const noexcept { return image_; }
+    int log2_spp() const noexcept { return log2_spp_; }
+    std::uint32_t spp() const noexcept { return std::uint32_t{1} << log2_spp_; }
+    /// R = 2^log2_resolution is the padded square side, the smallest power of two >= max(W, H).
+    int log2_resolution() const noexcept { return log2_resolution_; }
+    /// Bits of one pass: 2·log2 R + log2 spp.
+    int pass_bits() const noexcept { return 2 * log2_resolution_ + log2_spp_; }
+    pixel_order order() const noexcept { return order_; }
+
+    /// Whether sample index s of a pixel has a code (its pass fits in the 64-bit index).
+    bool has_sample(std::uint64_t s) const noexcept {
+        return pass_bits() == 0 || (s >> log2_spp_) >> (64 - pass_bits()) == 0;
+    }
+
+    pixel_key pixel(std::uint32_t x, std::uint32_t y) const {
+        if (x >= image_.width || y >= image_.height)
+            throw std::out_of_range("nile: pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                    ") is outside the " + std::to_string(image_.width) + " x " +
+                                    std::to_string(image_.height) + " image");
+        const std::uint64_t morton = morton_encode(x, y);
+        return {morton, scramble_digits(morton << log2_spp_, pass0_key_, log2_spp_, pass_bits())};
+    }
+
+    /// The composite index n of sample s of the pixel. Samples past spp continue into later passes
+    /// (fresh blocks, never a repeat); a pass beyond 64 bits is an error.
+    std::uint64_t index(const pixel_key& key, std::uint64_t s) const {
+        if (!has_sample(s))
+            throw std::out_of_range("nile: sample " + std::to_string(s) +
+                                    " needs more passes than a 64-bit index holds");
+        const std::uint64_t pass = s >> log2_spp_;
+        const std::uint64_t within = s & low_mask(log2_spp_);
+        const std::uint64_t z = (key.morton << log2_spp_) | within;
+        const std::uint64_t pass_seed = pass == 0 ? pass0_key_ : pass_key(pass);
+        const std::uint64_t high =
+            pass == 0 ? key.pass0_digits : scramble_digits(z, pass_seed, log2_spp_, pass_bits());
+        const std::uint64_t low = scramble_digits(z, pass_seed, 0, log2_spp_);
+        return (pass << pass_bits()) | high | low;
+    }
+
+    std::uint64_t index(std::uint32_t x, std::uint32_t y, std::uint64_t s) const {
+        return index(pixel(x, y), s);
+    }
+
+private:
+    std::uint64_t pass_key(std::uint64_t pass) const noexcept { return hash_words({seed_, pass}); }
+
+    // Scrambles the digits of the pass-local code z in bits [from_bit, to_bit), where the bounds
+    // are 0, m or 2r + m, and returns them in place: the digit at `shift` (shift ≡ m mod 2) is permuted by an AGL(2,2) map chosen by the hash of
+    // its node, the unscrambled digits above it. A node id carries a sentinel bit above its prefix,
+    // so nodes of different levels never share a key; the pass is hashed in, so every pass gets its
+    // own scramble of its own block. With odd m the lowest bit is a lone binary digit (as in pbrt-v4's
+    // ZSobol), flipped by a hash of everything above it; its sentinel position (B - 1) is one no
+    // base-4 node uses.
+    std::uint64_t scramble_digits(std::uint64_t z, std::uint64_t key, int from_bit,
+                                  int to_bit) const noexcept {
+        if (order_ == pixel_order::morton) return z & low_mask(to_bit) & ~low_mask(from_bit);
+        const int bits = pass_bits();
+        const int lone = log2_spp_ & 1;
+        std::uint64_t out = 0;
+        for (int shift = to_bit - 2; shift >= lone && shift >= from_bit; shift -= 2) {
+            const std::uint64_t prefix = z >> (shift + 2);
+            const std::uint64_t node = (std::uint64_t{1} << (bits - shift - 2)) | prefix;
+            const auto choice = agl2_choice(static_cast<std::uint32_t>(mix64(node ^ key) >> 32));
+            const auto digit = static_cast<std::uint32_t>((z >> shift) & 3u);
+            out |= std::uint64_t{agl2_apply(choice, digit)} << shift;
+        }
+        if (lone && from_bit == 0) {
+            const std::uint64_t node = (std::uint64_t{1} << (bits - 1)) | (z >> 1);
+            out |= (z ^ (mix64(node ^ key) >> 63)) & 1u;
+        }
+        return out;
+    }
+
+    nile::image image_;
+    int log2_spp_;
+    int log2_resolution_;
+    std::uint64_t seed_;
+    std::uint64_t pass0_key_;
+    pixel_order order_;
+};
+
+} // namespace nile
