@@ -42,3 +42,8 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/CMakeLists.txt)
   add_subdirectory(compile_fail)
 endif()
+
+# Fuzz targets (clang, libFuzzer).
+if(NILE_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,25 @@
+// Reading spec files with compiler-style diagnostics (DESIGN §6, §8): `FILE:LINE:COL: error:
+// MESSAGE`, then the source line and a caret under the offending byte.
+#pragma once
+
+#include "nile/runtime/spec_error.hpp"
+#include "nile/spec/ast.hpp"
+#include "nile/spec/errors.hpp"
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace nile::runtime {
+
+/// The three-line message for `err` in `text` (one line when err has no position).
+[[nodiscard]] std::string format_diagnostic(std::string_view file, std::string_view text, const spec::error& err);
+
+/// Parses `text` (named `file` in messages) with the X3 parser; throws spec_error on a bad spec.
+[[nodiscard]] spec::spec_ast parse_spec_or_throw(std::string_view text, const std::string& file);
+
+/// Reads and parses a spec file; throws spec_error for a bad spec or an unreadable file (whose
+/// error code is errc::none and position {0, 0}).
+[[nodiscard]] spec::spec_ast read_spec_file(const std::filesystem::path& path);
+
+} // namespace nile::runtime

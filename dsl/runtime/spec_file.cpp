@@ -1,0 +1,54 @@
+// Spec files: reading, diagnostics with source line and caret, and spec_error.
+#include "nile/runtime/spec_file.hpp"
+
+#include "nile/runtime/spec_parser.hpp"
+
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+namespace nile::runtime {
+
+std::string format_diagnostic(std::string_view file, std::string_view text, const spec::error& err) {
+    std::ostringstream out;
+    out << file;
+    if (err.at.line == 0) {
+        out << ": error: " << spec::message(err.code) << '\n';
+        return out.str();
+    }
+    out << ':' << err.at.line << ':' << err.at.column << ": error: " << spec::message(err.code) << '\n';
+    std::size_t start = 0;
+    for (std::uint32_t line = 1; line < err.at.line && start < text.size(); ++line) {
+        const std::size_t nl = text.find('\n', start);
+        start = nl == std::string_view::npos ? text.size() : nl + 1;
+    }
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos)
+        end = text.size();
+    if (end > start && text[end - 1] == '\r')
+        --end;
+    const std::string_view source = text.substr(start, end - start);
+    out << source << '\n';
+    // Tabs stay tabs under the caret, so it lines up in any terminal.
+    for (std::size_t i = 0; i + 1 < err.at.column; ++i)
+        out << (i < source.size() && source[i] == '\t' ? '\t' : ' ');
+    out << "^\n";
+    return out.str();
+}
+
+spec::spec_ast parse_spec_or_throw(std::string_view text, const std::string& file) {
+    spec::spec_ast ast = parse_spec(text);
+    if (!ast.ok())
+        throw spec_error(file, ast.err, format_diagnostic(file, text, ast.err));
+    return ast;
+}
+
+spec::spec_ast read_spec_file(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw spec_error(path.string(), {}, path.string() + ": error: cannot read the file\n");
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    return parse_spec_or_throw(text, path.string());
+}
+
+} // namespace nile::runtime

@@ -1,0 +1,177 @@
+// The constexpr recursive-descent parser of the spec language (grammar: dsl/nile.ebnf). One token of
+// lookahead decides every choice, and the first token that fits no rule is the syntax error; the
+// Spirit X3 parser in dsl/runtime places its expectation points at the same tokens.
+#pragma once
+
+#include "nile/spec/ast.hpp"
+#include "nile/spec/builder.hpp"
+#include "nile/spec/lexer.hpp"
+
+#include <string_view>
+
+namespace nile::spec {
+
+namespace detail {
+
+class parser {
+public:
+    constexpr parser(std::string_view text, spec_ast& ast) noexcept : lex_(text), build_(ast) {
+        tok_ = lex_.next();
+    }
+
+    /// The first syntax error, else the first capacity overflow, else none.
+    [[nodiscard]] constexpr error run() noexcept {
+        if (!spec())
+            return failure_;
+        return build_.overflow();
+    }
+
+private:
+    constexpr bool spec() noexcept {
+        lexeme n;
+        if (!expect(token_kind::kw_sampler) || !expect(token_kind::identifier, &n))
+            return false;
+        build_.sampler(n);
+        if (!expect(token_kind::lbrace))
+            return false;
+        while (tok_.kind != token_kind::rbrace)
+            if (!statement())
+                return false;
+        shift();
+        return expect(token_kind::end);
+    }
+
+    constexpr bool statement() noexcept {
+        switch (tok_.kind) {
+        case token_kind::identifier: return setting();
+        case token_kind::kw_dim:
+        case token_kind::kw_dims:
+        case token_kind::kw_pairs: return binding();
+        default: return fail();
+        }
+    }
+
+    constexpr bool setting() noexcept {
+        const lexeme key = shift();
+        literal v;
+        if (!value(v))
+            return false;
+        build_.add_setting(key, v);
+        return expect(token_kind::semicolon);
+    }
+
+    constexpr bool binding() noexcept {
+        const token start = tok_;
+        shift();
+        lexeme first;
+        lexeme second;
+        target_kind target = target_kind::dim;
+        if (!expect(token_kind::integer, &first))
+            return false;
+        if (start.kind == token_kind::kw_dims) {
+            if (accept(token_kind::comma))
+                target = target_kind::dims_pair;
+            else if (accept(token_kind::dotdot))
+                target = target_kind::dims_range;
+            else
+                return fail();
+            if (!expect(token_kind::integer, &second))
+                return false;
+        } else if (start.kind == token_kind::kw_pairs) {
+            target = target_kind::pairs_range;
+            if (!expect(token_kind::dotdot) || !expect(token_kind::integer, &second))
+                return false;
+        }
+        build_.begin_binding(target, start.lex.at, first, second);
+        if (!expect(token_kind::equals) || !element({}))
+            return false;
+        if (accept(token_kind::kw_as)) {
+            lexeme n;
+            if (!expect(token_kind::identifier, &n))
+                return false;
+            build_.subspace(n);
+        }
+        return expect(token_kind::semicolon);
+    }
+
+    constexpr bool element(lexeme role) noexcept {
+        lexeme kind;
+        if (!expect(token_kind::identifier, &kind))
+            return false;
+        build_.open_element(kind, role);
+        if (accept(token_kind::lparen)) {
+            do {
+                lexeme key;
+                literal v;
+                if (!expect(token_kind::identifier, &key) || !expect(token_kind::equals) || !value(v))
+                    return false;
+                build_.add_param(key, v);
+            } while (accept(token_kind::comma));
+            if (!expect(token_kind::rparen))
+                return false;
+        }
+        if (accept(token_kind::lbrace)) {
+            while (tok_.kind != token_kind::rbrace) {
+                lexeme r;
+                if (!expect(token_kind::identifier, &r) || !expect(token_kind::equals) || !element(r) ||
+                    !expect(token_kind::semicolon))
+                    return false;
+            }
+            shift();
+        }
+        build_.close_element();
+        return true;
+    }
+
+    constexpr bool value(literal& v) noexcept {
+        if (tok_.kind != token_kind::integer && tok_.kind != token_kind::identifier)
+            return fail();
+        v.is_integer = tok_.kind == token_kind::integer;
+        v.token = shift();
+        return true;
+    }
+
+    constexpr lexeme shift() noexcept {
+        const lexeme l = tok_.lex;
+        tok_ = lex_.next();
+        return l;
+    }
+
+    constexpr bool accept(token_kind k) noexcept {
+        if (tok_.kind != k)
+            return false;
+        shift();
+        return true;
+    }
+
+    constexpr bool expect(token_kind k, lexeme* out = nullptr) noexcept {
+        if (tok_.kind != k)
+            return fail();
+        const lexeme l = shift();
+        if (out)
+            *out = l;
+        return true;
+    }
+
+    constexpr bool fail() noexcept {
+        failure_ = {errc::syntax_error, tok_.lex.at};
+        return false;
+    }
+
+    lexer lex_;
+    ast_builder build_;
+    token tok_{};
+    error failure_{};
+};
+
+} // namespace detail
+
+/// Parses the structure of a spec (no semantic checks): the AST, or the first syntax or capacity
+/// error in `err`.
+[[nodiscard]] constexpr spec_ast parse_syntax(std::string_view text) noexcept {
+    spec_ast ast;
+    ast.err = detail::parser(text, ast).run();
+    return ast;
+}
+
+} // namespace nile::spec

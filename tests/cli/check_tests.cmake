@@ -1,0 +1,31 @@
+# nile check FILE... (DESIGN §8): exit codes and message format.
+file(GLOB check_examples RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/specs/*.nile)
+list(LENGTH check_examples check_example_count)
+
+nile_cli_test(check.good EXIT 0
+  STDOUT "^examples/specs/fig1\\.nile: ok\n$" LINES 1
+  ARGS check examples/specs/fig1.nile)
+nile_cli_test(check.all_examples EXIT 0
+  STDOUT "examples/specs/tutorial\\.nile: ok\n" LINES ${check_example_count}
+  ARGS check ${check_examples})
+nile_cli_test(check.syntax_error EXIT 1
+  STDERR "^tests/specs/invalid/syntax_error\\.nile:3:20: error: syntax error\n  dim 0 = start as ;\n                   \\^\n$"
+ 
+  ARGS check tests/specs/invalid/syntax_error.nile)
+nile_cli_test(check.semantic_error EXIT 1
+  STDERR "^tests/specs/invalid/unknown_element\\.nile:3:24: error: unknown element\n"
+  ARGS check tests/specs/invalid/unknown_element.nile)
+nile_cli_test(check.tab_and_crlf EXIT 1
+  STDERR "^tests/specs/invalid/syntax_error_crlf_tab\\.nile:3:19: error: syntax error\n\tdim 0 = start as\t;\n\t                \t\\^\n$"
+  ARGS check tests/specs/invalid/syntax_error_crlf_tab.nile)
+# Every file is checked: the good one is reported ok, the bad one fails the run.
+nile_cli_test(check.good_and_bad EXIT 1
+  STDOUT "^examples/specs/o2_pairs\\.nile: ok\n$"
+  STDERR "tests/specs/invalid/bad_value\\.nile:3:7: error: bad value\n"
+  ARGS check tests/specs/invalid/bad_value.nile examples/specs/o2_pairs.nile)
+nile_cli_test(check.missing_file EXIT 1
+  STDERR "^tests/specs/no_such_file\\.nile: error: cannot read the file\n$"
+  ARGS check tests/specs/no_such_file.nile)
+nile_cli_test(check.no_files EXIT 2 STDERR "files is required" STDOUT "^$" ARGS check)
+nile_cli_test(check.unknown_option EXIT 2 STDERR "--bogus"
+  ARGS check --bogus examples/specs/fig1.nile)

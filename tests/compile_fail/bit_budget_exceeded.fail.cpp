@@ -1,0 +1,16 @@
+// NILE_EXPECT: spec_error_at<nile::spec::errc::bit_budget_exceeded, 3, 3>
+// A spec with more order and design digits than CMJ has must not compile; the static assertion names the error and its position.
+#include "nile/spec/diagnose.hpp"
+
+#ifdef NILE_COMPILE_FAIL_CONTROL
+constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
+  spp 65536;
+  dim 0 = cmj as c;
+})nile">;
+#else
+constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
+  spp 1048576;
+  dim 0 = cmj as c;
+})nile">;
+#endif
+static_assert(spec.binding_count > 0);

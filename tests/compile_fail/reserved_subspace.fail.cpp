@@ -1,0 +1,14 @@
+// NILE_EXPECT: spec_error_at<nile::spec::errc::reserved_subspace, 2, 20>
+// A spec with the reserved subspace name film must not compile; the static assertion names the error and its position.
+#include "nile/spec/diagnose.hpp"
+
+#ifdef NILE_COMPILE_FAIL_CONTROL
+constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
+  dim 0 = start as lens;
+})nile">;
+#else
+constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
+  dim 0 = start as film;
+})nile">;
+#endif
+static_assert(spec.binding_count > 0);

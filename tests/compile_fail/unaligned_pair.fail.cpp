@@ -1,0 +1,14 @@
+// NILE_EXPECT: spec_error_at<nile::spec::errc::unaligned_pair, 2, 3>
+// A spec with an O2 pair on unaligned dimensions must not compile; the static assertion names the error and its position.
+#include "nile/spec/diagnose.hpp"
+
+#ifdef NILE_COMPILE_FAIL_CONTROL
+constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
+  dims 2, 3 = o2 as bsdf;
+})nile">;
+#else
+constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
+  dims 1, 2 = o2 as bsdf;
+})nile">;
+#endif
+static_assert(spec.binding_count > 0);

@@ -1,0 +1,124 @@
+#include "nile/spec/parse.hpp"
+#include "nile/spec/parser.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace {
+
+using namespace nile::spec;
+
+TEST(Parser, BuildsTheAstInSourceOrder) {
+    const spec_ast ast = parse_syntax(R"(sampler demo {
+  spp 64;
+  dim 1 = jg(x = 3, y = z) { order = cmj { jitter = start; }; jitter = start1; } as lens;
+  dims 2, 3 = o2;
+  dims 4..7 = start as bounce;
+  pairs 8..11 = o2 as glossy;
+})");
+    ASSERT_TRUE(ast.ok()) << code_name(ast.err.code);
+    EXPECT_EQ(ast.sampler.view(), "demo");
+    EXPECT_EQ(ast.sampler_at, (location{1, 9}));
+    ASSERT_EQ(ast.setting_count, 1);
+    EXPECT_EQ(ast.settings[0].key.view(), "spp");
+    EXPECT_EQ(ast.settings[0].val.kind, value_kind::integer);
+    EXPECT_EQ(ast.settings[0].val.integer.value, 64u);
+    EXPECT_EQ(ast.settings[0].val.at, (location{2, 7}));
+
+    ASSERT_EQ(ast.binding_count, 4);
+    const binding& b = ast.bindings[0];
+    EXPECT_EQ(b.target, target_kind::dim);
+    EXPECT_EQ(b.first.value, 1u);
+    EXPECT_EQ(b.at, (location{3, 3}));
+    EXPECT_TRUE(b.named);
+    EXPECT_EQ(b.subspace.view(), "lens");
+    ASSERT_EQ(ast.element_count, 7);
+    const element& jg = ast.elements[b.root];
+    EXPECT_EQ(jg.kind.view(), "jg");
+    EXPECT_EQ(jg.parent, no_parent);
+    ASSERT_EQ(jg.param_count, 2);
+    EXPECT_EQ(ast.params[jg.first_param].key.view(), "x");
+    EXPECT_EQ(ast.params[jg.first_param + 1].val.kind, value_kind::identifier);
+    EXPECT_EQ(ast.params[jg.first_param + 1].val.word.view(), "z");
+    EXPECT_EQ(ast.elements[1].kind.view(), "cmj");
+    EXPECT_EQ(ast.elements[1].role.view(), "order");
+    EXPECT_EQ(ast.elements[1].parent, 0);
+    EXPECT_EQ(ast.elements[2].kind.view(), "start");
+    EXPECT_EQ(ast.elements[2].parent, 1);
+    EXPECT_EQ(ast.elements[3].kind.view(), "start1");
+    EXPECT_EQ(ast.elements[3].role.view(), "jitter");
+    EXPECT_EQ(ast.elements[3].parent, 0);
+    EXPECT_EQ(ast.elements[3].role_at, (location{3, 63}));
+
+    EXPECT_EQ(ast.bindings[1].target, target_kind::dims_pair);
+    EXPECT_FALSE(ast.bindings[1].named);
+    EXPECT_EQ(ast.bindings[2].target, target_kind::dims_range);
+    EXPECT_EQ(ast.bindings[2].second.value, 7u);
+    EXPECT_EQ(ast.bindings[3].target, target_kind::pairs_range);
+    EXPECT_EQ(ast.elements[ast.bindings[3].root].kind.view(), "o2");
+}
+
+struct syntax_case {
+    const char* text;
+    location at;
+};
+
+TEST(Parser, SyntaxErrorsLandOnTheFirstTokenThatFitsNoRule) {
+    const syntax_case cases[] = {
+        {"", {1, 1}},
+        {"  # nothing\n", {2, 1}},
+        {"sampler", {1, 8}},
+        {"sampler s", {1, 10}},
+        {"sampler s {", {1, 12}},
+        {"sampler s { dim0 = start; }", {1, 18}},    // dim0 is a setting name
+        {"sampler s { as 1; }", {1, 13}},            // a keyword cannot start a statement
+        {"sampler s { dims 1.2 = o2; }", {1, 19}},   // '.' alone is no token
+        {"sampler s { dims 1 2 = o2; }", {1, 20}},   // ',' or '..' expected
+        {"sampler s { pairs 0, 1 = o2; }", {1, 20}}, // pairs takes a range only
+        {"sampler s { dim 0 = ; }", {1, 21}},
+        {"sampler s { dim 0 = bn(); }", {1, 24}},
+        {"sampler s { dim 0 = bn(a = 1,); }", {1, 30}},
+        {"sampler s { dim 0 = jg { order start; }; }", {1, 32}},
+        {"sampler s { dim 0 = jg { order = start }; }", {1, 40}},
+        {"sampler s { spp dim; }", {1, 17}},
+        {"sampler s { spp 16 }", {1, 20}},
+        {"sampler s { } x", {1, 15}},
+        {"sampler s { spp 16; }\n}", {2, 1}},
+        {"sampler s { spp \x80; }", {1, 17}},
+    };
+    for (const auto& c : cases) {
+        const spec_ast ast = parse_syntax(c.text);
+        EXPECT_EQ(ast.err.code, errc::syntax_error) << c.text;
+        EXPECT_EQ(ast.err.at, c.at) << c.text;
+    }
+}
+
+TEST(Parser, CapacityErrorsLandOnTheTokenThatDoesNotFit) {
+    std::string many = "sampler s {\n";
+    for (std::size_t i = 0; i <= capacity::bindings; ++i)
+        many += "dim " + std::to_string(i) + " = start;\n";
+    many += "}";
+    const spec_ast ast = parse_syntax(many);
+    EXPECT_EQ(ast.err.code, errc::capacity_exceeded);
+    EXPECT_EQ(ast.err.at, (location{static_cast<std::uint32_t>(capacity::bindings + 2), 1}));
+
+    const std::string long_name(capacity::name_length + 1, 'x');
+    EXPECT_TRUE(parse_syntax("sampler " + std::string(capacity::name_length, 'x') + " {}").ok());
+    EXPECT_EQ(parse_syntax("sampler " + long_name + " {}").err, (error{errc::capacity_exceeded, {1, 9}}));
+}
+
+TEST(Parser, ASyntaxErrorAfterACapacityOverflowWins) {
+    const std::string long_name(capacity::name_length + 1, 'x');
+    EXPECT_EQ(parse_syntax("sampler " + long_name + " { ; }").err, (error{errc::syntax_error, {1, 45}}));
+}
+
+TEST(Parser, IntegerOverflowIsKeptForTheChecks) {
+    const spec_ast ast = parse_syntax("sampler s { seed 99999999999999999999; }");
+    ASSERT_TRUE(ast.ok());
+    EXPECT_TRUE(ast.settings[0].val.integer.overflow);
+    EXPECT_EQ(parse(std::string_view("sampler s { seed 99999999999999999999; }")).err,
+              (error{errc::bad_value, {1, 18}}));
+}
+
+} // namespace

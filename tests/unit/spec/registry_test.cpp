@@ -1,0 +1,68 @@
+#include "nile/spec/registry.hpp"
+
+#include <boost/random/detail/sobol_table.hpp>
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace nile::spec;
+
+const element_info& get(std::string_view name) {
+    const element_info* e = find_by_name(elements, name);
+    EXPECT_NE(e, nullptr) << name;
+    return *e;
+}
+
+TEST(Registry, HoldsTheDesignCatalogue) {
+    for (std::string_view n : {"raw", "start1", "start", "jg", "cmj", "bn", "whitenet", "triangle", "disc", "o2", "sobol2"})
+        get(n);
+    EXPECT_EQ(std::size(elements), 11u);
+}
+
+TEST(Registry, BindingKindsAndBases) {
+    EXPECT_EQ(get("o2").binding, binds::both);
+    for (std::string_view n : {"raw", "start1"}) {
+        EXPECT_EQ(get(n).base, 2) << n;
+        EXPECT_EQ(get(n).digits, 32) << n;
+    }
+    for (std::string_view n : {"start", "jg", "cmj", "bn", "whitenet", "triangle", "disc"}) {
+        EXPECT_EQ(get(n).binding, binds::dim) << n;
+        EXPECT_EQ(get(n).base, 4) << n;
+        EXPECT_EQ(get(n).digits, 16) << n;
+    }
+}
+
+TEST(Registry, ProviderRoles) {
+    EXPECT_TRUE(get("jg").accepts(role::order));
+    EXPECT_FALSE(get("jg").accepts(role::sequence));
+    EXPECT_TRUE(get("jg").accepts(role::jitter));
+    for (role r : {role::order, role::sequence, role::jitter})
+        EXPECT_TRUE(get("cmj").accepts(r));
+    EXPECT_TRUE(get("bn").accepts(role::jitter));
+    EXPECT_FALSE(get("bn").accepts(role::order));
+    EXPECT_EQ(get("start").role_mask, 0);
+    EXPECT_FALSE(get("o2").static_order);
+    EXPECT_FALSE(get("sobol2").static_order);
+    EXPECT_TRUE(get("triangle").static_order);
+    EXPECT_EQ(find_role("sequence"), role::sequence);
+    EXPECT_FALSE(find_role("shuffle"));
+}
+
+TEST(Registry, ParametersWithDefaultsAndRanges) {
+    const element_info& bn = get("bn");
+    ASSERT_EQ(bn.param_count, 1);
+    EXPECT_EQ(bn.params[0].name, "resolution");
+    EXPECT_EQ(bn.params[0].fallback, 16u);
+    EXPECT_EQ(bn.params[0].type, value_type::power_of_four);
+    const element_info& wn = get("whitenet");
+    ASSERT_EQ(wn.param_count, 2);
+    EXPECT_TRUE(wn.params[0].defaults_to_spp);
+    EXPECT_EQ(wn.params[1].name, "seed");
+    EXPECT_EQ(get("o2").params[0].name, "seed");
+    EXPECT_EQ(find_by_name(settings, "spp")->fallback, 16u);
+    EXPECT_EQ(find_by_name(settings, "spp")->max, std::uint64_t{1} << 20);
+    EXPECT_EQ(find_by_name(sequences, "sz")->dimensions, 256u);
+    EXPECT_EQ(find_by_name(sequences, "sobol")->dimensions, boost::random::detail::qrng_tables::sobol::max_dimension);
+}
+
+} // namespace
