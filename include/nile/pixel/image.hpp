@@ -20,6 +20,14 @@ struct image {
     template <std::integral W, std::integral H>
     constexpr image(W w, H h) : width{checked_side(w, "width")}, height{checked_side(h, "height")} {}
 
+    /// Throws std::out_of_range unless (x, y) is a pixel of this image.
+    constexpr void check_pixel(std::uint32_t x, std::uint32_t y) const {
+        if (x >= width || y >= height)
+            throw std::out_of_range("nile: pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                    ") is outside the " + std::to_string(width) + " x " +
+                                    std::to_string(height) + " image");
+    }
+
 private:
     template <std::integral T>
     static constexpr std::uint32_t checked_side(T side, const char* what) {

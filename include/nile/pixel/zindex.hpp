@@ -60,10 +60,7 @@ public:
     }
 
     pixel_key pixel(std::uint32_t x, std::uint32_t y) const {
-        if (x >= image_.width || y >= image_.height)
-            throw std::out_of_range("nile: pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                                    ") is outside the " + std::to_string(image_.width) + " x " +
-                                    std::to_string(image_.height) + " image");
+        image_.check_pixel(x, y);
         const std::uint64_t morton = morton_encode(x, y);
         return {morton, scramble_digits(morton << log2_spp_, pass0_key_, log2_spp_, pass_bits())};
     }

@@ -1,0 +1,66 @@
+// nile: check, sample and inspect NILE samplers from the command line (DESIGN §8).
+#include "commands.hpp"
+
+#include <exception>
+#include <iostream>
+#include <stdexcept>
+#include <vector>
+
+namespace {
+
+// CLI11's help() shows the selected subcommand's usage when one was given.
+int usage_failure(const CLI::App& app, const std::string& message) {
+    std::cerr << "nile: error: " << message << "\n\n" << app.help();
+    return nile::cli::exit_usage;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"nile: NILE samplers, spec files and baselines", "nile"};
+    app.set_version_flag("--version", std::string{"nile "} + NILE_VERSION);
+    app.require_subcommand(1);
+
+    struct command {
+        const CLI::App* app;
+        nile::cli::action run;
+    };
+    std::vector<command> commands;
+    for (auto add : {&nile::cli::add_check_command, &nile::cli::add_sample_command,
+                     &nile::cli::add_matrices_command}) {
+        auto run = add(app);
+        commands.push_back({app.get_subcommands({}).back(), std::move(run)});
+    }
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::cout << app.help();
+        return nile::cli::exit_ok;
+    } catch (const CLI::CallForAllHelp&) {
+        std::cout << app.help("", CLI::AppFormatMode::All);
+        return nile::cli::exit_ok;
+    } catch (const CLI::CallForVersion&) {
+        std::cout << app.version() << '\n';
+        return nile::cli::exit_ok;
+    } catch (const CLI::ParseError& e) {
+        return usage_failure(app, e.what());
+    }
+
+    for (const auto& c : commands) {
+        if (!c.app->parsed()) continue;
+        try {
+            return c.run();
+        } catch (const nile::cli::usage_error& e) {
+            return usage_failure(app, e.what());
+        } catch (const std::logic_error& e) {
+            // The library rejects out-of-range arguments with invalid_argument / out_of_range:
+            // for the command line these are bad values.
+            return usage_failure(app, e.what());
+        } catch (const std::exception& e) {
+            std::cerr << "nile: error: " << e.what() << '\n';
+            return nile::cli::exit_input_error;
+        }
+    }
+    return usage_failure(app, "no command given");
+}

@@ -1,0 +1,6 @@
+# The tool itself: help, version, and a missing or unknown command.
+nile_cli_test(help EXIT 0 STDOUT "Usage.*check.*sample.*matrices" ARGS --help)
+nile_cli_test(command_help EXIT 0 STDOUT "--baseline" ARGS sample --help)
+nile_cli_test(version EXIT 0 STDOUT "^nile [0-9]+\\.[0-9]+\\.[0-9]+" ARGS --version)
+nile_cli_test(no_command EXIT 2 STDERR "Usage" ARGS)
+nile_cli_test(unknown_command EXIT 2 STDERR "Usage" ARGS frobnicate)
