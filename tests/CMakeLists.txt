@@ -4,6 +4,7 @@ include(GoogleTest)
 # Tests mirror headers: tests/unit/<layer>/<idea>_test.cpp for include/nile/<layer>/<idea>.hpp,
 # and tests/properties/<claim>_test.cpp for the paper's claims. Each folder is one executable, so a
 # layer's tests build and run on their own; new files are picked up at the next configure.
+set(nile_runtime_test_folders nile_runtime_tests nile_sampler_tests)
 function(nile_add_test_folder name folder)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${folder}/*_test.cpp)
   if(NOT sources)
@@ -12,7 +13,8 @@ function(nile_add_test_folder name folder)
   add_executable(${name} ${sources})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE nile::nile nile_warnings GTest::gtest_main)
-  if(TARGET nile_runtime)
+  # Only the folders that test the text front end pay for building the X3 parser.
+  if(TARGET nile_runtime AND name IN_LIST nile_runtime_test_folders)
     target_link_libraries(${name} PRIVATE nile::runtime)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

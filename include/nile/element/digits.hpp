@@ -1,0 +1,29 @@
+// Reading V as a stream of digits (DESIGN §2): base 2 for 1D elements, base 4 for 2D ones, where
+// base-4 digit k is bits (31 - 2k, 30 - 2k) of V and its first (higher) bit is the x bit. A 2D
+// element's digit string is therefore an interleaved point: x on the odd bit positions of the
+// word, y on the even ones.
+#pragma once
+
+#include "nile/core/bits.hpp"
+#include "nile/element/value.hpp"
+
+#include <cstdint>
+
+namespace nile {
+
+/// Splits an interleaved 2D digit string into its x and y halves, 16 digits each, as fractions.
+constexpr fixed2 deinterleave(std::uint32_t digits) noexcept {
+    return {compact_bits(digits >> 1) << 16, compact_bits(digits) << 16};
+}
+
+/// The inverse of deinterleave on the 16 leading bits of each axis.
+constexpr std::uint32_t interleave(fixed2 p) noexcept {
+    return static_cast<std::uint32_t>((spread_bits(p.x >> 16) << 1) | spread_bits(p.y >> 16));
+}
+
+/// The first `bits` binary digits of V (0 <= bits <= 32), as a fraction (the rest cleared).
+constexpr std::uint32_t leading_bits(std::uint32_t v, int bits) noexcept {
+    return bits == 0 ? 0u : v & ~(~0u >> bits);
+}
+
+} // namespace nile

@@ -1,0 +1,94 @@
+// The element concept (DESIGN §4, paper Algorithm 1): an element turns V, one SZ dimension's value
+// read as a digit stream, into a sample of its domain, each digit picking a child slice. Elements
+// are small immutable values; everything per-sample arrives in V and the element_context.
+#pragma once
+
+#include "nile/core/hash.hpp"
+#include "nile/element/digits.hpp"
+#include "nile/element/value.hpp"
+
+#include <concepts>
+#include <cstdint>
+
+namespace nile {
+
+/// How an element's static interval order (DESIGN §4) is guaranteed.
+enum class order_proof : std::uint8_t {
+    by_construction, ///< hash-scrambled tree maps: a trait, confirmed by run-time property tests
+    linear,          ///< GF(2) matrices on V's digits: checked at compile time (finite-row + rank)
+    table,           ///< table trees: a constexpr walk down to the design resolution
+    violated,        ///< sobol2: exists so that the checker's rejection can be shown
+};
+
+/// What an element knows besides V: the design spp = 2^log2_spp (its first log2_spp bits of V
+/// are the order digits) and its own seed, derive_seed(global seed, dimension, role path).
+struct element_context {
+    int log2_spp;
+    std::uint64_t seed;
+};
+
+/// An element bound with `dim`: sample(V, context) returns fixed1 / fixed2 for the unit interval
+/// or square (converted to float by to_value), or value2 for other domains (triangle, disc).
+template <class E>
+concept element = requires(const E& e, std::uint32_t v, const element_context& c) {
+    { E::digit_base } -> std::convertible_to<int>; // 2 for 1D elements, 4 for 2D ones
+    { E::order } -> std::convertible_to<order_proof>;
+    e.sample(v, c);
+    to_value(e.sample(v, c));
+};
+
+/// An element bound with `dims 2j, 2j+1` or `pairs`: both V's of the aligned SZ pair in, a 3D
+/// sample out.
+template <class E>
+concept pair_element = requires(const E& e, std::uint32_t v0, std::uint32_t v1, const element_context& c) {
+    { E::order } -> std::convertible_to<order_proof>;
+    { to_value(e.sample(v0, v1, c)) } -> std::same_as<value3>;
+};
+
+/// An element that can act as a provider: `digits(V, context)` is its map from V's digit string to
+/// the digit string of its output slices (interleaved for 2D, digits.hpp), a bijective tree map:
+/// its first ℓ output digits depend only on the first ℓ input digits, bijectively at each level.
+template <class E>
+concept digit_map = element<E> && requires(const E& e, std::uint32_t v, const element_context& c) {
+    { e.digits(v, c) } -> std::same_as<std::uint32_t>;
+};
+
+/// The roles a provider plays (DESIGN §4), numbered as they enter the seed's role path.
+enum class provider_role : std::uint8_t { order = 1, sequence = 2, jitter = 3 };
+
+/// The context a provider runs in: the host's spp, and the seed of the host's role path extended
+/// by this role (so the seed of a nested provider is derive_seed's role path, one hash per level).
+constexpr element_context provider_context(const element_context& host, provider_role role) noexcept {
+    return {host.log2_spp, hash_combine(host.seed, static_cast<std::uint64_t>(role))};
+}
+
+/// The binary digits [first, last) of a word (0 = the most significant), as a mask.
+constexpr std::uint32_t digit_mask(int first, int last) noexcept {
+    return leading_bits(~0u, last) & ~leading_bits(~0u, first);
+}
+
+/// What a provider sees of the host's digits (DESIGN §4, notes/elements.md §8).
+enum class provider_scope : std::uint8_t {
+    /// Only the digits it replaces, moved to the front: keyed by them alone (order and sequence
+    /// roles; JG's jitter, which must be common to the pixel).
+    range,
+    /// Every digit before the end of its range: each replaced digit is keyed by the full prefix
+    /// (StART-style jitter).
+    prefix,
+};
+
+/// Replaces V's binary digits [first, last) by the provider's digit map of them. Because the
+/// provider is a bijective tree map, so is the result, and digits outside the range stay put.
+template <digit_map P>
+constexpr std::uint32_t apply_provider(const P& provider, std::uint32_t v, int first, int last,
+                                       provider_scope scope, const element_context& c) noexcept {
+    if (first >= last) return v;
+    const std::uint32_t mask = digit_mask(first, last);
+    const std::uint32_t replaced =
+        scope == provider_scope::range
+            ? (leading_bits(provider.digits(v << first, c), last - first) >> first)
+            : provider.digits(leading_bits(v, last), c) & mask;
+    return (v & ~mask) | replaced;
+}
+
+} // namespace nile
