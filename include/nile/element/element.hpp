@@ -30,7 +30,7 @@ struct element_context {
 /// An element bound with `dim`: sample(V, context) returns fixed1 / fixed2 for the unit interval
 /// or square (converted to float by to_value), or value2 for other domains (triangle, disc).
 template <class E>
-concept element = requires(const E& e, std::uint32_t v, const element_context& c) {
+concept dim_element = requires(const E& e, std::uint32_t v, const element_context& c) {
     { E::digit_base } -> std::convertible_to<int>; // 2 for 1D elements, 4 for 2D ones
     { E::order } -> std::convertible_to<order_proof>;
     e.sample(v, c);
@@ -49,7 +49,7 @@ concept pair_element = requires(const E& e, std::uint32_t v0, std::uint32_t v1, 
 /// the digit string of its output slices (interleaved for 2D, digits.hpp), a bijective tree map:
 /// its first ℓ output digits depend only on the first ℓ input digits, bijectively at each level.
 template <class E>
-concept digit_map = element<E> && requires(const E& e, std::uint32_t v, const element_context& c) {
+concept digit_map = dim_element<E> && requires(const E& e, std::uint32_t v, const element_context& c) {
     { e.digits(v, c) } -> std::same_as<std::uint32_t>;
 };
 

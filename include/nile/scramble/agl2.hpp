@@ -30,4 +30,25 @@ constexpr std::uint32_t agl2_apply(std::uint32_t choice, std::uint32_t digit) no
 /// Picks one of the 24 maps from 32 hash bits. The modulo bias is below 2^-27 per map.
 constexpr std::uint32_t agl2_choice(std::uint32_t hash) noexcept { return hash % 24u; }
 
+/// Picks one of the 16 maps that send the halves {0, 1} and {2, 3} of a digit (the split at an
+/// odd binary level, along x) to the halves along x or along y, never to the diagonal pairs
+/// {0, 3}, {1, 2}: the matrices whose image of the low basis digit is 01 or 10. A scramble made of
+/// them keeps static interval order at odd levels too (DESIGN §4), at the price of 8 of the 24
+/// permutations per node.
+constexpr std::uint32_t agl2_half_preserving_choice(std::uint32_t hash) noexcept {
+    constexpr std::array<std::uint32_t, 4> matrices{0, 1, 2, 5};
+    const std::uint32_t c = hash % 16u;
+    return matrices[c >> 2] * 4u + (c & 3u);
+}
+
+/// Which digit maps a base-4 scramble draws from.
+enum class agl2_maps : std::uint8_t {
+    all,             ///< all 24 permutations: a full base-4 Owen scramble
+    half_preserving, ///< the 16 that keep odd-level halves axis-aligned (StART)
+};
+
+constexpr std::uint32_t agl2_choice(std::uint32_t hash, agl2_maps maps) noexcept {
+    return maps == agl2_maps::all ? agl2_choice(hash) : agl2_half_preserving_choice(hash);
+}
+
 } // namespace nile

@@ -24,14 +24,17 @@ namespace nile {
 /// per-axis base-2 Owen scrambling (owen.hpp) for (0,m,2)-nets.
 ///
 /// Cost: one mix64 per digit plus one for the seed (17 for a full value).
-constexpr std::uint32_t owen4_scramble(std::uint32_t v, std::uint64_t seed, int digits) noexcept {
+/// `maps` restricts the node maps to the half-preserving ones (agl2.hpp) for elements that need
+/// static order at odd binary levels.
+constexpr std::uint32_t owen4_scramble(std::uint32_t v, std::uint64_t seed, int digits,
+                                       agl2_maps maps = agl2_maps::all) noexcept {
     const std::uint64_t seed_key = prefix_seed_key(seed);
     std::uint32_t out = v;
     for (int k = 0; k < digits; ++k) {
         const int shift = 30 - 2 * k;
         const auto hash = static_cast<std::uint32_t>(prefix_node_hash(seed_key, v, 2 * k) >> 32);
         const std::uint32_t digit = (v >> shift) & 3u;
-        out ^= (digit ^ agl2_apply(agl2_choice(hash), digit)) << shift;
+        out ^= (digit ^ agl2_apply(agl2_choice(hash, maps), digit)) << shift;
     }
     return out;
 }
@@ -39,9 +42,10 @@ constexpr std::uint32_t owen4_scramble(std::uint32_t v, std::uint64_t seed, int 
 /// The full 16-digit base-4 Owen scramble as a function object (see owen4_scramble).
 struct owen4_scrambler {
     std::uint64_t seed;
+    agl2_maps maps = agl2_maps::all;
 
     constexpr std::uint32_t operator()(std::uint32_t v) const noexcept {
-        return owen4_scramble(v, seed, 16);
+        return owen4_scramble(v, seed, 16, maps);
     }
 };
 

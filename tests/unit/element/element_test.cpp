@@ -22,7 +22,7 @@ struct prefix_flip {
 };
 
 static_assert(nile::digit_map<complement_digits>);
-static_assert(nile::element<prefix_flip>);
+static_assert(nile::dim_element<prefix_flip>);
 static_assert(!nile::pair_element<prefix_flip>);
 
 constexpr nile::element_context context{4, 1};

@@ -1,0 +1,34 @@
+// StART (DESIGN §4; paper §3, notes/elements.md §1.4): a base-4 Owen scramble of V's base-4
+// digits, each digit a quadrant, keyed by the full digit prefix. A nested scramble is a bijective
+// tree map, so static interval order holds at every level by construction, and the samples of a
+// pixel (whose order digits run through all values) take every slice of their level once. Node
+// maps are the 16 half-preserving ones, so odd levels split each square into axis-aligned halves.
+#pragma once
+
+#include "nile/core/hash.hpp"
+#include "nile/element/element.hpp"
+#include "nile/scramble/owen4.hpp"
+
+#include <cstdint>
+
+namespace nile::element {
+
+struct start {
+    static constexpr int digit_base = 4;
+    static constexpr order_proof order = order_proof::by_construction;
+
+    constexpr std::uint32_t digits(std::uint32_t v, const element_context& c) const noexcept {
+        return owen4_scrambler{c.seed, agl2_maps::half_preserving}(v);
+    }
+
+    /// The 16 scrambled digits give each axis 16 bits; the bits below them come from a hash of the
+    /// whole of V, so the float keeps 24 random bits and the slices of every level are untouched.
+    constexpr fixed2 sample(std::uint32_t v, const element_context& c) const noexcept {
+        const fixed2 cell = deinterleave(digits(v, c));
+        const std::uint64_t below = mix64(hash_combine(c.seed, v));
+        return {cell.x | static_cast<std::uint32_t>(below & 0xffffu),
+                cell.y | static_cast<std::uint32_t>((below >> 16) & 0xffffu)};
+    }
+};
+
+} // namespace nile::element

@@ -1,0 +1,83 @@
+#include "nile/element/start.hpp"
+
+#include "support/element_harness.hpp"
+#include "support/nets.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using points2 = std::vector<std::array<std::uint32_t, 2>>;
+
+points2 start_points(const std::vector<std::uint32_t>& vs, const nile::element_context& c) {
+    points2 p;
+    for (std::uint32_t v : vs) {
+        const auto f = nile::element::start{}.sample(v, c);
+        p.push_back({f.x, f.y});
+    }
+    return p;
+}
+
+static_assert(nile::digit_map<nile::element::start>);
+
+// P1 and P2: a pixel's spp samples (and an aligned block's) take every slice of the level with that
+// many slices once; odd m = 2k+1: two per level-k square, in different halves.
+TEST(Start, PixelsAndBlocksHitEverySliceOfTheirLevel) {
+    for (int m : {0, 1, 2, 3, 4, 5, 6, 8}) {
+        const nile::zindex z{nile::image{8, 8}, std::uint64_t{1} << m, 3};
+        const nile::element_context c{m, nile::derive_seed(3, 1)};
+        for (std::uint32_t side : {1u, 2u, 4u}) {
+            const int bits = m + 2 * nile::log2_floor(side); // binary digits the block's samples span
+            const auto p = start_points(nile::test::block_v(z, 4, 0, side, 1), c);
+            EXPECT_TRUE(nile::test::is_stratified_2d(p, bits / 2, bits / 2, bits % 2 ? 2 : 1)) << "m " << m << " side " << side;
+            if (bits % 2) { // the two samples of each square lie in different child squares
+                for (std::size_t count : nile::test::cell_counts(p, bits / 2 + 1, bits / 2 + 1))
+                    EXPECT_LE(count, 1u) << "m " << m << " side " << side;
+            }
+        }
+    }
+}
+
+// P5: the image of each V-interval of level ℓ lies in one level-ℓ slice, bijectively and nested.
+// Even ℓ = 2k: the slice is a k-digit square, the leading 2k bits of the digit string. Odd
+// ℓ = 2k + 1: the slice is half of a level-k square, along x or y per node, so the two quadrants
+// the interval reaches (its next V bit 0 or 1) are axis neighbours, and the sibling interval takes
+// the other half of the same square.
+TEST(Start, StaticIntervalOrderAtEveryLevel) {
+    const nile::element::start e;
+    const nile::element_context c{4, 77};
+    for (int level = 1; level <= 13; ++level) {
+        const int k = level / 2;
+        std::vector<bool> taken(std::size_t{1} << level, false);
+        for (std::uint32_t interval = 0; interval < (1u << level); ++interval) {
+            const std::uint32_t lo = interval << (32 - level), hi = lo | (~0u >> level);
+            const std::uint64_t square = nile::test::leading_digits(e.digits(lo, c), 2 * k);
+            for (std::uint32_t v : {hi, lo ^ (0x5a5a5a5au >> level)})
+                ASSERT_EQ(nile::test::leading_digits(e.digits(v, c), 2 * k), square) << "level " << level;
+            if (level % 2 == 0) {
+                ASSERT_FALSE(taken[square]) << "level " << level;
+                taken[square] = true;
+                continue;
+            }
+            const auto quadrant = [&](std::uint32_t v) { return (e.digits(v, c) >> (30 - 2 * k)) & 3u; };
+            const std::uint32_t q0 = quadrant(lo), q1 = quadrant(lo | (1u << (30 - 2 * k)));
+            ASSERT_TRUE((q0 ^ q1) == 1u || (q0 ^ q1) == 2u) << "level " << level << ": a diagonal half";
+            const std::uint32_t sibling = lo ^ (1u << (31 - 2 * k));
+            const std::uint32_t q2 = quadrant(sibling), q3 = quadrant(sibling | (1u << (30 - 2 * k)));
+            ASSERT_EQ(q2 ^ q3, q0 ^ q1) << "level " << level << ": siblings split along different axes";
+            ASSERT_TRUE(q2 != q0 && q2 != q1 && q3 != q0 && q3 != q1) << "level " << level;
+        }
+    }
+}
+
+TEST(Start, SeedsGiveDifferentScramblesAndValuesStayBelowOne) {
+    const nile::element::start e;
+    int differ = 0;
+    for (std::uint32_t v = 0; v < 256; ++v) differ += e.digits(v << 24, {2, 1}) != e.digits(v << 24, {2, 2});
+    EXPECT_GT(differ, 200);
+    const auto f = nile::to_value(e.sample(0xffffffffu, {2, 5}));
+    EXPECT_LT(f.x, 1.0f);
+    EXPECT_LT(f.y, 1.0f);
+}
+
+} // namespace
