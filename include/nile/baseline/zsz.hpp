@@ -27,8 +27,7 @@ public:
 
     film_fixed film(std::uint32_t x, std::uint32_t y, std::uint64_t s) const {
         const std::uint64_t n = zindex_.index(x, y, s);
-        return film_position(s & low_mask(zindex_.log2_spp()), zindex_.log2_spp(),
-                             hash_combine(derive_seed(seed_, sz_dimensions), n));
+        return film_position(s & low_mask(zindex_.log2_spp()), zindex_.log2_spp(), film_jitter_key(seed_, n));
     }
 
 private:

@@ -30,4 +30,12 @@ constexpr film_fixed film_position(std::uint64_t within, int log2_spp, std::uint
             place(cell.y, y_bits, static_cast<std::uint32_t>(jitter >> 32))};
 }
 
+/// The jitter key of the sample with composite index n under a sampler's seed: the film is its
+/// own stream, seeded like a dimension past the last SZ dimension, so it never shares a seed with
+/// an element.
+constexpr std::uint64_t film_jitter_key(std::uint64_t seed, std::uint64_t n) noexcept {
+    constexpr std::uint64_t film_stream = 0x66696c6dull; // "film"
+    return hash_combine(derive_seed(seed, film_stream), n);
+}
+
 } // namespace nile

@@ -1,0 +1,85 @@
+// What a checked spec says a sampler is, read off its AST once for both the typed and the dynamic
+// sampler: the settings, and where each subspace lives (its binding, SZ dimensions, array size).
+#pragma once
+
+#include "nile/pixel/zindex.hpp"
+#include "nile/spec/ast.hpp"
+#include "nile/spec/check.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+namespace nile {
+
+enum class sequence_kind : std::uint8_t { sz, sobol };
+
+struct sampler_settings {
+    sequence_kind sequence = sequence_kind::sz;
+    pixel_order pixels = pixel_order::zorder;
+    std::uint64_t spp = 16;
+    std::uint64_t seed = 0;
+};
+
+constexpr sampler_settings settings_of(const spec::spec_ast& ast) noexcept {
+    sampler_settings s;
+    if (const auto* v = spec::detail::setting_value(ast, "sequence"))
+        s.sequence = v->word.view() == "sobol" ? sequence_kind::sobol : sequence_kind::sz;
+    if (const auto* v = spec::detail::setting_value(ast, "pixels"))
+        s.pixels = v->word.view() == "morton" ? pixel_order::morton : pixel_order::zorder;
+    if (const auto* v = spec::detail::setting_value(ast, "spp")) s.spp = v->integer.value;
+    if (const auto* v = spec::detail::setting_value(ast, "seed")) s.seed = v->integer.value;
+    return s;
+}
+
+/// Where a subspace lives: binding `binding` of the AST; element `first` of it for a default-named
+/// dimension of an unnamed array; `count` > 1 for a named array (`bounce[0..count)`).
+struct subspace_location {
+    int binding = -1;
+    std::size_t first = 0;
+    std::size_t count = 1;
+    bool pair = false;
+    constexpr bool found() const noexcept { return binding >= 0; }
+};
+
+/// Elements a binding makes: one for `dim` and `dims a, b`, one per dimension or aligned pair for
+/// the ranges.
+constexpr std::size_t element_count(const spec::binding& b) noexcept {
+    switch (b.target) {
+    case spec::target_kind::dim:
+    case spec::target_kind::dims_pair: return 1;
+    case spec::target_kind::dims_range: return static_cast<std::size_t>(b.second.value - b.first.value + 1);
+    case spec::target_kind::pairs_range: return static_cast<std::size_t>(b.second.value - b.first.value + 1) / 2;
+    }
+    return 0;
+}
+
+/// The first SZ dimension of element i of binding b (a pair element reads it and the next one).
+constexpr std::uint64_t element_dimension(const spec::binding& b, std::size_t i) noexcept {
+    const std::uint64_t step = b.target == spec::target_kind::pairs_range ? 2 : 1;
+    return b.first.value + step * i;
+}
+
+/// The subspace called `name` (an `as` name, or the default `d<dim>`).
+constexpr subspace_location find_subspace(const spec::spec_ast& ast, std::string_view name) noexcept {
+    for (std::size_t i = 0; i < ast.binding_count; ++i) {
+        const spec::binding& b = ast.bindings[i];
+        const bool pair = spec::detail::is_pair_target(b.target);
+        if (b.named) {
+            if (b.subspace.view() == name) return {static_cast<int>(i), 0, element_count(b), pair};
+            continue;
+        }
+        if (!spec::detail::is_default_name_of(name, b)) continue;
+        const std::uint64_t d = spec::to_integer(name.substr(1)).value;
+        const std::uint64_t step = b.target == spec::target_kind::pairs_range ? 2 : 1;
+        return {static_cast<int>(i), static_cast<std::size_t>((d - b.first.value) / step), 1, pair};
+    }
+    return {};
+}
+
+/// Whether binding b makes an array subspace (`name[i]`) rather than scalar ones.
+constexpr bool is_array(const spec::binding& b) noexcept {
+    return b.named && (b.target == spec::target_kind::dims_range || b.target == spec::target_kind::pairs_range);
+}
+
+} // namespace nile

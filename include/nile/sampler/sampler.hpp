@@ -1,0 +1,183 @@
+// nile::sampler<spec>: a spec written in C++ compiled into a specialised sampler type (DESIGN §7).
+// The spec is parsed and checked while the program compiles, each subspace's element is a type,
+// and get<"name">() computes that subspace only: one Z-index, one SZ dimension (two for a pair),
+// one element. Pixel and sample handles hold copies of the sampler; nothing allocates.
+#pragma once
+
+#include "nile/core/hash.hpp"
+#include "nile/element/element.hpp"
+#include "nile/pixel/film.hpp"
+#include "nile/pixel/image.hpp"
+#include "nile/pixel/zindex.hpp"
+#include "nile/sampler/element_factory.hpp"
+#include "nile/sampler/layout.hpp"
+#include "nile/sequence/sobol.hpp"
+#include "nile/sequence/sz.hpp"
+#include "nile/spec/diagnose.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace nile {
+
+using spec::fixed_string;
+
+/// A design sample count that replaces the spec's spp (the bit budget is re-checked).
+struct samples_per_pixel {
+    std::uint64_t value;
+};
+
+namespace detail {
+
+/// Instantiated for a name the spec does not define: the compiler prints the name.
+template <fixed_string Name>
+struct no_subspace_named {
+    static_assert(Name.size() == 0, "nile: the spec defines no subspace of this name");
+    static constexpr bool reported = true;
+};
+
+} // namespace detail
+
+template <fixed_string Spec, class... Binds>
+class typed_sampler {
+public:
+    static constexpr const spec::spec_ast& ast = spec::checked_ast<Spec>;
+    static constexpr sampler_settings defaults = settings_of(ast);
+
+    explicit typed_sampler(image img) : typed_sampler(img, defaults.seed) {}
+    typed_sampler(image img, std::uint64_t seed) : typed_sampler(img, seed, samples_per_pixel{defaults.spp}) {}
+    typed_sampler(image img, std::uint64_t seed, samples_per_pixel spp)
+        : zindex_{img, rechecked_spp(spp.value), seed, defaults.pixels}, seed_{seed} {}
+
+    std::uint32_t spp() const noexcept { return zindex_.spp(); }
+    std::uint64_t seed() const noexcept { return seed_; }
+    const nile::image& frame() const noexcept { return zindex_.frame(); }
+
+    class sample_handle;
+
+    /// The samples of one pixel; holds the pixel's part of the Z-index.
+    class pixel_handle {
+    public:
+        sample_handle sample(std::uint64_t s) const { return {sampler_, s, sampler_.zindex_.index(key_, s)}; }
+
+    private:
+        friend typed_sampler;
+        pixel_handle(const typed_sampler& sampler, zindex::pixel_key key) : sampler_{sampler}, key_{key} {}
+        typed_sampler sampler_;
+        zindex::pixel_key key_;
+    };
+
+    /// One sample: its composite index, shared by every subspace.
+    class sample_handle {
+    public:
+        /// Position inside the pixel, [0, 1)².
+        value2 film() const noexcept {
+            const int m = sampler_.zindex_.log2_spp();
+            const film_fixed f = film_position(s_ & low_mask(m), m, film_jitter_key(sampler_.seed_, n_));
+            return to_value(fixed2{f.x, f.y});
+        }
+
+        template <fixed_string Name>
+        auto get() const {
+            constexpr subspace_location at = find_subspace(ast, Name.view());
+            if constexpr (!at.found()) {
+                static_assert(detail::no_subspace_named<Name>::reported);
+            } else {
+                static_assert(!is_array(ast.bindings[at.binding]),
+                              "nile: this subspace is an array: use get<\"name\">(index)");
+                return sampler_.template evaluate<at.binding>(at.first, n_);
+            }
+        }
+
+        /// Element `index` of an array subspace (`bounce[index]`).
+        template <fixed_string Name>
+        auto get(std::size_t index) const {
+            constexpr subspace_location at = find_subspace(ast, Name.view());
+            if constexpr (!at.found()) {
+                static_assert(detail::no_subspace_named<Name>::reported);
+            } else {
+                static_assert(is_array(ast.bindings[at.binding]),
+                              "nile: this subspace is not an array: use get<\"name\">() without an index");
+                if (index >= at.count)
+                    throw std::out_of_range("nile: index " + std::to_string(index) + " of a " +
+                                            std::to_string(at.count) + "-element subspace array");
+                return sampler_.template evaluate<at.binding>(index, n_);
+            }
+        }
+
+        std::uint64_t index() const noexcept { return n_; }
+
+    private:
+        friend pixel_handle;
+        sample_handle(const typed_sampler& sampler, std::uint64_t s, std::uint64_t n)
+            : sampler_{sampler}, s_{s}, n_{n} {}
+        typed_sampler sampler_;
+        std::uint64_t s_;
+        std::uint64_t n_;
+    };
+
+    pixel_handle pixel(std::uint32_t x, std::uint32_t y) const { return {*this, zindex_.pixel(x, y)}; }
+
+private:
+    static std::uint64_t rechecked_spp(std::uint64_t spp) {
+        (void)checked_log2_spp(spp);
+        if (spp != defaults.spp) {
+            const spec::error e = spec::check(ast, spp);
+            if (e)
+                throw std::invalid_argument("nile: spp " + std::to_string(spp) + " does not fit this spec: " +
+                                            std::string{spec::message(e.code)} + " (line " +
+                                            std::to_string(e.at.line) + ", column " + std::to_string(e.at.column) + ")");
+        }
+        return spp;
+    }
+
+    std::uint32_t sequence_value(std::uint64_t n, std::uint64_t dim) const noexcept {
+        const int d = static_cast<int>(dim);
+        return defaults.sequence == sequence_kind::sz ? sz_sample(n, d) : sobol_sample(n, d);
+    }
+
+    template <int Binding>
+    auto evaluate(std::size_t i, std::uint64_t n) const {
+        constexpr const spec::binding& b = ast.bindings[Binding];
+        constexpr auto element = detail::make_element<ast, b.root>();
+        const std::uint64_t d = element_dimension(b, i);
+        const element_context context{zindex_.log2_spp(), derive_seed(seed_, d)};
+        if constexpr (spec::detail::is_pair_target(b.target))
+            return to_value(element.sample(sequence_value(n, d), sequence_value(n, d + 1), context));
+        else
+            return to_value(element.sample(sequence_value(n, d), context));
+    }
+
+    zindex zindex_;
+    std::uint64_t seed_;
+};
+
+namespace detail {
+
+// Deriving from checked_spec instantiates its static assertion, so a bad spec is reported where
+// the alias below is named, before any member of the sampler is.
+template <fixed_string Spec, class... Binds>
+struct checked_sampler : spec::checked_spec<Spec> {
+    using type = typed_sampler<Spec, Binds...>;
+};
+
+} // namespace detail
+
+/// The checked, specialised sampler type of a spec: naming it with a bad spec fails right there.
+template <fixed_string Spec, class... Binds>
+using sampler = typename detail::checked_sampler<Spec, Binds...>::type;
+
+/// get<"name">(sample) as a free function, for use in templates.
+template <fixed_string Name, class Sample>
+auto get(const Sample& sample) {
+    return sample.template get<Name>();
+}
+
+template <fixed_string Name, class Sample>
+auto get(const Sample& sample, std::size_t index) {
+    return sample.template get<Name>(index);
+}
+
+} // namespace nile
