@@ -4,15 +4,9 @@
 // one element. Pixel and sample handles hold copies of the sampler; nothing allocates.
 #pragma once
 
-#include "nile/core/hash.hpp"
-#include "nile/element/element.hpp"
-#include "nile/pixel/film.hpp"
-#include "nile/pixel/image.hpp"
-#include "nile/pixel/zindex.hpp"
 #include "nile/sampler/element_factory.hpp"
 #include "nile/sampler/layout.hpp"
-#include "nile/sequence/sobol.hpp"
-#include "nile/sequence/sz.hpp"
+#include "nile/sampler/sampler_core.hpp"
 #include "nile/spec/diagnose.hpp"
 
 #include <cstddef>
@@ -23,11 +17,6 @@
 namespace nile {
 
 using spec::fixed_string;
-
-/// A design sample count that replaces the spec's spp (the bit budget is re-checked).
-struct samples_per_pixel {
-    std::uint64_t value;
-};
 
 namespace detail {
 
@@ -48,19 +37,18 @@ public:
 
     explicit typed_sampler(image img) : typed_sampler(img, defaults.seed) {}
     typed_sampler(image img, std::uint64_t seed) : typed_sampler(img, seed, samples_per_pixel{defaults.spp}) {}
-    typed_sampler(image img, std::uint64_t seed, samples_per_pixel spp)
-        : zindex_{img, rechecked_spp(spp.value), seed, defaults.pixels}, seed_{seed} {}
+    typed_sampler(image img, std::uint64_t seed, samples_per_pixel spp) : core_{ast, img, seed, spp.value} {}
 
-    std::uint32_t spp() const noexcept { return zindex_.spp(); }
-    std::uint64_t seed() const noexcept { return seed_; }
-    const nile::image& frame() const noexcept { return zindex_.frame(); }
+    std::uint32_t spp() const noexcept { return core_.indexer().spp(); }
+    std::uint64_t seed() const noexcept { return core_.seed(); }
+    const nile::image& frame() const noexcept { return core_.indexer().frame(); }
 
     class sample_handle;
 
     /// The samples of one pixel; holds the pixel's part of the Z-index.
     class pixel_handle {
     public:
-        sample_handle sample(std::uint64_t s) const { return {sampler_, s, sampler_.zindex_.index(key_, s)}; }
+        sample_handle sample(std::uint64_t s) const { return {sampler_, s, sampler_.core_.indexer().index(key_, s)}; }
 
     private:
         friend typed_sampler;
@@ -73,11 +61,7 @@ public:
     class sample_handle {
     public:
         /// Position inside the pixel, [0, 1)².
-        value2 film() const noexcept {
-            const int m = sampler_.zindex_.log2_spp();
-            const film_fixed f = film_position(s_ & low_mask(m), m, film_jitter_key(sampler_.seed_, n_));
-            return to_value(fixed2{f.x, f.y});
-        }
+        value2 film() const noexcept { return sampler_.core_.film(s_, n_); }
 
         template <fixed_string Name>
         auto get() const {
@@ -118,40 +102,16 @@ public:
         std::uint64_t n_;
     };
 
-    pixel_handle pixel(std::uint32_t x, std::uint32_t y) const { return {*this, zindex_.pixel(x, y)}; }
+    pixel_handle pixel(std::uint32_t x, std::uint32_t y) const { return {*this, core_.indexer().pixel(x, y)}; }
 
 private:
-    static std::uint64_t rechecked_spp(std::uint64_t spp) {
-        (void)checked_log2_spp(spp);
-        if (spp != defaults.spp) {
-            const spec::error e = spec::check(ast, spp);
-            if (e)
-                throw std::invalid_argument("nile: spp " + std::to_string(spp) + " does not fit this spec: " +
-                                            std::string{spec::message(e.code)} + " (line " +
-                                            std::to_string(e.at.line) + ", column " + std::to_string(e.at.column) + ")");
-        }
-        return spp;
-    }
-
-    std::uint32_t sequence_value(std::uint64_t n, std::uint64_t dim) const noexcept {
-        const int d = static_cast<int>(dim);
-        return defaults.sequence == sequence_kind::sz ? sz_sample(n, d) : sobol_sample(n, d);
-    }
-
     template <int Binding>
     auto evaluate(std::size_t i, std::uint64_t n) const {
         constexpr const spec::binding& b = ast.bindings[Binding];
-        constexpr auto element = detail::make_element<ast, b.root>();
-        const std::uint64_t d = element_dimension(b, i);
-        const element_context context{zindex_.log2_spp(), derive_seed(seed_, d)};
-        if constexpr (spec::detail::is_pair_target(b.target))
-            return to_value(element.sample(sequence_value(n, d), sequence_value(n, d + 1), context));
-        else
-            return to_value(element.sample(sequence_value(n, d), context));
+        return core_.template evaluate<spec::detail::is_pair_target(b.target)>(detail::make_element<ast, b.root>(), b, i, n);
     }
 
-    zindex zindex_;
-    std::uint64_t seed_;
+    sampler_core core_;
 };
 
 namespace detail {

@@ -1,0 +1,121 @@
+// nile::dynamic_sampler: a sampler built at run time from a spec's AST (a spec file read by
+// nile::load, in nile::runtime), with the typed sampler's API but subspaces named by strings. It
+// evaluates through the same sampler_core and the same element types, so its values equal the
+// typed sampler's bit for bit for the same spec, image and seed.
+#pragma once
+
+#include "nile/sampler/dynamic_elements.hpp"
+#include "nile/sampler/layout.hpp"
+#include "nile/sampler/sampler_core.hpp"
+#include "nile/spec/ast.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <variant>
+
+namespace nile {
+
+/// A checked spec held for dynamic samplers (cheap to copy).
+class dynamic_spec {
+public:
+    /// Throws std::invalid_argument when the AST carries an error.
+    explicit dynamic_spec(const spec::spec_ast& ast) : ast_{std::make_shared<const spec::spec_ast>(ast)} {
+        if (!ast.ok()) throw std::invalid_argument("nile: a dynamic sampler needs a valid spec");
+    }
+    const spec::spec_ast& ast() const noexcept { return *ast_; }
+
+private:
+    std::shared_ptr<const spec::spec_ast> ast_;
+};
+
+class dynamic_sampler {
+public:
+    dynamic_sampler(dynamic_spec spec, image img)
+        : dynamic_sampler(spec, img, settings_of(spec.ast()).seed) {}
+    dynamic_sampler(dynamic_spec spec, image img, std::uint64_t seed)
+        : dynamic_sampler(spec, img, seed, samples_per_pixel{settings_of(spec.ast()).spp}) {}
+    dynamic_sampler(dynamic_spec spec, image img, std::uint64_t seed, samples_per_pixel spp)
+        : spec_{std::move(spec)}, core_{spec_.ast(), img, seed, spp.value} {}
+
+    std::uint32_t spp() const noexcept { return core_.indexer().spp(); }
+    std::uint64_t seed() const noexcept { return core_.seed(); }
+    const nile::image& frame() const noexcept { return core_.indexer().frame(); }
+    const spec::spec_ast& ast() const noexcept { return spec_.ast(); }
+
+    class sample_handle {
+    public:
+        value2 film() const noexcept { return sampler_->core_.film(s_, n_); }
+
+        /// A scalar subspace; throws std::invalid_argument for an unknown name or an array.
+        any_value get(std::string_view name) const {
+            const subspace_location at = sampler_->locate(name);
+            if (is_array(sampler_->ast().bindings[at.binding]))
+                throw std::invalid_argument("nile: subspace '" + std::string{name} + "' is an array: pass an index");
+            return sampler_->evaluate(at, at.first, n_);
+        }
+
+        /// Element `index` of an array subspace; throws std::out_of_range past its end.
+        any_value get(std::string_view name, std::size_t index) const {
+            const subspace_location at = sampler_->locate(name);
+            if (!is_array(sampler_->ast().bindings[at.binding]))
+                throw std::invalid_argument("nile: subspace '" + std::string{name} + "' is not an array");
+            if (index >= at.count)
+                throw std::out_of_range("nile: index " + std::to_string(index) + " of the " +
+                                        std::to_string(at.count) + "-element subspace array '" + std::string{name} + "'");
+            return sampler_->evaluate(at, index, n_);
+        }
+
+        std::uint64_t index() const noexcept { return n_; }
+
+    private:
+        friend dynamic_sampler;
+        sample_handle(const dynamic_sampler& sampler, std::uint64_t s, std::uint64_t n)
+            : sampler_{&sampler}, s_{s}, n_{n} {}
+        const dynamic_sampler* sampler_;
+        std::uint64_t s_;
+        std::uint64_t n_;
+    };
+
+    /// The samples of one pixel. Holds a pointer to the sampler, which must outlive it.
+    class pixel_handle {
+    public:
+        sample_handle sample(std::uint64_t s) const { return {*sampler_, s, sampler_->core_.indexer().index(key_, s)}; }
+
+    private:
+        friend dynamic_sampler;
+        pixel_handle(const dynamic_sampler& sampler, zindex::pixel_key key) : sampler_{&sampler}, key_{key} {}
+        const dynamic_sampler* sampler_;
+        zindex::pixel_key key_;
+    };
+
+    pixel_handle pixel(std::uint32_t x, std::uint32_t y) const { return {*this, core_.indexer().pixel(x, y)}; }
+
+private:
+    subspace_location locate(std::string_view name) const {
+        const subspace_location at = find_subspace(ast(), name);
+        if (!at.found()) throw std::invalid_argument("nile: the spec defines no subspace '" + std::string{name} + "'");
+        return at;
+    }
+
+    any_value evaluate(const subspace_location& at, std::size_t i, std::uint64_t n) const {
+        const spec::binding& b = ast().bindings[at.binding];
+        return visit_dynamic_element(ast(), b.root, [&](const auto& element) -> any_value {
+            if (at.pair) {
+                if constexpr (pair_element<std::decay_t<decltype(element)>>)
+                    return core_.evaluate<true>(element, b, i, n);
+            } else if constexpr (dim_element<std::decay_t<decltype(element)>>) {
+                return core_.evaluate<false>(element, b, i, n);
+            }
+            throw std::logic_error("nile: element bound with the wrong arity (the spec checks prevent this)");
+        });
+    }
+
+    dynamic_spec spec_;
+    sampler_core core_;
+};
+
+} // namespace nile
