@@ -1,6 +1,8 @@
 // nile: check, sample and inspect NILE samplers from the command line (DESIGN §8).
 #include "commands.hpp"
 
+#include "nile/runtime/spec_error.hpp"
+
 #include <exception>
 #include <iostream>
 #include <stdexcept>
@@ -57,6 +59,9 @@ int main(int argc, char** argv) {
             // The library rejects out-of-range arguments with invalid_argument / out_of_range:
             // for the command line these are bad values.
             return usage_failure(app, e.what());
+        } catch (const nile::spec_error& e) {
+            std::cerr << e.what(); // already FILE:LINE:COL: error: MESSAGE, the line and a caret
+            return nile::cli::exit_input_error;
         } catch (const std::exception& e) {
             std::cerr << "nile: error: " << e.what() << '\n';
             return nile::cli::exit_input_error;

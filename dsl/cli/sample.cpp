@@ -1,14 +1,16 @@
-// nile sample --baseline: prints a baseline's samples as CSV (DESIGN §8), one row per
-// (pixel, sample), pixels in scanline order, each value as printf("%.9g") of the float the C++ API
-// returns.
+// nile sample: prints the samples of a spec file's sampler, or of a baseline, as CSV (DESIGN §8):
+// one row per (pixel, sample), pixels in scanline order, each value as printf("%.9g") of exactly
+// the float the C++ API returns.
 #include "commands.hpp"
 
 #include "nile/baseline/by_name.hpp"
 #include "nile/core/fixed_point.hpp"
+#include "nile/load.hpp"
 
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,68 +29,130 @@ region parse_region(const std::vector<std::uint32_t>& r, const image& img) {
     return {r[0], r[1], r[2], r[3]};
 }
 
-void print_value(std::string& row, std::uint32_t fixed) {
+void append(std::string& row, float v) {
     char buffer[32];
-    const int n = std::snprintf(buffer, sizeof buffer, ",%.9g", static_cast<double>(to_unit_float(fixed)));
+    const int n = std::snprintf(buffer, sizeof buffer, ",%.9g", static_cast<double>(v));
     row.append(buffer, static_cast<std::size_t>(n));
+}
+
+void append(std::string& row, const any_value& v) {
+    std::visit([&](const auto& value) {
+        const float* x = &value.x;
+        for (std::size_t i = 0; i < sizeof value / sizeof(float); ++i) append(row, x[i]);
+    }, v);
+}
+
+std::uint64_t checked_spp(std::uint64_t spp) {
+    if (spp == 0 || !is_power_of_two(spp) || spp > (1u << max_log2_spp))
+        throw usage_error("--spp " + std::to_string(spp) + " must be a power of two in [1, 2^20]");
+    return spp;
+}
+
+/// Rows for every sample of the region; `row_values(x, y, s, row)` appends a row's values.
+template <class Values>
+void print_rows(const region& r, std::uint64_t samples, Values&& row_values) {
+    std::string row;
+    for (std::uint32_t y = r.y0; y < r.y1; ++y)
+        for (std::uint32_t x = r.x0; x < r.x1; ++x)
+            for (std::uint64_t s = 0; s < samples; ++s) {
+                row = std::to_string(x) + ',' + std::to_string(y) + ',' + std::to_string(s);
+                row_values(x, y, s, row);
+                row += '\n';
+                std::fwrite(row.data(), 1, row.size(), stdout);
+            }
+}
+
+struct options {
+    std::string file, baseline;
+    int dims = 2;
+    std::uint32_t width = 0, height = 0;
+    std::uint64_t spp = 16, seed = 0, passes = 1;
+    std::vector<std::uint32_t> region;
+    const CLI::Option *spp_given = nullptr, *seed_given = nullptr, *dims_given = nullptr;
+};
+
+int sample_spec(const options& opt) {
+    const dynamic_spec spec = load(opt.file);
+    const image img{opt.width, opt.height};
+    const sampler_settings defaults = settings_of(spec.ast());
+    const std::uint64_t spp = opt.spp_given->count() ? checked_spp(opt.spp) : defaults.spp;
+    const dynamic_sampler sampler{spec, img, opt.seed_given->count() ? opt.seed : defaults.seed, samples_per_pixel{spp}};
+    if (opt.passes > std::numeric_limits<std::uint64_t>::max() / spp)
+        throw usage_error("--passes " + std::to_string(opt.passes) + " is too large");
+    const region r = parse_region(opt.region, img);
+    const std::uint64_t samples = spp * opt.passes;
+    const auto subspaces = list_subspaces(spec.ast());
+
+    // The last sample first: a pass count beyond the 64-bit index fails before any output. Its
+    // values also tell each subspace's arity for the header.
+    const auto last = sampler.pixel(r.x0, r.y0).sample(samples - 1);
+    std::string header = "px,py,s,film.x,film.y";
+    for (const auto& entry : subspaces) {
+        static constexpr const char* axes[] = {".x", ".y", ".z"};
+        const std::size_t arity = last.get(entry).index() + 1;
+        for (std::size_t a = 0; a < arity; ++a) header += "," + entry.label + axes[a];
+    }
+    std::puts(header.c_str());
+    print_rows(r, samples, [&](std::uint32_t x, std::uint32_t y, std::uint64_t s, std::string& row) {
+        const auto smp = sampler.pixel(x, y).sample(s);
+        const value2 film = smp.film();
+        append(row, film.x);
+        append(row, film.y);
+        for (const auto& entry : subspaces) append(row, smp.get(entry));
+    });
+    return exit_ok;
+}
+
+int sample_baseline(const options& opt) {
+    const image img{opt.width, opt.height};
+    const std::uint64_t spp = checked_spp(opt.spp);
+    if (opt.passes > std::numeric_limits<std::uint64_t>::max() / spp)
+        throw usage_error("--passes " + std::to_string(opt.passes) + " is too large");
+    const auto sampler = make_baseline(opt.baseline, img, spp, opt.seed);
+    const int available = std::visit([](const auto& b) { return b.max_dimensions(); }, sampler);
+    if (opt.dims > available)
+        throw usage_error("--dims " + std::to_string(opt.dims) + ": baseline " + opt.baseline + " has " +
+                          std::to_string(available) + " dimensions");
+    const region r = parse_region(opt.region, img);
+    const std::uint64_t samples = spp * opt.passes;
+
+    std::string header = "px,py,s,film.x,film.y";
+    for (int d = 0; d < opt.dims; ++d) header += ",d" + std::to_string(d);
+    std::visit([&](const auto& b) {
+        (void)b.film(r.x0, r.y0, samples - 1); // a pass count beyond the index fails before output
+        std::puts(header.c_str());
+        print_rows(r, samples, [&](std::uint32_t x, std::uint32_t y, std::uint64_t s, std::string& row) {
+            const film_fixed f = b.film(x, y, s);
+            append(row, to_unit_float(f.x));
+            append(row, to_unit_float(f.y));
+            for (int d = 0; d < opt.dims; ++d) append(row, to_unit_float(b.value(x, y, s, d)));
+        });
+    }, sampler);
+    return exit_ok;
 }
 
 } // namespace
 
 action add_sample_command(CLI::App& app) {
-    struct options {
-        std::string baseline;
-        int dims = 2;
-        std::uint32_t width = 0, height = 0;
-        std::uint64_t spp = 16, seed = 0, passes = 1;
-        std::vector<std::uint32_t> region;
-    };
     auto opt = std::make_shared<options>();
-    auto* cmd = app.add_subcommand("sample", "Print samples of a baseline sampler as CSV");
-    cmd->add_option("--baseline", opt->baseline, "independent, stratified, sobol, zsobol, paddedsobol or zsz")
-        ->required()
-        ->check(CLI::IsMember(std::vector<std::string>(baseline_names.begin(), baseline_names.end())));
-    cmd->add_option("--dims", opt->dims, "dimensions per sample (columns d0..d<D-1>)")->check(CLI::NonNegativeNumber);
+    auto* cmd = app.add_subcommand("sample", "Print the samples of a spec file's sampler, or of a baseline, as CSV");
+    auto* file = cmd->add_option("FILE", opt->file, "a .nile spec file");
+    auto* baseline = cmd->add_option("--baseline", opt->baseline, "independent, stratified, sobol, zsobol, paddedsobol or zsz")
+                         ->check(CLI::IsMember(std::vector<std::string>(baseline_names.begin(), baseline_names.end())));
+    file->excludes(baseline);
+    opt->dims_given = cmd->add_option("--dims", opt->dims, "baselines: dimensions per sample (columns d0..d<D-1>)")
+                          ->check(CLI::NonNegativeNumber)
+                          ->needs(baseline);
     cmd->add_option("--width", opt->width, "image width")->required()->check(CLI::Range(1u, max_image_side));
     cmd->add_option("--height", opt->height, "image height")->required()->check(CLI::Range(1u, max_image_side));
-    cmd->add_option("--spp", opt->spp, "samples per pixel, a power of two <= 2^20")->capture_default_str();
-    cmd->add_option("--seed", opt->seed, "seed")->capture_default_str();
+    opt->spp_given = cmd->add_option("--spp", opt->spp, "samples per pixel, a power of two <= 2^20 (replaces the spec's)");
+    opt->seed_given = cmd->add_option("--seed", opt->seed, "seed (replaces the spec's)");
     cmd->add_option("--passes", opt->passes, "passes of spp samples per pixel")->check(CLI::PositiveNumber)->capture_default_str();
     cmd->add_option("--region", opt->region, "only pixels X0 <= px < X1, Y0 <= py < Y1")->delimiter(',')->expected(4);
 
-    return [opt] {
-        const image img{opt->width, opt->height};
-        if (opt->spp == 0 || !is_power_of_two(opt->spp) || opt->spp > (1u << max_log2_spp))
-            throw usage_error("--spp " + std::to_string(opt->spp) + " must be a power of two in [1, 2^20]");
-        if (opt->passes > std::numeric_limits<std::uint64_t>::max() / opt->spp)
-            throw usage_error("--passes " + std::to_string(opt->passes) + " is too large");
-        const auto sampler = make_baseline(opt->baseline, img, opt->spp, opt->seed);
-        const int available = std::visit([](const auto& b) { return b.max_dimensions(); }, sampler);
-        if (opt->dims > available)
-            throw usage_error("--dims " + std::to_string(opt->dims) + ": baseline " + opt->baseline +
-                              " has " + std::to_string(available) + " dimensions");
-        const region r = parse_region(opt->region, img);
-        const std::uint64_t samples = opt->spp * opt->passes;
-
-        std::string row = "px,py,s,film.x,film.y";
-        for (int d = 0; d < opt->dims; ++d) row += ",d" + std::to_string(d);
-        std::puts(row.c_str());
-        std::visit([&](const auto& b) {
-            // Check the last sample first: a pass count beyond the 64-bit index fails before output.
-            (void)b.film(r.x0, r.y0, samples - 1);
-            for (std::uint32_t y = r.y0; y < r.y1; ++y)
-                for (std::uint32_t x = r.x0; x < r.x1; ++x)
-                    for (std::uint64_t s = 0; s < samples; ++s) {
-                        row = std::to_string(x) + ',' + std::to_string(y) + ',' + std::to_string(s);
-                        const film_fixed f = b.film(x, y, s);
-                        print_value(row, f.x);
-                        print_value(row, f.y);
-                        for (int d = 0; d < opt->dims; ++d) print_value(row, b.value(x, y, s, d));
-                        row += '\n';
-                        std::fwrite(row.data(), 1, row.size(), stdout);
-                    }
-        }, sampler);
-        return exit_ok;
+    return [opt, file, baseline] {
+        if (!file->count() && !baseline->count()) throw usage_error("give a spec FILE or --baseline NAME");
+        return file->count() ? sample_spec(*opt) : sample_baseline(*opt);
     };
 }
 

@@ -16,6 +16,7 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 namespace nile {
 
@@ -31,6 +32,29 @@ public:
 private:
     std::shared_ptr<const spec::spec_ast> ast_;
 };
+
+/// One subspace as a tool lists it: `light`, `d5`, `bounce[3]`.
+struct subspace_entry {
+    std::string label;
+    int binding;
+    std::size_t index;
+    bool pair;
+};
+
+/// Every subspace of a spec in binding order, arrays element by element.
+inline std::vector<subspace_entry> list_subspaces(const spec::spec_ast& ast) {
+    std::vector<subspace_entry> out;
+    for (std::size_t i = 0; i < ast.binding_count; ++i) {
+        const spec::binding& b = ast.bindings[i];
+        const bool pair = spec::detail::is_pair_target(b.target);
+        for (std::size_t k = 0; k < element_count(b); ++k) {
+            std::string label = b.named ? std::string{b.subspace.view()} : "d" + std::to_string(element_dimension(b, k));
+            if (is_array(b)) label += "[" + std::to_string(k) + "]";
+            out.push_back({std::move(label), static_cast<int>(i), k, pair});
+        }
+    }
+    return out;
+}
 
 class dynamic_sampler {
 public:
@@ -67,6 +91,12 @@ public:
                 throw std::out_of_range("nile: index " + std::to_string(index) + " of the " +
                                         std::to_string(at.count) + "-element subspace array '" + std::string{name} + "'");
             return sampler_->evaluate(at, index, n_);
+        }
+
+        /// The subspace a list_subspaces entry names.
+        any_value get(const subspace_entry& entry) const {
+            const spec::binding& b = sampler_->ast().bindings[entry.binding];
+            return sampler_->evaluate({entry.binding, 0, element_count(b), entry.pair}, entry.index, n_);
         }
 
         std::uint64_t index() const noexcept { return n_; }
