@@ -45,11 +45,13 @@ concept pair_element = requires(const E& e, std::uint32_t v0, std::uint32_t v1, 
     { to_value(e.sample(v0, v1, c)) } -> std::same_as<value3>;
 };
 
-/// An element that can act as a provider: `digits(V, context)` is its map from V's digit string to
+/// What can act as a provider (any catalogue element but o2 and sobol2, or a provider chosen at
+/// run time): `digits(V, context)` is its map from V's digit string to
 /// the digit string of its output slices (interleaved for 2D, digits.hpp), a bijective tree map:
 /// its first ℓ output digits depend only on the first ℓ input digits, bijectively at each level.
 template <class E>
-concept digit_map = dim_element<E> && requires(const E& e, std::uint32_t v, const element_context& c) {
+concept digit_map = requires(const E& e, std::uint32_t v, const element_context& c) {
+    { E::digit_base } -> std::convertible_to<int>;
     { e.digits(v, c) } -> std::same_as<std::uint32_t>;
 };
 

@@ -1,14 +1,19 @@
-// The dynamic sampler's element bank: from an AST element node chosen at run time to a call with
-// the concrete element object, built exactly as the typed sampler's element_factory builds it.
+// The dynamic sampler's element bank: from an AST element node chosen at run time to the concrete
+// element object, with run-time providers (dynamic_provider) where the typed sampler has provider
+// types, and the same defaults and parameters as the typed element_factory.
 #pragma once
 
 #include "nile/element/start.hpp"
 #include "nile/element/value.hpp"
+#include "nile/sampler/dynamic_provider.hpp"
+#include "nile/sampler/element_factory.hpp"
 #include "nile/spec/ast.hpp"
 
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <variant>
 
 namespace nile {
@@ -16,9 +21,26 @@ namespace nile {
 /// A subspace value whose arity is known only at run time.
 using any_value = std::variant<value1, value2, value3>;
 
+template <class F>
+auto visit_dynamic_element(const spec::spec_ast& ast, std::uint16_t node, F&& f)
+    -> std::invoke_result_t<F, element::start>;
+
+/// The provider of `parent` for `role`: the one the spec nests there, or the default.
+inline dynamic_provider dynamic_provider_for(const spec::spec_ast& ast, std::uint16_t parent, std::string_view role) {
+    const std::uint16_t node = detail::provider_node(ast, parent, role);
+    if (node == ast.element_count) return dynamic_provider::of(detail::default_provider{});
+    return visit_dynamic_element(ast, node, [](const auto& provider) -> dynamic_provider {
+        if constexpr (digit_map<std::decay_t<decltype(provider)>>)
+            return dynamic_provider::of(provider);
+        else
+            throw std::logic_error("nile: this element cannot be a provider (the spec checks prevent this)");
+    });
+}
+
 /// Calls f with the element object of node `node`.
 template <class F>
-any_value visit_dynamic_element(const spec::spec_ast& ast, std::uint16_t node, F&& f) {
+auto visit_dynamic_element(const spec::spec_ast& ast, std::uint16_t node, F&& f)
+    -> std::invoke_result_t<F, element::start> {
     const std::string_view kind = ast.elements[node].kind.view();
     if (kind == "start") return f(element::start{});
     throw std::invalid_argument("nile: element '" + std::string{kind} + "' has no implementation in this build");

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -63,7 +64,7 @@ public:
     dynamic_sampler(dynamic_spec spec, image img, std::uint64_t seed)
         : dynamic_sampler(spec, img, seed, samples_per_pixel{settings_of(spec.ast()).spp}) {}
     dynamic_sampler(dynamic_spec spec, image img, std::uint64_t seed, samples_per_pixel spp)
-        : spec_{std::move(spec)}, core_{spec_.ast(), img, seed, spp.value} {}
+        : spec_{std::move(spec)}, core_{spec_.ast(), img, seed, spp.value}, bank_{make_bank(spec_.ast())} {}
 
     std::uint32_t spp() const noexcept { return core_.indexer().spp(); }
     std::uint64_t seed() const noexcept { return core_.seed(); }
@@ -132,20 +133,41 @@ private:
     }
 
     any_value evaluate(const subspace_location& at, std::size_t i, std::uint64_t n) const {
-        const spec::binding& b = ast().bindings[at.binding];
-        return visit_dynamic_element(ast(), b.root, [&](const auto& element) -> any_value {
-            if (at.pair) {
-                if constexpr (pair_element<std::decay_t<decltype(element)>>)
-                    return core_.evaluate<true>(element, b, i, n);
-            } else if constexpr (dim_element<std::decay_t<decltype(element)>>) {
-                return core_.evaluate<false>(element, b, i, n);
-            }
-            throw std::logic_error("nile: element bound with the wrong arity (the spec checks prevent this)");
-        });
+        return (*bank_)[static_cast<std::size_t>(at.binding)](core_, ast().bindings[at.binding], i, n);
+    }
+
+    // One evaluator per binding, built once: the element object with its providers, called through
+    // the same sampler_core::evaluate as in the typed sampler.
+    using evaluator = std::function<any_value(const sampler_core&, const spec::binding&, std::size_t, std::uint64_t)>;
+
+    static std::shared_ptr<const std::vector<evaluator>> make_bank(const spec::spec_ast& ast) {
+        auto bank = std::make_shared<std::vector<evaluator>>();
+        for (std::size_t i = 0; i < ast.binding_count; ++i) {
+            const spec::binding& b = ast.bindings[i];
+            const bool pair = spec::detail::is_pair_target(b.target);
+            bank->push_back(visit_dynamic_element(ast, b.root, [pair](const auto& element) -> evaluator {
+                using element_type = std::decay_t<decltype(element)>;
+                if constexpr (pair_element<element_type>) {
+                    if (pair)
+                        return [element](const sampler_core& core, const spec::binding& b2, std::size_t k, std::uint64_t n) {
+                            return any_value{core.evaluate<true>(element, b2, k, n)};
+                        };
+                }
+                if constexpr (dim_element<element_type>) {
+                    if (!pair)
+                        return [element](const sampler_core& core, const spec::binding& b2, std::size_t k, std::uint64_t n) {
+                            return any_value{core.evaluate<false>(element, b2, k, n)};
+                        };
+                }
+                throw std::logic_error("nile: element bound with the wrong arity (the spec checks prevent this)");
+            }));
+        }
+        return bank;
     }
 
     dynamic_spec spec_;
     sampler_core core_;
+    std::shared_ptr<const std::vector<evaluator>> bank_;
 };
 
 } // namespace nile

@@ -15,6 +15,9 @@ namespace nile::detail {
 template <class>
 inline constexpr bool unsupported_element = false;
 
+/// The provider of every role a spec leaves open (DESIGN §4's table): StART.
+using default_provider = element::start;
+
 /// The provider of `parent` for `role`, or ast.element_count when the spec names none.
 constexpr std::uint16_t provider_node(const spec::spec_ast& ast, std::uint16_t parent, std::string_view role) noexcept {
     for (std::uint16_t i = static_cast<std::uint16_t>(parent + 1); i < ast.element_count; ++i)
