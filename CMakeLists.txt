@@ -28,6 +28,7 @@ target_compile_options(nile_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion>)
 
 add_subdirectory(dsl)
+add_subdirectory(tools) # data-table generators, built only by name
 
 if(NILE_BUILD_TESTS)
   enable_testing()

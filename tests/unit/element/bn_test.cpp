@@ -1,0 +1,138 @@
+#include "nile/element/bn.hpp"
+
+#include "support/element_harness.hpp"
+#include "support/nets.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+
+namespace {
+
+using points2 = std::vector<std::array<std::uint32_t, 2>>;
+using nile::element::bn;
+namespace data = nile::element::data;
+
+static_assert(nile::digit_map<bn<>>);
+
+unsigned thue_morse(std::uint64_t i) { return static_cast<unsigned>(std::popcount(i)) & 1u; }
+
+/// The window of length L ending at letter p of the Thue–Morse word.
+unsigned window_at(std::uint64_t p) {
+    unsigned w = 0;
+    for (std::uint64_t j = p + 1 - data::bn_window_length; j <= p; ++j) w = (w << 1) | thue_morse(j);
+    return w;
+}
+
+// The full-depth walk of the tile tree: from every root, the tile reached at depth ℓ (ℓ up to V's
+// 16 base-4 digits) along any path of quadrants is the pair of windows of the Thue–Morse word
+// that end at letters 2^ℓ·p + x and 2^ℓ·p + y, where p is where the root's windows end and (x, y)
+// is the cell at depth ℓ: the tiling is the ART tiling at every level.
+TEST(Bn, TileTreeIsTheThueMorseTilingAtEveryLevel) {
+    const auto n = static_cast<unsigned>(data::bn_windows.size());
+    const auto first_end = [](unsigned w) {
+        for (std::uint64_t p = data::bn_window_length - 1;; ++p)
+            if (window_at(p) == w) return p;
+    };
+    for (unsigned root = 0; root < data::bn_tiles.size(); ++root) {
+        const std::uint64_t px = first_end(data::bn_windows[root % n]), py = first_end(data::bn_windows[root / n]);
+        for (std::uint32_t path = 0; path < 256; ++path) {
+            unsigned tile = root;
+            std::uint64_t x = 0, y = 0;
+            std::uint32_t quadrants = path * 0x9e3779b9u;
+            for (int level = 1; level <= 16; ++level, quadrants >>= 2) {
+                const unsigned q = quadrants & 3u;
+                tile = static_cast<unsigned>(data::bn_tiles[tile] >> (8 + 8 * q)) & 0xffu;
+                x = (x << 1) | (q >> 1);
+                y = (y << 1) | (q & 1u);
+                ASSERT_EQ(data::bn_windows[tile % n], window_at((px << level) + x)) << "root " << root << " level " << level;
+                ASSERT_EQ(data::bn_windows[tile / n], window_at((py << level) + y)) << "root " << root << " level " << level;
+            }
+        }
+    }
+}
+
+// P1 and P2 for spp 1..256 at resolutions 4, 16 and 64.
+TEST(Bn, PixelsAndBlocksHitEverySliceOfTheirLevel) {
+    for (std::uint32_t resolution : {4u, 16u, 64u}) {
+        const bn<> e{resolution};
+        for (int m = 0; m <= 8; ++m) {
+            const nile::zindex z{nile::image{8, 8}, std::uint64_t{1} << m, 3};
+            const nile::element_context c{m, nile::derive_seed(3, 5)};
+            for (std::uint32_t side : {1u, 2u, 4u}) {
+                const int bits = m + 2 * nile::log2_floor(side);
+                points2 p;
+                for (std::uint32_t v : nile::test::block_v(z, 0, 4, side, 5)) {
+                    const auto f = e.sample(v, c);
+                    p.push_back({f.x, f.y});
+                }
+                EXPECT_TRUE(nile::test::is_stratified_2d(p, bits / 2, bits / 2, bits % 2 ? 2 : 1))
+                    << "resolution " << resolution << " m " << m << " side " << side;
+                if (bits % 2) {
+                    for (std::size_t count : nile::test::cell_counts(p, bits / 2 + 1, bits / 2 + 1))
+                        EXPECT_LE(count, 1u) << "resolution " << resolution << " m " << m << " side " << side;
+                }
+            }
+        }
+    }
+}
+
+// P5 at every level through the tile walk (order and design digits) and the jitter, for every root
+// (seeds 0..15 pick them): the image of each V-interval of level ℓ lies in one level-ℓ slice,
+// bijectively and nested, odd levels as in start_test.cpp.
+TEST(Bn, StaticIntervalOrderAtEveryLevel) {
+    const bn<> e;
+    for (std::uint64_t seed = 0; seed < data::bn_roots.size(); ++seed) {
+        const nile::element_context c{4, seed};
+        for (int level = 1; level <= 14; ++level) {
+            const int k = level / 2;
+            std::vector<bool> taken(std::size_t{1} << level, false);
+            for (std::uint32_t interval = 0; interval < (1u << level); ++interval) {
+                const std::uint32_t lo = interval << (32 - level), hi = lo | (~0u >> level);
+                const std::uint64_t square = nile::test::leading_digits(e.digits(lo, c), 2 * k);
+                for (std::uint32_t v : {hi, lo ^ (0x5a5a5a5au >> level)})
+                    ASSERT_EQ(nile::test::leading_digits(e.digits(v, c), 2 * k), square) << "seed " << seed << " level " << level;
+                if (level % 2 == 0) {
+                    ASSERT_FALSE(taken[square]) << "seed " << seed << " level " << level;
+                    taken[square] = true;
+                    continue;
+                }
+                const auto quadrant = [&](std::uint32_t v) { return (e.digits(v, c) >> (30 - 2 * k)) & 3u; };
+                const std::uint32_t q0 = quadrant(lo), q1 = quadrant(lo | (1u << (30 - 2 * k)));
+                ASSERT_TRUE((q0 ^ q1) == 1u || (q0 ^ q1) == 2u) << "seed " << seed << " level " << level;
+                const std::uint32_t sibling = lo ^ (1u << (31 - 2 * k));
+                const std::uint32_t q2 = quadrant(sibling), q3 = quadrant(sibling | (1u << (30 - 2 * k)));
+                ASSERT_EQ(q2 ^ q3, q0 ^ q1) << "seed " << seed << " level " << level;
+                ASSERT_TRUE(q2 != q0 && q2 != q1 && q3 != q0 && q3 != q1) << "seed " << seed << " level " << level;
+            }
+        }
+    }
+}
+
+// The walk covers the order and design digits and no more; the jitter takes over after them.
+TEST(Bn, WalkStopsAtTheDesignResolution) {
+    const nile::element_context c{4, 9};
+    const nile::element::start jitter;
+    const auto jc = nile::provider_context(c, nile::provider_role::jitter);
+    for (std::uint32_t resolution : {1u, 16u, 256u}) {
+        const bn<> e{resolution};
+        const int bits = 2 * e.walk_levels(c);
+        EXPECT_EQ(bits, 4 + nile::log2_floor(resolution));
+        for (std::uint32_t v = 0; v < 1024; ++v) {
+            const std::uint32_t w = v * 0x9e3779b9u;
+            ASSERT_EQ(e.digits(w, c) & nile::digit_mask(bits, 32), jitter.digits(w, jc) & nile::digit_mask(bits, 32));
+            ASSERT_EQ(e.digits(w, c) & nile::digit_mask(0, bits), nile::element::bn_tile_walk(data::bn_roots[9], w, bits / 2));
+            ASSERT_EQ(nile::interleave(e.sample(w, c)), e.digits(w, c));
+        }
+    }
+}
+
+TEST(Bn, ResolutionMustBeAPowerOfFourAndValuesStayBelowOne) {
+    EXPECT_THROW(bn<>{8}, std::invalid_argument);
+    EXPECT_THROW(bn<>{0}, std::invalid_argument);
+    const auto f = nile::to_value(bn<>{}.sample(0xffffffffu, {4, 2}));
+    EXPECT_LT(f.x, 1.0f);
+    EXPECT_LT(f.y, 1.0f);
+}
+
+} // namespace
