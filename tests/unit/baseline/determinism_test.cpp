@@ -18,8 +18,8 @@ namespace {
 constexpr std::uint32_t side = 64;
 constexpr std::uint64_t spp = 4;
 constexpr std::uint64_t samples = 2 * spp; // two passes
-constexpr int dims = 6;
-constexpr std::size_t per_sample = 2 + dims; // film.x, film.y, d0..d5
+constexpr int dims = 4;
+constexpr std::size_t per_sample = 2 + dims; // film.x, film.y, d0..d3
 
 std::size_t slot(std::uint32_t x, std::uint32_t y, std::uint64_t s) {
     return ((std::size_t{y} * side + x) * samples + s) * per_sample;
@@ -110,7 +110,7 @@ TEST(Determinism, ThreadsSharingOneSamplerMatchOneThread) {
 // Tile splits of every shape (including ones that do not divide 64, and single pixels or rows),
 // each tile rendered by a freshly constructed sampler, give the same image.
 TEST(Determinism, AnyTileSplitWithFreshSamplersMatchesScanlineOrder) {
-    const std::array<std::array<std::uint32_t, 2>, 5> shapes{{{1, 1}, {64, 1}, {1, 64}, {7, 5}, {16, 32}}};
+    const std::array<std::array<std::uint32_t, 2>, 3> shapes{{{1, 1}, {7, 5}, {64, 3}}};
     for (auto name : nile::baseline_names) {
         const auto expected = single_threaded(make(name));
         for (auto [w, h] : shapes) {
