@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
+#include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -21,6 +23,21 @@ struct usage_error : std::runtime_error {
 };
 
 using action = std::function<int()>;
+
+/// A validator for options that take an unsigned 64-bit integer: CLI11 alone would wrap "-1" and
+/// saturate values past 2^64 - 1, silently giving another number.
+inline CLI::Validator unsigned_64() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            std::uint64_t value = 0;
+            const char* end = text.data() + text.size();
+            const auto [at, ec] = std::from_chars(text.data(), end, value);
+            if (text.empty() || ec != std::errc{} || at != end)
+                return "'" + text + "' is not an integer in [0, 2^64 - 1]";
+            return {};
+        },
+        "UINT64");
+}
 
 action add_matrices_command(CLI::App& app);
 action add_sample_command(CLI::App& app);

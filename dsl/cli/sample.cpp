@@ -145,9 +145,12 @@ action add_sample_command(CLI::App& app) {
                           ->needs(baseline);
     cmd->add_option("--width", opt->width, "image width")->required()->check(CLI::Range(1u, max_image_side));
     cmd->add_option("--height", opt->height, "image height")->required()->check(CLI::Range(1u, max_image_side));
-    opt->spp_given = cmd->add_option("--spp", opt->spp, "samples per pixel, a power of two <= 2^20 (replaces the spec's)");
-    opt->seed_given = cmd->add_option("--seed", opt->seed, "seed (replaces the spec's)");
-    cmd->add_option("--passes", opt->passes, "passes of spp samples per pixel")->check(CLI::PositiveNumber)->capture_default_str();
+    opt->spp_given = cmd->add_option("--spp", opt->spp, "samples per pixel, a power of two <= 2^20 (replaces the spec's)")
+                         ->check(unsigned_64());
+    opt->seed_given = cmd->add_option("--seed", opt->seed, "seed (replaces the spec's)")->check(unsigned_64());
+    cmd->add_option("--passes", opt->passes, "passes of spp samples per pixel")
+        ->check(unsigned_64() & CLI::PositiveNumber)
+        ->capture_default_str();
     cmd->add_option("--region", opt->region, "only pixels X0 <= px < X1, Y0 <= py < Y1")->delimiter(',')->expected(4);
 
     return [opt, file, baseline] {

@@ -3,7 +3,7 @@
 # nile sample --baseline
 nile_cli_test(bad.sample_spp_zero EXIT 2 STDOUT "^$" STDERR "--spp 0 must be a power of two.*Usage"
   ARGS sample --baseline zsz --width 4 --height 4 --spp 0)
-nile_cli_test(bad.sample_spp_negative EXIT 2 STDOUT "^$" STDERR "power of two"
+nile_cli_test(bad.sample_spp_negative EXIT 2 STDOUT "^$" STDERR "'-4' is not an integer"
   ARGS sample --baseline zsz --width 4 --height 4 --spp -4)
 nile_cli_test(bad.sample_seed_not_a_number EXIT 2 STDOUT "^$" STDERR "--seed"
   ARGS sample --baseline zsz --width 4 --height 4 --seed abc)
@@ -41,13 +41,13 @@ nile_cli_test(bad.sample_nothing_given EXIT 2 STDOUT "^$" STDERR "Usage" ARGS sa
 # The global Sobol' index runs out first (64 - 2·16 bits of sample number): an error before any row.
 nile_cli_test(bad.sample_sobol_index_exhausted EXIT 2 STDERR "beyond the 64-bit Sobol' index"
   ARGS sample --baseline sobol --dims 0 --width 65536 --height 65536 --spp 1048576 --passes 4097 --region 0,0,1,1)
-# Known bug (docs/BAD_INPUT.md): an out-of-range --seed (negative, or >= 2^64) is accepted and
-# silently becomes another seed. WILL_FAIL until the tool rejects it; then drop WILL_FAIL.
+# An out-of-range --seed (negative, or >= 2^64) is a bad value, not another seed.
 nile_cli_test(bad.sample_seed_negative EXIT 2 STDERR "--seed"
   ARGS sample --baseline zsz --width 1 --height 1 --spp 1 --seed -1)
 nile_cli_test(bad.sample_seed_too_large EXIT 2 STDERR "--seed"
   ARGS sample --baseline zsz --width 1 --height 1 --spp 1 --seed 18446744073709551616)
-set_tests_properties(cli.bad.sample_seed_negative cli.bad.sample_seed_too_large PROPERTIES WILL_FAIL TRUE)
+nile_cli_test(bad.sample_passes_not_a_number EXIT 2 STDERR "--passes"
+  ARGS sample --baseline zsz --width 1 --height 1 --passes 2x)
 # nile matrices
 nile_cli_test(bad.matrices_dims_negative EXIT 2 STDOUT "^$" STDERR "--dims" ARGS matrices --sequence sz --dims -1)
 nile_cli_test(bad.matrices_sobol_too_many_dimensions EXIT 2 STDOUT "^$" STDERR "sobol has 3667 dimensions"

@@ -62,7 +62,8 @@ TEST(Registry, ParametersWithDefaultsAndRanges) {
     EXPECT_EQ(find_by_name(settings, "spp")->fallback, 16u);
     EXPECT_EQ(find_by_name(settings, "spp")->max, std::uint64_t{1} << 20);
     EXPECT_EQ(find_by_name(sequences, "sz")->dimensions, 256u);
-    EXPECT_EQ(find_by_name(sequences, "sobol")->dimensions, boost::random::detail::qrng_tables::sobol::max_dimension);
+    EXPECT_EQ(find_by_name(sequences, "sobol")->dimensions,
+              std::uint64_t{boost::random::detail::qrng_tables::sobol::max_dimension}); // a copy: no ODR use
 }
 
 } // namespace
