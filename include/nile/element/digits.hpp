@@ -23,7 +23,7 @@ constexpr std::uint32_t interleave(fixed2 p) noexcept {
 
 /// The first `bits` binary digits of V (0 <= bits <= 32), as a fraction (the rest cleared).
 constexpr std::uint32_t leading_bits(std::uint32_t v, int bits) noexcept {
-    return bits == 0 ? 0u : v & ~(~0u >> bits);
+    return bits == 0 ? 0u : v & (~0u << (32 - bits)); // a shift by 32 would be undefined
 }
 
 } // namespace nile

@@ -3,29 +3,49 @@
 // tree map, so static interval order holds at every level by construction, and the samples of a
 // pixel (whose order digits run through all values) take every slice of their level once. Node
 // maps are the 16 half-preserving ones, so odd levels split each square into axis-aligned halves.
+// The scramble is the fast LK-style one (scramble/fast_owen4_half.hpp): two hashes per value
+// instead of one per node.
 #pragma once
 
+#include "nile/core/bits.hpp"
 #include "nile/core/hash.hpp"
 #include "nile/element/element.hpp"
-#include "nile/scramble/owen4.hpp"
+#include "nile/scramble/fast_owen4_half.hpp"
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 
 namespace nile::element {
+
+/// The x and y halves (16 digits each, as fractions) of a bit-reversed digit string: one outer
+/// unshuffle (even bits to the low half, odd to the high half, by four delta swaps) and one
+/// reversal, cheaper than reversing the string and deinterleaving it.
+constexpr fixed2 split_reversed_digits(std::uint32_t r) noexcept {
+    constexpr std::array<std::uint32_t, 4> masks{0x22222222u, 0x0c0c0c0cu, 0x00f000f0u, 0x0000ff00u};
+    for (int step = 0; step < 4; ++step) {
+        const int shift = 1 << step;
+        const std::uint32_t t = (r ^ (r >> shift)) & masks[static_cast<std::size_t>(step)];
+        r ^= t ^ (t << shift);
+    }
+    const std::uint32_t halves = reverse_bits(r); // x digits on top, y digits below
+    return {halves & 0xffff0000u, halves << 16};
+}
 
 struct start {
     static constexpr int digit_base = 4;
     static constexpr order_proof order = order_proof::by_construction;
 
     constexpr std::uint32_t digits(std::uint32_t v, const element_context& c) const noexcept {
-        return owen4_scrambler{c.seed, agl2_maps::half_preserving}(v);
+        return fast_owen4_half_scrambler{c.seed}(v);
     }
 
     /// The 16 scrambled digits give each axis 16 bits; the bits below them come from a hash of the
-    /// whole of V, so the float keeps 24 random bits and the slices of every level are untouched.
+    /// whole of V (jitter keyed by the full prefix), so the float keeps 24 random bits and the
+    /// slices of every level are untouched.
     constexpr fixed2 sample(std::uint32_t v, const element_context& c) const noexcept {
-        const fixed2 cell = deinterleave(digits(v, c));
-        const std::uint64_t below = mix64(hash_combine(c.seed, v));
+        const fixed2 cell = split_reversed_digits(fast_owen4_half_scrambler{c.seed}.reversed(reverse_bits(v)));
+        const std::uint64_t below = mix64(c.seed ^ v);
         return {cell.x | static_cast<std::uint32_t>(below & 0xffffu),
                 cell.y | static_cast<std::uint32_t>((below >> 16) & 0xffffu)};
     }

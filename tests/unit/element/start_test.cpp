@@ -2,6 +2,7 @@
 
 #include "support/element_harness.hpp"
 #include "support/nets.hpp"
+#include "support/static_order.hpp"
 
 #include <gtest/gtest.h>
 
@@ -24,11 +25,11 @@ static_assert(nile::digit_map<nile::element::start>);
 // many slices once; odd m = 2k+1: two per level-k square, in different halves.
 TEST(Start, PixelsAndBlocksHitEverySliceOfTheirLevel) {
     for (int m : {0, 1, 2, 3, 4, 5, 6, 8}) {
-        const nile::zindex z{nile::image{8, 8}, std::uint64_t{1} << m, 3};
+        const nile::zindex z{nile::image{16, 16}, std::uint64_t{1} << m, 3};
         const nile::element_context c{m, nile::derive_seed(3, 1)};
-        for (std::uint32_t side : {1u, 2u, 4u}) {
+        for (std::uint32_t side : {1u, 2u, 4u, 8u}) {
             const int bits = m + 2 * nile::log2_floor(side); // binary digits the block's samples span
-            const auto p = start_points(nile::test::block_v(z, 4, 0, side, 1), c);
+            const auto p = start_points(nile::test::block_v(z, 8, 0, side, 1), c);
             EXPECT_TRUE(nile::test::is_stratified_2d(p, bits / 2, bits / 2, bits % 2 ? 2 : 1)) << "m " << m << " side " << side;
             if (bits % 2) { // the two samples of each square lie in different child squares
                 for (std::size_t count : nile::test::cell_counts(p, bits / 2 + 1, bits / 2 + 1))
@@ -68,6 +69,31 @@ TEST(Start, StaticIntervalOrderAtEveryLevel) {
             ASSERT_TRUE(q2 != q0 && q2 != q1 && q3 != q0 && q3 != q1) << "level " << level;
         }
     }
+}
+
+// P5 down to the last digit, with the shared checker (every interval to level 10, then samples).
+TEST(Start, StaticIntervalOrderDownToTheLastDigit) {
+    const nile::element::start e;
+    for (std::uint64_t seed : {std::uint64_t{77}, nile::derive_seed(1, 2)}) {
+        const nile::element_context c{6, seed};
+        EXPECT_EQ(nile::test::first_static_order_failure([&](std::uint32_t v) { return e.digits(v, c); }), "");
+    }
+}
+
+// The sample lies in the cell its 16 digits name, and its bits below them vary with V.
+TEST(Start, SamplesKeepTheirCellAndAreJitteredBelowIt) {
+    const nile::element::start e;
+    const nile::element_context c{4, nile::derive_seed(9, 1)};
+    std::uint32_t below_x = 0, below_y = 0;
+    for (std::uint64_t i = 0; i < 1000; ++i) {
+        const auto v = static_cast<std::uint32_t>(nile::mix64(i));
+        const auto f = e.sample(v, c);
+        EXPECT_EQ(nile::interleave(f), e.digits(v, c));
+        below_x |= f.x & 0xffffu;
+        below_y |= f.y & 0xffffu;
+    }
+    EXPECT_EQ(below_x, 0xffffu);
+    EXPECT_EQ(below_y, 0xffffu);
 }
 
 TEST(Start, SeedsGiveDifferentScramblesAndValuesStayBelowOne) {
