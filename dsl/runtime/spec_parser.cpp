@@ -3,6 +3,7 @@
 // so a syntax error lands on the first token that fits no rule, as in the constexpr parser.
 #include "nile/runtime/spec_parser.hpp"
 
+#include "nile/element/catalogue_order.hpp"
 #include "nile/spec/builder.hpp"
 #include "nile/spec/check.hpp"
 #include "nile/spec/lexical.hpp"
@@ -151,7 +152,7 @@ spec::spec_ast parse_spec(std::string_view text) {
     }
     ast.err = st.build.overflow();
     if (ast.ok())
-        ast.err = spec::check(ast);
+        ast.err = spec::check<catalogue_order>(ast);
     return ast;
 }
 

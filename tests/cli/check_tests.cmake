@@ -15,6 +15,10 @@ nile_cli_test(check.syntax_error EXIT 1
 nile_cli_test(check.semantic_error EXIT 1
   STDERR "^tests/specs/invalid/unknown_element\\.nile:3:24: error: unknown element\n"
   ARGS check tests/specs/invalid/unknown_element.nile)
+# Static interval order needs the elements' code: the X3 front end runs the catalogue's check.
+nile_cli_test(check.static_order_violation EXIT 1
+  STDERR "^tests/specs/invalid/static_order_violation\\.nile:4:11: error: element violates static interval order\n  dim 1 = sobol2 as lens;\n          \\^\n$"
+  ARGS check tests/specs/invalid/static_order_violation.nile)
 nile_cli_test(check.tab_and_crlf EXIT 1
   STDERR "^tests/specs/invalid/syntax_error_crlf_tab\\.nile:3:19: error: syntax error\n\tdim 0 = start as\t;\n\t                \t\\^\n$"
   ARGS check tests/specs/invalid/syntax_error_crlf_tab.nile)

@@ -1,3 +1,4 @@
+#include "nile/element/catalogue_order.hpp"
 #include "nile/runtime/spec_parser.hpp"
 #include "nile/spec/parse.hpp"
 
@@ -16,6 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace nile::spec;
+
+// The constexpr parser with the checks the X3 parser runs, static interval order included.
+spec_ast parse_checked(std::string_view text) { return parse<nile::catalogue_order>(text); }
 
 const fs::path repo = fs::path(__FILE__).parent_path().parent_path().parent_path().parent_path();
 
@@ -39,7 +43,7 @@ TEST(SpecParsers, EveryExampleGivesEqualAstsFromBothParsers) {
     for (const auto& f : files) {
         const std::string text = read(f);
         const spec_ast x3 = nile::runtime::parse_spec(text);
-        const spec_ast ce = parse(text);
+        const spec_ast ce = parse_checked(text);
         EXPECT_TRUE(x3.ok()) << f << ": " << code_name(x3.err.code) << " at " << x3.err.at.line << ':'
                              << x3.err.at.column;
         EXPECT_TRUE(ce.ok()) << f;
@@ -57,19 +61,17 @@ TEST(SpecParsers, EveryInvalidSpecFailsWhereItsHeaderSays) {
         std::smatch m;
         ASSERT_TRUE(std::regex_search(text, m, header)) << f;
         const location at{static_cast<std::uint32_t>(std::stoul(m[2])), static_cast<std::uint32_t>(std::stoul(m[3]))};
-        for (const spec_ast& ast : {nile::runtime::parse_spec(text), parse(text)}) {
+        for (const spec_ast& ast : {nile::runtime::parse_spec(text), parse_checked(text)}) {
             EXPECT_EQ(code_name(ast.err.code), m[1].str()) << f;
             EXPECT_EQ(ast.err.at.line, at.line) << f;
             EXPECT_EQ(ast.err.at.column, at.column) << f;
         }
         covered.insert(m[1]);
     }
-    // One file per error kind, but for the static-order check, which needs the elements' code.
+    // One file per error kind.
     for (unsigned c = 1; c <= static_cast<unsigned>(errc::capacity_exceeded); ++c) {
         const auto code = static_cast<errc>(c);
-        if (code != errc::static_order_violation) {
-            EXPECT_TRUE(covered.count(std::string(code_name(code)))) << code_name(code);
-        }
+        EXPECT_TRUE(covered.count(std::string(code_name(code)))) << code_name(code);
     }
 }
 
@@ -123,7 +125,7 @@ TEST(SpecParsers, AgreeOnAwkwardInputs) {
     };
     for (const std::string& c : cases) {
         const spec_ast x3 = nile::runtime::parse_spec(c);
-        const spec_ast ce = parse(c);
+        const spec_ast ce = parse_checked(c);
         EXPECT_TRUE(x3 == ce) << '"' << c << "\": x3 " << code_name(x3.err.code) << ' ' << x3.err.at.line << ':'
                               << x3.err.at.column << ", constexpr " << code_name(ce.err.code) << ' ' << ce.err.at.line
                               << ':' << ce.err.at.column;

@@ -1,6 +1,8 @@
 #include "nile/spec/check.hpp"
 #include "nile/spec/parse.hpp"
 
+#include "nile/element/catalogue_order.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -135,20 +137,12 @@ TEST(Check, WhitenetPointsDefaultToTheSpp) {
     EXPECT_FALSE(check(parse(with("dim 0 = whitenet(points = 16);")), 1 << 20));
 }
 
-// The element layer plugs its static-interval-order check in here.
-struct reject_sobol2 {
-    static constexpr error check(const spec_ast& ast, std::size_t b, const check_context&) noexcept {
-        if (ast.elements[ast.bindings[b].root].kind.view() == "sobol2")
-            return {errc::static_order_violation, ast.bindings[b].at};
-        return {};
-    }
-};
-
+// The element layer plugs its static-interval-order check in here (element/catalogue_order.hpp).
 TEST(Check, TheStaticOrderHookRunsAfterTheRegistryChecks) {
     constexpr std::string_view text = "sampler s { dim 0 = start; dim 1 = sobol2; }";
     EXPECT_TRUE(parse(text).ok());
-    EXPECT_EQ(parse<reject_sobol2>(text).err, (error{errc::static_order_violation, {1, 28}}));
-    EXPECT_EQ(parse<reject_sobol2>("sampler s { dim 1 = sobol2 as film; }").err.code, errc::reserved_subspace);
+    EXPECT_EQ(parse<nile::catalogue_order>(text).err, (error{errc::static_order_violation, {1, 36}}));
+    EXPECT_EQ(parse<nile::catalogue_order>("sampler s { dim 1 = sobol2 as film; }").err.code, errc::reserved_subspace);
 }
 
 } // namespace
