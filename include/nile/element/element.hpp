@@ -55,6 +55,12 @@ concept digit_map = requires(const E& e, std::uint32_t v, const element_context&
     { e.digits(v, c) } -> std::same_as<std::uint32_t>;
 };
 
+/// A provider whose samples lie in the unit square: what a host may take its jitter from.
+template <class E>
+concept square_provider = digit_map<E> && requires(const E& e, std::uint32_t v, const element_context& c) {
+    { e.sample(v, c) } -> std::same_as<fixed2>;
+};
+
 /// The roles a provider plays (DESIGN §4), numbered as they enter the seed's role path.
 enum class provider_role : std::uint8_t { order = 1, sequence = 2, jitter = 3 };
 

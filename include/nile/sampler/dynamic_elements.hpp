@@ -30,10 +30,10 @@ inline dynamic_provider dynamic_provider_for(const spec::spec_ast& ast, std::uin
     const std::uint16_t node = detail::provider_node(ast, parent, role);
     if (node == ast.element_count) return dynamic_provider::of(detail::default_provider{});
     return visit_dynamic_element(ast, node, [](const auto& provider) -> dynamic_provider {
-        if constexpr (digit_map<std::decay_t<decltype(provider)>>)
+        if constexpr (square_provider<std::decay_t<decltype(provider)>>)
             return dynamic_provider::of(provider);
         else
-            throw std::logic_error("nile: this element cannot be a provider (the spec checks prevent this)");
+            throw std::invalid_argument("nile: a provider must be a digit map with samples in the unit square");
     });
 }
 
@@ -42,7 +42,26 @@ template <class F>
 auto visit_dynamic_element(const spec::spec_ast& ast, std::uint16_t node, F&& f)
     -> std::invoke_result_t<F, element::start> {
     const std::string_view kind = ast.elements[node].kind.view();
+    const auto provider = [&](std::string_view role) { return dynamic_provider_for(ast, node, role); };
+    const auto parameter = [&](std::string_view key, std::uint64_t fallback) {
+        return detail::element_parameter(ast, node, key, fallback);
+    };
+    if (kind == "raw") return f(element::raw{});
+    if (kind == "start1") return f(element::start1{});
     if (kind == "start") return f(element::start{});
+    if (kind == "jg") return f(element::jg<dynamic_provider, dynamic_provider>{provider("order"), provider("jitter")});
+    if (kind == "cmj")
+        return f(element::cmj<dynamic_provider, dynamic_provider, dynamic_provider>{
+            provider("order"), provider("sequence"), provider("jitter")});
+    if (kind == "bn")
+        return f(element::bn<dynamic_provider>{static_cast<std::uint32_t>(parameter("resolution", 16)), provider("jitter")});
+    if (kind == "whitenet")
+        return f(element::whitenet<dynamic_provider>{static_cast<std::uint32_t>(parameter("points", 0)),
+                                                      parameter("seed", 0), provider("jitter")});
+    if (kind == "triangle") return f(element::triangle{});
+    if (kind == "disc") return f(element::disc{});
+    if (kind == "o2") return f(element::o2{parameter("seed", 0)});
+    if (kind == "sobol2") return f(element::sobol2{});
     throw std::invalid_argument("nile: element '" + std::string{kind} + "' has no implementation in this build");
 }
 

@@ -1,11 +1,22 @@
 // From a spec's element node to the element object: the catalogue name picks the type, nested
-// providers become its template arguments (their defaults where the spec names none), parameters
-// its constructor arguments. Compile time only: the typed sampler's element bank.
+// providers become its template arguments (StART where the spec names none), parameters its
+// constructor arguments. The typed sampler's element bank; dynamic_elements.hpp mirrors it at run
+// time, and the typed/dynamic equality tests hold the two together.
 #pragma once
 
+#include "nile/element/bn.hpp"
+#include "nile/element/cmj.hpp"
+#include "nile/element/disc.hpp"
+#include "nile/element/jg.hpp"
+#include "nile/element/o2.hpp"
+#include "nile/element/raw.hpp"
+#include "nile/element/sobol2.hpp"
 #include "nile/element/start.hpp"
+#include "nile/element/start1.hpp"
+#include "nile/element/triangle.hpp"
+#include "nile/element/whitenet.hpp"
 #include "nile/spec/ast.hpp"
-#include "nile/spec/diagnose.hpp"
+#include "nile/spec/registry.hpp"
 
 #include <cstdint>
 #include <string_view>
@@ -25,14 +36,59 @@ constexpr std::uint16_t provider_node(const spec::spec_ast& ast, std::uint16_t p
     return ast.element_count;
 }
 
+/// Parameter `key` of element `node`, or the registry's default (`fallback` for "follows spp").
+constexpr std::uint64_t element_parameter(const spec::spec_ast& ast, std::uint16_t node, std::string_view key,
+                                          std::uint64_t fallback) noexcept {
+    const spec::element& e = ast.elements[node];
+    for (std::uint16_t i = e.first_param; i < e.first_param + e.param_count; ++i)
+        if (ast.params[i].key.view() == key) return ast.params[i].val.integer.value;
+    return fallback;
+}
+
+template <const spec::spec_ast& Ast, std::uint16_t Node>
+constexpr auto make_element();
+
+template <const spec::spec_ast& Ast, std::uint16_t Node, spec::role Role>
+constexpr auto make_provider() {
+    constexpr std::uint16_t child = provider_node(Ast, Node, spec::role_names[static_cast<int>(Role)]);
+    if constexpr (child == Ast.element_count)
+        return default_provider{};
+    else
+        return make_element<Ast, child>();
+}
+
 template <const spec::spec_ast& Ast, std::uint16_t Node>
 constexpr auto make_element() {
+    using spec::role;
     constexpr std::string_view kind = Ast.elements[Node].kind.view();
-    if constexpr (kind == "start") {
+    if constexpr (kind == "raw") {
+        return element::raw{};
+    } else if constexpr (kind == "start1") {
+        return element::start1{};
+    } else if constexpr (kind == "start") {
         return element::start{};
+    } else if constexpr (kind == "jg") {
+        return element::jg{make_provider<Ast, Node, role::order>(), make_provider<Ast, Node, role::jitter>()};
+    } else if constexpr (kind == "cmj") {
+        return element::cmj{make_provider<Ast, Node, role::order>(), make_provider<Ast, Node, role::sequence>(),
+                            make_provider<Ast, Node, role::jitter>()};
+    } else if constexpr (kind == "bn") {
+        return element::bn{static_cast<std::uint32_t>(element_parameter(Ast, Node, "resolution", 16)),
+                           make_provider<Ast, Node, role::jitter>()};
+    } else if constexpr (kind == "whitenet") {
+        return element::whitenet{static_cast<std::uint32_t>(element_parameter(Ast, Node, "points", 0)),
+                                 element_parameter(Ast, Node, "seed", 0), make_provider<Ast, Node, role::jitter>()};
+    } else if constexpr (kind == "triangle") {
+        return element::triangle{};
+    } else if constexpr (kind == "disc") {
+        return element::disc{};
+    } else if constexpr (kind == "o2") {
+        return element::o2{element_parameter(Ast, Node, "seed", 0)};
+    } else if constexpr (kind == "sobol2") {
+        return element::sobol2{};
     } else {
         static_assert(unsupported_element<std::integral_constant<std::uint16_t, Node>>,
-                      "nile: this element has no C++ implementation in this build");
+                      "nile: this element has no C++ implementation");
     }
 }
 

@@ -4,6 +4,7 @@
 // one element. Pixel and sample handles hold copies of the sampler; nothing allocates.
 #pragma once
 
+#include "nile/sampler/dynamic_sampler.hpp"
 #include "nile/sampler/element_factory.hpp"
 #include "nile/sampler/layout.hpp"
 #include "nile/sampler/sampler_core.hpp"
@@ -13,6 +14,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace nile {
 
@@ -91,9 +93,23 @@ public:
             }
         }
 
+        /// Any subspace, chosen at run time (for tools that list a spec's subspaces).
+        any_value get(const subspace_entry& entry) const {
+            return dispatch(entry, std::make_index_sequence<ast.binding_count>{});
+        }
+
         std::uint64_t index() const noexcept { return n_; }
 
     private:
+        template <std::size_t... Binding>
+        any_value dispatch(const subspace_entry& entry, std::index_sequence<Binding...>) const {
+            any_value out;
+            (void)((entry.binding == static_cast<int>(Binding) &&
+                    (out = sampler_.template evaluate<static_cast<int>(Binding)>(entry.index, n_), true)) ||
+                   ...);
+            return out;
+        }
+
         friend pixel_handle;
         sample_handle(const typed_sampler& sampler, std::uint64_t s, std::uint64_t n)
             : sampler_{sampler}, s_{s}, n_{n} {}
