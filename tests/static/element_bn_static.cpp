@@ -100,3 +100,6 @@ static_assert(bn<>::order == nile::order_proof::table);
 static_assert(bn<>{}.walk_levels({4, 0}) == 4 && bn<>{64}.walk_levels({3, 0}) == 5);
 
 } // namespace
+
+// The element's own walk (what the static-order check of a typed sampler reads) agrees.
+static_assert(bn<>::first_order_violation() == 0);

@@ -54,6 +54,34 @@ public:
 
     constexpr std::uint32_t resolution() const noexcept { return resolution_; }
 
+    /// The static-order walk (static_order.hpp's contract for table elements): the base-4 level
+    /// of the first tile, reachable from a root, whose ranks are not a half-preserving permutation,
+    /// or 0. A walk is a bijective tree map with axis-aligned halves exactly when every tile on it
+    /// ranks its quadrants that way, so checking the reachable tiles level by level covers every
+    /// depth; the tiles repeat after a few levels, so the walk ends early.
+    static constexpr int first_order_violation() noexcept {
+        constexpr std::size_t tiles = data::bn_tiles.size();
+        bool reached[tiles]{}, checked[tiles]{};
+        for (unsigned root : data::bn_roots) reached[root] = true;
+        for (int level = 1; level <= 16; ++level) {
+            bool next[tiles]{}, any_new = false;
+            for (std::size_t t = 0; t < tiles; ++t) {
+                if (!reached[t]) continue;
+                const std::uint64_t entry = data::bn_tiles[t];
+                unsigned seen = 0;
+                for (unsigned r = 0; r < 4; ++r) seen |= 1u << ((entry >> (2 * r)) & 3u);
+                const auto half = static_cast<unsigned>((entry ^ (entry >> 2)) & 3u); // rank 0 vs 1
+                if (seen != 15u || half == 0u || half == 3u) return level;
+                any_new = any_new || !checked[t];
+                checked[t] = true;
+                for (unsigned q = 0; q < 4; ++q) next[(entry >> (8 + 8 * q)) & 0xffu] = true;
+            }
+            if (!any_new) return 0;
+            for (std::size_t t = 0; t < tiles; ++t) reached[t] = next[t];
+        }
+        return 0;
+    }
+
     /// Tile levels walked under context c: the order digits (a half digit counts as a whole one)
     /// and the design digits, up to V's 16 base-4 digits.
     constexpr int walk_levels(const element_context& c) const noexcept {

@@ -3,10 +3,17 @@
 // constexpr parser, the X3 parser and `nile check` reject a violating element at its name token.
 #pragma once
 
+#include "nile/element/bn.hpp"
+#include "nile/element/cmj.hpp"
+#include "nile/element/disc.hpp"
+#include "nile/element/jg.hpp"
 #include "nile/element/o2.hpp"
 #include "nile/element/raw.hpp"
 #include "nile/element/sobol2.hpp"
 #include "nile/element/start.hpp"
+#include "nile/element/start1.hpp"
+#include "nile/element/triangle.hpp"
+#include "nile/element/whitenet.hpp"
 #include "nile/element/static_order.hpp"
 #include "nile/spec/check.hpp"
 
@@ -20,11 +27,18 @@ struct catalogue_order {
         std::string_view name;
         int first_violation;
     };
-    /// Every catalogue element with a C++ type; a name missing here is an element whose header has
-    /// not landed yet, and passes (the registry still decides whether it may be a provider).
+    /// Every catalogue element (templates with their default providers: providers are by
+    /// construction, so they do not change the verdict).
     static constexpr entry entries[] = {
         {"raw", first_order_violation<element::raw>()},
+        {"start1", first_order_violation<element::start1>()},
         {"start", first_order_violation<element::start>()},
+        {"jg", first_order_violation<element::jg<>>()},
+        {"cmj", first_order_violation<element::cmj<>>()},
+        {"bn", first_order_violation<element::bn<>>()},
+        {"whitenet", first_order_violation<element::whitenet<>>()},
+        {"triangle", first_order_violation<element::triangle>()},
+        {"disc", first_order_violation<element::disc>()},
         {"o2", first_order_violation<element::o2>()},
         {"sobol2", first_order_violation<element::sobol2>()},
     };

@@ -49,8 +49,14 @@ inline std::vector<subspace_entry> list_subspaces(const spec::spec_ast& ast) {
         const spec::binding& b = ast.bindings[i];
         const bool pair = spec::detail::is_pair_target(b.target);
         for (std::size_t k = 0; k < element_count(b); ++k) {
-            std::string label = b.named ? std::string{b.subspace.view()} : "d" + std::to_string(element_dimension(b, k));
-            if (is_array(b)) label += "[" + std::to_string(k) + "]";
+            // Appended piece by piece: g++ 12 warns spuriously (-Wrestrict) on "literal" + string.
+            std::string label{b.named ? b.subspace.view() : std::string_view{"d"}};
+            if (!b.named) label += std::to_string(element_dimension(b, k));
+            if (is_array(b)) {
+                label += '[';
+                label += std::to_string(k);
+                label += ']';
+            }
             out.push_back({std::move(label), static_cast<int>(i), k, pair});
         }
     }

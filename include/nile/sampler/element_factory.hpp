@@ -18,8 +18,10 @@
 #include "nile/spec/ast.hpp"
 #include "nile/spec/registry.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
+#include <tuple>
 
 namespace nile::detail {
 
@@ -45,39 +47,48 @@ constexpr std::uint64_t element_parameter(const spec::spec_ast& ast, std::uint16
     return fallback;
 }
 
-template <const spec::spec_ast& Ast, std::uint16_t Node>
+template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
 constexpr auto make_element();
 
-template <const spec::spec_ast& Ast, std::uint16_t Node, spec::role Role>
+template <const spec::spec_ast& Ast, std::uint16_t Node, spec::role Role, class... Binds>
 constexpr auto make_provider() {
     constexpr std::uint16_t child = provider_node(Ast, Node, spec::role_names[static_cast<int>(Role)]);
     if constexpr (child == Ast.element_count)
         return default_provider{};
     else
-        return make_element<Ast, child>();
+        return make_element<Ast, child, Binds...>();
 }
 
-template <const spec::spec_ast& Ast, std::uint16_t Node>
+template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
 constexpr auto make_element() {
     using spec::role;
     constexpr std::string_view kind = Ast.elements[Node].kind.view();
-    if constexpr (kind == "raw") {
+    constexpr std::size_t bound = [] {
+        std::size_t i = 0, found = sizeof...(Binds);
+        (void)(((kind == Binds::info.name ? (found = i, true) : (++i, false))) || ...);
+        return found;
+    }();
+    if constexpr (bound < sizeof...(Binds)) {
+        return typename std::tuple_element_t<bound, std::tuple<Binds...>>::element_type{};
+    } else if constexpr (kind == "raw") {
         return element::raw{};
     } else if constexpr (kind == "start1") {
         return element::start1{};
     } else if constexpr (kind == "start") {
         return element::start{};
     } else if constexpr (kind == "jg") {
-        return element::jg{make_provider<Ast, Node, role::order>(), make_provider<Ast, Node, role::jitter>()};
+        return element::jg{make_provider<Ast, Node, role::order, Binds...>(), make_provider<Ast, Node, role::jitter, Binds...>()};
     } else if constexpr (kind == "cmj") {
-        return element::cmj{make_provider<Ast, Node, role::order>(), make_provider<Ast, Node, role::sequence>(),
-                            make_provider<Ast, Node, role::jitter>()};
+        return element::cmj{make_provider<Ast, Node, role::order, Binds...>(),
+                            make_provider<Ast, Node, role::sequence, Binds...>(),
+                            make_provider<Ast, Node, role::jitter, Binds...>()};
     } else if constexpr (kind == "bn") {
         return element::bn{static_cast<std::uint32_t>(element_parameter(Ast, Node, "resolution", 16)),
-                           make_provider<Ast, Node, role::jitter>()};
+                           make_provider<Ast, Node, role::jitter, Binds...>()};
     } else if constexpr (kind == "whitenet") {
         return element::whitenet{static_cast<std::uint32_t>(element_parameter(Ast, Node, "points", 0)),
-                                 element_parameter(Ast, Node, "seed", 0), make_provider<Ast, Node, role::jitter>()};
+                                 element_parameter(Ast, Node, "seed", 0),
+                                 make_provider<Ast, Node, role::jitter, Binds...>()};
     } else if constexpr (kind == "triangle") {
         return element::triangle{};
     } else if constexpr (kind == "disc") {

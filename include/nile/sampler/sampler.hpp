@@ -4,6 +4,8 @@
 // one element. Pixel and sample handles hold copies of the sampler; nothing allocates.
 #pragma once
 
+#include "nile/element/static_order.hpp"
+#include "nile/sampler/bind.hpp"
 #include "nile/sampler/dynamic_sampler.hpp"
 #include "nile/sampler/element_factory.hpp"
 #include "nile/sampler/layout.hpp"
@@ -34,7 +36,7 @@ struct no_subspace_named {
 template <fixed_string Spec, class... Binds>
 class typed_sampler {
 public:
-    static constexpr const spec::spec_ast& ast = spec::checked_ast<Spec>;
+    static constexpr const spec::spec_ast& ast = spec::checked_ast<Spec, detail::sampler_rules<Binds...>>;
     static constexpr sampler_settings defaults = settings_of(ast);
 
     explicit typed_sampler(image img) : typed_sampler(img, defaults.seed) {}
@@ -124,7 +126,8 @@ private:
     template <int Binding>
     auto evaluate(std::size_t i, std::uint64_t n) const {
         constexpr const spec::binding& b = ast.bindings[Binding];
-        return core_.template evaluate<spec::detail::is_pair_target(b.target)>(detail::make_element<ast, b.root>(), b, i, n);
+        return core_.template evaluate<spec::detail::is_pair_target(b.target)>(
+            detail::make_element<ast, b.root, Binds...>(), b, i, n);
     }
 
     sampler_core core_;
@@ -132,10 +135,21 @@ private:
 
 namespace detail {
 
+/// Instantiates require_static_order for each binding's element type at its first dimension, so a
+/// violation is a compile error naming the type, the dimension and the level.
+template <const spec::spec_ast& Ast, class... Binds, std::size_t... Binding>
+consteval bool elements_have_static_order(std::index_sequence<Binding...>) {
+    return (require_static_order<decltype(make_element<Ast, Ast.bindings[Binding].root, Binds...>()),
+                                 static_cast<int>(Ast.bindings[Binding].first.value)> &&
+            ...);
+}
+
 // Deriving from checked_spec instantiates its static assertion, so a bad spec is reported where
-// the alias below is named, before any member of the sampler is.
+// the alias below is named, before any member of the sampler is; then the element types' order.
 template <fixed_string Spec, class... Binds>
-struct checked_sampler : spec::checked_spec<Spec> {
+struct checked_sampler : spec::checked_spec<Spec, sampler_rules<Binds...>> {
+    static_assert(elements_have_static_order<spec::checked_spec<Spec, sampler_rules<Binds...>>::ast, Binds...>(
+        std::make_index_sequence<spec::checked_spec<Spec, sampler_rules<Binds...>>::ast.binding_count>{}));
     using type = typed_sampler<Spec, Binds...>;
 };
 

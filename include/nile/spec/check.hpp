@@ -27,7 +27,9 @@ struct check_context {
 /// The static-interval-order check needs the elements' code (DESIGN §4), so it is a hook: a type
 /// with `static constexpr error check(const spec_ast&, std::size_t binding, const check_context&)`,
 /// returning errc::static_order_violation at the binding's location for a violating element. The
-/// spec layer alone checks nothing here.
+/// spec layer alone checks nothing here. The same type may also add elements that the catalogue
+/// does not know (user elements bound in C++) with `static constexpr const element_info*
+/// find_element(std::string_view)`, returning null for names it does not add.
 struct static_order_unchecked {
     static constexpr error check(const spec_ast&, std::size_t, const check_context&) noexcept { return {}; }
 };
@@ -92,27 +94,38 @@ namespace detail {
     return (static_cast<unsigned>(std::countr_zero(resolution)) + 1) / 2;
 }
 
+/// The element called `name`: one the rules add (a user element bound in C++), else the catalogue's.
+template <class Rules>
+[[nodiscard]] constexpr const element_info* find_element(std::string_view name) noexcept {
+    if constexpr (requires { Rules::find_element(name); })
+        if (const element_info* e = Rules::find_element(name))
+            return e;
+    return find_by_name(elements, name);
+}
+
 /// The design digits of all providers nested (at any depth) below `index`.
+template <class Rules>
 [[nodiscard]] constexpr unsigned provider_design_digits(const spec_ast& ast, std::size_t index,
                                                         const check_context& ctx) noexcept {
     unsigned sum = 0;
     for (std::size_t j = index + 1; j < ast.element_count; ++j)
         if (ast.elements[j].parent == index) {
-            const element_info& e = *find_by_name(elements, ast.elements[j].kind.view());
-            sum += design_digits(ast, j, e, ctx) + provider_design_digits(ast, j, ctx);
+            const element_info& e = *find_element<Rules>(ast.elements[j].kind.view());
+            sum += design_digits(ast, j, e, ctx) + provider_design_digits<Rules>(ast, j, ctx);
         }
     return sum;
 }
 
 /// Checks element `index` and its providers: names, parameters, roles. `host` is the element it
 /// provides for, or null for a binding's own element.
+template <class Rules>
 [[nodiscard]] constexpr error check_element(const spec_ast& ast, std::size_t index,
                                             const element_info* host) noexcept {
     const element& node = ast.elements[index];
-    const element_info* info = find_by_name(elements, node.kind.view());
+    const element_info* info = find_element<Rules>(node.kind.view());
     if (!info)
         return {errc::unknown_element, node.at};
-    if (host && (!info->static_order || info->base != host->base))
+    if (host && (!info->static_order || info->base != host->base || !info->square))
         return {errc::invalid_provider, node.at};
     for (std::size_t i = node.first_param; i < node.first_param + node.param_count; ++i) {
         const param& p = ast.params[i];
@@ -137,7 +150,7 @@ namespace detail {
         for (std::size_t k = index + 1; k < j; ++k)
             if (ast.elements[k].parent == index && ast.elements[k].role == child.role)
                 return {errc::duplicate_role, child.role_at};
-        if (const error e = check_element(ast, j, info))
+        if (const error e = check_element<Rules>(ast, j, info))
             return e;
     }
     return {};
@@ -213,9 +226,9 @@ template <class StaticOrder>
     const binding& b = ast.bindings[index];
     if (const error e = check_target(ast, index, ctx))
         return e;
-    if (const error e = check_element(ast, b.root, nullptr))
+    if (const error e = check_element<StaticOrder>(ast, b.root, nullptr))
         return e;
-    const element_info& info = *find_by_name(elements, ast.elements[b.root].kind.view());
+    const element_info& info = *find_element<StaticOrder>(ast.elements[b.root].kind.view());
     const bool pair = is_pair_target(b.target);
     if ((pair && info.binding == binds::dim) || (!pair && info.binding == binds::pair))
         return {errc::binding_kind_mismatch, b.at};
@@ -225,7 +238,7 @@ template <class StaticOrder>
         if (same_subspace_name(ast.bindings[k], b))
             return {errc::duplicate_subspace, b.named ? b.subspace_at : b.at};
     const unsigned used = order_digits(info, ctx) + design_digits(ast, b.root, info, ctx) +
-                          provider_design_digits(ast, b.root, ctx);
+                          provider_design_digits<StaticOrder>(ast, b.root, ctx);
     if (used > info.digits)
         return {errc::bit_budget_exceeded, b.at};
     return StaticOrder::check(ast, index, ctx);

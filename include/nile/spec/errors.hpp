@@ -28,8 +28,8 @@ namespace nile::spec {
     X(reserved_subspace, "subspace name is reserved")                                              \
     X(keyword_sampler_name, "sampler name is a C++ keyword")                                       \
     X(role_not_accepted, "element does not accept this provider role")                             \
-    X(invalid_provider, "element cannot be a provider here (it must have static interval order "  \
-                        "and the host's digit base)")                                              \
+    X(invalid_provider, "element cannot be a provider here (it must have static interval order, "  \
+                        "the host's digit base and a unit-square domain)")                         \
     X(static_order_violation, "element violates static interval order")                            \
     X(bit_budget_exceeded, "bit budget exceeded (order and design digits do not fit the element's "\
                            "digits)")                                                              \

@@ -75,6 +75,8 @@ struct element_info {
     bool static_order = true;   // can act as a provider (DESIGN §4: all but o2 and sobol2)
     parameter_info params[2]{};
     std::uint8_t param_count = 0;
+    bool square = true; // samples in the unit square: only such elements may be providers (a
+                        // host takes its finest jitter bits from its jitter provider's sample)
 
     [[nodiscard]] constexpr bool accepts(role r) const noexcept {
         return (role_mask >> static_cast<unsigned>(r)) & 1u;
@@ -104,8 +106,8 @@ inline constexpr element_info elements[] = {
      {{"resolution", value_type::power_of_four, 4, std::uint64_t{1} << 16, 16, false, {}}}, 1},
     {"whitenet", binds::dim, 4, 16, design_rule::log4_of_param, 0, detail::roles({role::jitter}), true,
      {{"points", value_type::power_of_four, 1, max_spp, 0, true, {}}, detail::seed_param}, 2},
-    {"triangle", binds::dim, 4, 16, design_rule::none, 0, 0, true, {}, 0},
-    {"disc", binds::dim, 4, 16, design_rule::none, 0, 0, true, {}, 0},
+    {"triangle", binds::dim, 4, 16, design_rule::none, 0, 0, true, {}, 0, false},
+    {"disc", binds::dim, 4, 16, design_rule::none, 0, 0, true, {}, 0, false},
     {"o2", binds::both, 2, 32, design_rule::none, 0, 0, false, {detail::seed_param}, 1},
     {"sobol2", binds::dim, 4, 16, design_rule::none, 0, 0, false, {}, 0},
 };

@@ -61,6 +61,8 @@ TEST(Check, EachErrorKindAtItsToken) {
         {"dim 0 = jg { jitter = start; jitter = start; };", errc::duplicate_role, {2, 30}},
         {"dim 0 = jg { order = sobol2; };", errc::invalid_provider, {2, 22}},
         {"dim 0 = jg { order = start1; };", errc::invalid_provider, {2, 22}},
+        {"dim 0 = jg { jitter = disc; };", errc::invalid_provider, {2, 23}},
+        {"dim 0 = cmj { order = triangle; };", errc::invalid_provider, {2, 23}},
         {"dim 0 = jg { order = bogus; };", errc::unknown_element, {2, 22}},
         {"dim 0 = jg { order = bn(q = 1); };", errc::unknown_parameter, {2, 25}},
         {"dim 0 = start; dim 0 = start1;", errc::dimension_bound_twice, {2, 16}},
