@@ -11,3 +11,6 @@ foreach(source IN LISTS bench_sources)
   add_executable(nile_${name} ${source})
   target_link_libraries(nile_${name} PRIVATE nile::nile nile_warnings benchmark::benchmark_main)
 endforeach()
+if(TARGET nile_runtime)
+  target_link_libraries(nile_sampler_bench PRIVATE nile::runtime) # the dynamic sampler's loader
+endif()

@@ -77,18 +77,24 @@ constexpr auto make_element() {
     } else if constexpr (kind == "start") {
         return element::start{};
     } else if constexpr (kind == "jg") {
-        return element::jg{make_provider<Ast, Node, role::order, Binds...>(), make_provider<Ast, Node, role::jitter, Binds...>()};
+        // Template arguments spelled out: clang 14 has no class template argument deduction for
+        // aggregates.
+        constexpr auto order = make_provider<Ast, Node, role::order, Binds...>();
+        constexpr auto jitter = make_provider<Ast, Node, role::jitter, Binds...>();
+        return element::jg<decltype(order), decltype(jitter)>{order, jitter};
     } else if constexpr (kind == "cmj") {
-        return element::cmj{make_provider<Ast, Node, role::order, Binds...>(),
-                            make_provider<Ast, Node, role::sequence, Binds...>(),
-                            make_provider<Ast, Node, role::jitter, Binds...>()};
+        constexpr auto order = make_provider<Ast, Node, role::order, Binds...>();
+        constexpr auto sequence = make_provider<Ast, Node, role::sequence, Binds...>();
+        constexpr auto jitter = make_provider<Ast, Node, role::jitter, Binds...>();
+        return element::cmj<decltype(order), decltype(sequence), decltype(jitter)>{order, sequence, jitter};
     } else if constexpr (kind == "bn") {
-        return element::bn{static_cast<std::uint32_t>(element_parameter(Ast, Node, "resolution", 16)),
-                           make_provider<Ast, Node, role::jitter, Binds...>()};
+        constexpr auto jitter = make_provider<Ast, Node, role::jitter, Binds...>();
+        return element::bn<decltype(jitter)>{static_cast<std::uint32_t>(element_parameter(Ast, Node, "resolution", 16)),
+                                             jitter};
     } else if constexpr (kind == "whitenet") {
-        return element::whitenet{static_cast<std::uint32_t>(element_parameter(Ast, Node, "points", 0)),
-                                 element_parameter(Ast, Node, "seed", 0),
-                                 make_provider<Ast, Node, role::jitter, Binds...>()};
+        constexpr auto jitter = make_provider<Ast, Node, role::jitter, Binds...>();
+        return element::whitenet<decltype(jitter)>{static_cast<std::uint32_t>(element_parameter(Ast, Node, "points", 0)),
+                                                   element_parameter(Ast, Node, "seed", 0), jitter};
     } else if constexpr (kind == "triangle") {
         return element::triangle{};
     } else if constexpr (kind == "disc") {

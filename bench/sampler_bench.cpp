@@ -1,0 +1,101 @@
+// Cost of samplers: one subspace sample per element, typed against dynamic (the sample handle's
+// Z-index included, amortised over a pixel whose key is computed once), and a full composite
+// sample of the Fig. 1 sampler (film plus eight elements). 64 x 64 pixels at 16 spp, visited
+// pixel by pixel as a renderer does.
+#include "nile/load.hpp"
+#include "nile/sampler/sampler.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+namespace {
+
+constexpr std::uint32_t side = 64;
+
+#define NILE_ONE_ELEMENT_SPEC(element) "sampler one { spp 16; dim 0 = " element " as e; }"
+
+template <class Sampler, class Get>
+void per_sample(benchmark::State& state, const Sampler& s, Get get) {
+    std::uint64_t pixel = 0;
+    for (auto _ : state) {
+        const auto px = s.pixel(static_cast<std::uint32_t>(pixel % side), static_cast<std::uint32_t>((pixel / side) % side));
+        for (std::uint64_t i = 0; i < 16; ++i) get(px.sample(i));
+        ++pixel;
+    }
+    state.SetItemsProcessed(state.iterations() * 16);
+}
+
+template <nile::fixed_string Spec>
+void typed_element(benchmark::State& state) {
+    const nile::sampler<Spec> s{nile::image{side, side}, 1};
+    per_sample(state, s, [](const auto& smp) { benchmark::DoNotOptimize(smp.template get<"e">()); });
+}
+
+void dynamic_element(benchmark::State& state, const char* spec) {
+    const nile::dynamic_sampler s{nile::load_text(spec), nile::image{side, side}, 1};
+    const auto entry = nile::list_subspaces(s.ast()).front();
+    per_sample(state, s, [&](const auto& smp) { benchmark::DoNotOptimize(smp.get(entry)); });
+}
+
+#define NILE_ELEMENT_BENCHMARKS(name, element)                                                      \
+    BENCHMARK(typed_element<NILE_ONE_ELEMENT_SPEC(element)>)->Name("typed/" name);                 \
+    BENCHMARK_CAPTURE(dynamic_element, name, NILE_ONE_ELEMENT_SPEC(element))->Name("dynamic/" name);
+
+NILE_ELEMENT_BENCHMARKS("raw", "raw")
+NILE_ELEMENT_BENCHMARKS("start1", "start1")
+NILE_ELEMENT_BENCHMARKS("start", "start")
+NILE_ELEMENT_BENCHMARKS("jg", "jg")
+NILE_ELEMENT_BENCHMARKS("cmj", "cmj")
+NILE_ELEMENT_BENCHMARKS("bn", "bn")
+NILE_ELEMENT_BENCHMARKS("whitenet", "whitenet")
+NILE_ELEMENT_BENCHMARKS("triangle", "triangle")
+NILE_ELEMENT_BENCHMARKS("disc", "disc")
+NILE_ELEMENT_BENCHMARKS("o2", "o2")
+
+// Only the sample handle (the Z-index of each sample): the part every subspace shares.
+void typed_index_only(benchmark::State& state) {
+    const nile::sampler<NILE_ONE_ELEMENT_SPEC("start")> s{nile::image{side, side}, 1};
+    per_sample(state, s, [](const auto& smp) { benchmark::DoNotOptimize(smp.index()); });
+}
+BENCHMARK(typed_index_only)->Name("typed/index_only");
+
+constexpr char fig1[] = R"nile(sampler fig1 {
+  spp 16; seed 7;
+  dim 0 = start as a;
+  dim 1 = jg { order = start; } as b;
+  dim 2 = cmj as c;
+  dim 3 = bn(resolution = 16) as d;
+  dim 4 = whitenet(points = 16) as e;
+  dim 5 = start1 as time;
+  dim 6 = triangle as g;
+  dim 7 = disc as h;
+})nile";
+
+void typed_fig1(benchmark::State& state) {
+    const nile::sampler<fig1> s{nile::image{side, side}};
+    per_sample(state, s, [](const auto& smp) {
+        benchmark::DoNotOptimize(smp.film());
+        benchmark::DoNotOptimize(smp.template get<"a">());
+        benchmark::DoNotOptimize(smp.template get<"b">());
+        benchmark::DoNotOptimize(smp.template get<"c">());
+        benchmark::DoNotOptimize(smp.template get<"d">());
+        benchmark::DoNotOptimize(smp.template get<"e">());
+        benchmark::DoNotOptimize(smp.template get<"time">());
+        benchmark::DoNotOptimize(smp.template get<"g">());
+        benchmark::DoNotOptimize(smp.template get<"h">());
+    });
+}
+BENCHMARK(typed_fig1)->Name("typed/fig1_composite");
+
+void dynamic_fig1(benchmark::State& state) {
+    const nile::dynamic_sampler s{nile::load_text(fig1), nile::image{side, side}};
+    const auto entries = nile::list_subspaces(s.ast());
+    per_sample(state, s, [&](const auto& smp) {
+        benchmark::DoNotOptimize(smp.film());
+        for (const auto& e : entries) benchmark::DoNotOptimize(smp.get(e));
+    });
+}
+BENCHMARK(dynamic_fig1)->Name("dynamic/fig1_composite");
+
+} // namespace
