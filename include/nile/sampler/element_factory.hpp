@@ -59,15 +59,19 @@ constexpr auto make_provider() {
         return make_element<Ast, child, Binds...>();
 }
 
+/// The position of the bind called `kind` among Binds, or sizeof...(Binds) when none is.
+template <class... Binds>
+constexpr std::size_t bind_index([[maybe_unused]] std::string_view kind) noexcept {
+    std::size_t i = 0, found = sizeof...(Binds);
+    (void)((kind == Binds::info.name ? (found = i, true) : (++i, false)) || ...);
+    return found;
+}
+
 template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
 constexpr auto make_element() {
     using spec::role;
     constexpr std::string_view kind = Ast.elements[Node].kind.view();
-    constexpr std::size_t bound = [] {
-        std::size_t i = 0, found = sizeof...(Binds);
-        (void)(((kind == Binds::info.name ? (found = i, true) : (++i, false))) || ...);
-        return found;
-    }();
+    constexpr std::size_t bound = bind_index<Binds...>(kind);
     if constexpr (bound < sizeof...(Binds)) {
         return typename std::tuple_element_t<bound, std::tuple<Binds...>>::element_type{};
     } else if constexpr (kind == "raw") {

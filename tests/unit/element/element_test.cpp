@@ -21,7 +21,7 @@ struct prefix_flip {
     constexpr nile::fixed1 sample(std::uint32_t v, const nile::element_context& c) const { return {digits(v, c)}; }
 };
 
-static_assert(nile::digit_map<complement_digits>);
+static_assert(nile::digit_map<complement_digits> && nile::dim_element<complement_digits>);
 static_assert(nile::dim_element<prefix_flip>);
 static_assert(!nile::pair_element<prefix_flip>);
 
