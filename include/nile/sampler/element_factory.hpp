@@ -2,6 +2,12 @@
 // providers become its template arguments (StART where the spec names none), parameters its
 // constructor arguments. The typed sampler's element bank; dynamic_elements.hpp mirrors it at run
 // time, and the typed/dynamic equality tests hold the two together.
+//
+// No Boost.Hana (nor Mp11) here, on purpose: the checked spec is a constexpr value, so each
+// binding's element type falls out of `if constexpr` on that value and a `get` builds its element
+// in place (elements are empty or a few words). No type list or tuple of elements is ever formed,
+// which is what Hana would compose; notes/dsl.md measured Hana 7× slower than Mp11 at that job, and
+// the Fig. 1 sampler costs 4.4 s (g++) of compile time without either (docs/BENCHMARKS.md).
 #pragma once
 
 #include "nile/element/bn.hpp"
