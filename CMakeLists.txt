@@ -6,19 +6,21 @@ option(NILE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(NILE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(NILE_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(NILE_FUZZ "Build libFuzzer targets (clang only)" OFF)
+option(NILE_INSTALL "Generate the install rules and the CMake package" ${PROJECT_IS_TOP_LEVEL})
 
 if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 find_package(Boost 1.81 REQUIRED)
+include(GNUInstallDirs)
 
 # nile::nile — the header-only library.
 add_library(nile INTERFACE)
 add_library(nile::nile ALIAS nile)
 target_include_directories(nile INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(nile INTERFACE cxx_std_20)
 target_link_libraries(nile INTERFACE Boost::headers)
 
@@ -29,6 +31,10 @@ target_compile_options(nile_warnings INTERFACE
 
 add_subdirectory(dsl)
 add_subdirectory(tools) # data-table generators, built only by name
+
+if(NILE_INSTALL)
+  include(cmake/install.cmake)
+endif()
 
 if(NILE_BUILD_TESTS)
   enable_testing()

@@ -1,10 +1,28 @@
 # One small program per idea; each is built by the default build and run as a test.
-file(GLOB example_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-foreach(source IN LISTS example_sources)
-  get_filename_component(name ${source} NAME_WE)
-  add_executable(example_${name} ${source})
-  target_link_libraries(example_${name} PRIVATE nile::nile nile_warnings)
+#
+# nile_add_example(<name> [LINK <targets>...] [ARGS <args>...] [PASS <regex>])
+#   examples/<name>.cpp as example_<name>, run as test example.<name> with ARGS. PASS: a regex its
+#   output must match instead of the exit code (a failing example does not print it).
+function(nile_add_example name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "PASS" "LINK;ARGS")
+  add_executable(example_${name} ${name}.cpp)
+  target_link_libraries(example_${name} PRIVATE nile::nile nile_warnings ${arg_LINK})
   if(NILE_BUILD_TESTS)
-    add_test(NAME example.${name} COMMAND example_${name})
+    add_test(NAME example.${name} COMMAND example_${name} ${arg_ARGS})
+    if(arg_PASS)
+      set_tests_properties(example.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${arg_PASS}")
+    endif()
   endif()
-endforeach()
+endfunction()
+
+nile_add_example(constexpr_spec)
+nile_add_example(custom_element)
+nile_add_example(integrator)
+if(TARGET nile_runtime)
+  nile_add_example(load_spec LINK nile::runtime ARGS ${CMAKE_CURRENT_SOURCE_DIR}/specs/tutorial.nile
+    PASS "scatter\\[3\\] +[0-9.]+ [0-9.]+\nrr\\[0\\] +[0-9.]+ [0-9.]+ [0-9.]+\n")
+endif()
+if(TARGET nile::cli)
+  nile_add_sampler(fig1_spec SPEC specs/fig1.nile)
+  nile_add_example(spec_file LINK fig1_spec)
+endif()

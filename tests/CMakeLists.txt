@@ -54,6 +54,11 @@ if(NILE_BUILD_CLI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
 
+# Projects that use nile as its users do: through its installed package and add_subdirectory.
+if(NILE_BUILD_CLI AND TARGET nile_runtime)
+  add_subdirectory(consumer)
+endif()
+
 # Programs that must not compile, each with the diagnostic it must produce.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/CMakeLists.txt)
   add_subdirectory(compile_fail)

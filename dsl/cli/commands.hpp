@@ -42,5 +42,7 @@ inline CLI::Validator unsigned_64() {
 action add_matrices_command(CLI::App& app);
 action add_sample_command(CLI::App& app);
 action add_check_command(CLI::App& app);
+action add_eval_command(CLI::App& app);
+action add_compile_command(CLI::App& app);
 
 } // namespace nile::cli

@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
     };
     std::vector<command> commands;
     for (auto add : {&nile::cli::add_check_command, &nile::cli::add_sample_command,
-                     &nile::cli::add_matrices_command}) {
+                     &nile::cli::add_matrices_command, &nile::cli::add_compile_command,
+                     &nile::cli::add_eval_command}) {
         auto run = add(app);
         commands.push_back({app.get_subcommands({}).back(), std::move(run)});
     }

@@ -10,15 +10,20 @@
 namespace nile::runtime {
 
 std::string format_diagnostic(std::string_view file, std::string_view text, const spec::error& err) {
+    return format_diagnostic(file, text, err.at, spec::message(err.code));
+}
+
+std::string format_diagnostic(std::string_view file, std::string_view text, spec::location at,
+                              std::string_view message) {
     std::ostringstream out;
     out << file;
-    if (err.at.line == 0) {
-        out << ": error: " << spec::message(err.code) << '\n';
+    if (at.line == 0) {
+        out << ": error: " << message << '\n';
         return out.str();
     }
-    out << ':' << err.at.line << ':' << err.at.column << ": error: " << spec::message(err.code) << '\n';
+    out << ':' << at.line << ':' << at.column << ": error: " << message << '\n';
     std::size_t start = 0;
-    for (std::uint32_t line = 1; line < err.at.line && start < text.size(); ++line) {
+    for (std::uint32_t line = 1; line < at.line && start < text.size(); ++line) {
         const std::size_t nl = text.find('\n', start);
         start = nl == std::string_view::npos ? text.size() : nl + 1;
     }
@@ -30,7 +35,7 @@ std::string format_diagnostic(std::string_view file, std::string_view text, cons
     const std::string_view source = text.substr(start, end - start);
     out << source << '\n';
     // Tabs stay tabs under the caret, so it lines up in any terminal.
-    for (std::size_t i = 0; i + 1 < err.at.column; ++i)
+    for (std::size_t i = 0; i + 1 < at.column; ++i)
         out << (i < source.size() && source[i] == '\t' ? '\t' : ' ');
     out << "^\n";
     return out.str();
@@ -43,12 +48,15 @@ spec::spec_ast parse_spec_or_throw(std::string_view text, const std::string& fil
     return ast;
 }
 
-spec::spec_ast read_spec_file(const std::filesystem::path& path) {
+std::string read_spec_text(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw spec_error(path.string(), {}, path.string() + ": error: cannot read the file\n");
-    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    return parse_spec_or_throw(text, path.string());
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+spec::spec_ast read_spec_file(const std::filesystem::path& path) {
+    return parse_spec_or_throw(read_spec_text(path), path.string());
 }
 
 } // namespace nile::runtime

@@ -15,8 +15,16 @@ namespace nile::runtime {
 /// The three-line message for `err` in `text` (one line when err has no position).
 [[nodiscard]] std::string format_diagnostic(std::string_view file, std::string_view text, const spec::error& err);
 
+/// The same for a message of the caller's at `at` (for problems outside the language, such as a
+/// sampler name that does not match the header `nile compile` is asked for).
+[[nodiscard]] std::string format_diagnostic(std::string_view file, std::string_view text, spec::location at,
+                                            std::string_view message);
+
 /// Parses `text` (named `file` in messages) with the X3 parser; throws spec_error on a bad spec.
 [[nodiscard]] spec::spec_ast parse_spec_or_throw(std::string_view text, const std::string& file);
+
+/// The bytes of a spec file; throws spec_error (errc::none, position {0, 0}) when it cannot be read.
+[[nodiscard]] std::string read_spec_text(const std::filesystem::path& path);
 
 /// Reads and parses a spec file; throws spec_error for a bad spec or an unreadable file (whose
 /// error code is errc::none and position {0, 0}).

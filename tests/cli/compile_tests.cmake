@@ -1,0 +1,33 @@
+# nile compile FILE -o OUT.hpp [--name NAME] (DESIGN §7, §8): the header nile_add_sampler uses.
+# Written to /dev/stdout so the tests can read it; the examples and tests/consumer compile it.
+
+# The file's text goes in unchanged from its first byte, so diagnostics keep the file's lines.
+nile_cli_test(compile.header EXIT 0
+  STDOUT "#include <nile/nile.hpp>\n.*namespace nile_specs {.*inline constexpr nile::fixed_string fig1_text = R\"nile\\(# The eight-element sampler.*\n}\n\\)nile\";\n.*using fig1 = nile::sampler<fig1_text>;\n.*template <class\\.\\.\\. Binds>\nusing fig1_with = nile::sampler<fig1_text, Binds\\.\\.\\.>;\n"
+  ARGS compile examples/specs/fig1.nile -o /dev/stdout)
+nile_cli_test(compile.name_option EXIT 0
+  STDOUT "using deep = nile::sampler<deep_text>;"
+  ARGS compile examples/specs/deep_nesting.nile --name deep -o /dev/stdout)
+nile_cli_test(compile.raw_delimiter EXIT 0
+  STDOUT "raw_delimiter_text = R\"nile0\\(# This comment holds \\)nile\".*\\)nile0\";\n"
+  ARGS compile tests/cli/specs/raw_delimiter.nile -o /dev/stdout)
+
+# The header's name is the file's stem unless --name says otherwise; it must be the sampler's.
+nile_cli_test(compile.stem_is_not_the_sampler_name EXIT 1 STDOUT "^$"
+  STDERR "^examples/specs/deep_nesting\\.nile:2:9: error: sampler name 'deep' is not 'deep_nesting', the name of the header \\(the file's stem, or --name\\)\nsampler deep {\n        \\^\n$"
+  ARGS compile examples/specs/deep_nesting.nile -o /dev/stdout)
+nile_cli_test(compile.name_is_not_the_sampler_name EXIT 1 STDOUT "^$"
+  STDERR "^examples/specs/fig1\\.nile:3:9: error: sampler name 'fig1' is not 'other'"
+  ARGS compile examples/specs/fig1.nile --name other -o /dev/stdout)
+
+nile_cli_test(compile.bad_spec EXIT 1 STDOUT "^$"
+  STDERR "^tests/specs/invalid/unknown_element\\.nile:3:24: error: unknown element\n"
+  ARGS compile tests/specs/invalid/unknown_element.nile -o /dev/stdout)
+nile_cli_test(compile.missing_file EXIT 1
+  STDERR "^tests/specs/no_such_file\\.nile: error: cannot read the file\n$"
+  ARGS compile tests/specs/no_such_file.nile -o /dev/stdout)
+nile_cli_test(compile.unwritable_output EXIT 1
+  STDERR "^nile: error: cannot write tests/no_such_folder/fig1\\.hpp\n$"
+  ARGS compile examples/specs/fig1.nile -o tests/no_such_folder/fig1.hpp)
+nile_cli_test(compile.no_output EXIT 2 STDERR "--output is required"
+  ARGS compile examples/specs/fig1.nile)
