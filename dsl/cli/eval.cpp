@@ -1,0 +1,775 @@
+// nile eval: accuracy versus time (issue 6). For each scene × sampler × spp (powers of two) ×
+// seed it renders the scene with the simulator (include/nile/eval/), measures the RMSE over the
+// image against a cached high-spp reference with the reference's own variance subtracted, times
+// the sampler alone and the whole render, and writes DIR/results.csv, gnuplot plots (when gnuplot
+// is on PATH) and DIR/report.md.
+#include "commands.hpp"
+
+#include "nile/eval/scene.hpp"
+#include "nile/eval/simulator.hpp"
+#include "nile/eval/sources.hpp"
+#include "nile/load.hpp"
+#include "nile_eval_scenes.hpp" // generated from examples/scenes/*.scene
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace nile::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using clock_type = std::chrono::steady_clock;
+using eval::scene;
+
+double seconds_since(clock_type::time_point t0) {
+    return std::chrono::duration<double>(clock_type::now() - t0).count();
+}
+
+int thread_count() {
+#ifdef _OPENMP
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+}
+
+bool main_thread() {
+#ifdef _OPENMP
+    return omp_get_thread_num() == 0;
+#else
+    return true;
+#endif
+}
+
+/// The sizes of one run.
+struct plan {
+    std::string mode;
+    std::uint32_t width, height;
+    int max_log2_spp;
+    int seeds;
+    std::uint64_t reference_spp;
+    int reference_seeds;
+    std::uint64_t image_spp; // the spp of the error images, spectra and low-spp images
+};
+
+plan plan_for(bool quick, bool full) {
+    // The issue's default caps are spp <= 1024 and 8 seeds; the default stays below them (spp <= 256,
+    // 4 seeds) to finish in about 5 minutes on 2 cores. docs/EVALUATION.md states the gap.
+    if (quick) return {"quick", 16, 16, 6, 4, 1024, 4, 4};
+    if (full) return {"full", 64, 64, 12, 16, 1u << 16, 4, 16};
+    return {"default", 32, 32, 8, 4, 4096, 4, 16};
+}
+
+// ---- rendering ----------------------------------------------------------------------------------
+
+using image_buffer = std::vector<double>;
+
+/// One sampler prepared for a scene at one spp: renders an image per seed and times the sampler.
+class prepared_sampler {
+public:
+    prepared_sampler(const scene& sc, const std::string& name, std::uint64_t spp, image img)
+        : sc_{&sc}, name_{name}, spp_{spp}, img_{img}, layout_{eval::layout_for_baselines(sc)} {
+        if (eval::is_nile_config(name)) spec_ = std::make_unique<dynamic_spec>(load_text(eval::nile_spec_text(sc, name, spp), name + ".nile"));
+    }
+
+    /// The per-pixel estimates of seed `seed`, rendered on all threads.
+    image_buffer render(std::uint64_t seed) const {
+        image_buffer out(static_cast<std::size_t>(img_.width) * img_.height);
+        for_each_source(seed, [&](std::uint32_t x, std::uint32_t y, const auto& make_source) {
+            const eval::camera cam{*sc_, img_.width, img_.height};
+            double sum = 0;
+            for (std::uint64_t s = 0; s < spp_; ++s) sum += eval::radiance(*sc_, cam, x, y, make_source(s));
+            out[static_cast<std::size_t>(y) * img_.width + x] = sum / static_cast<double>(spp_);
+        }, true);
+        return out;
+    }
+
+    /// Nanoseconds per sample of the sampler alone, on one thread: every subspace of the scene
+    /// (every array element, and the film when the scene filters) for the first pixels, up to
+    /// about 2^16 samples.
+    double sampler_ns_per_sample(std::uint64_t seed) const {
+        const std::uint64_t budget = 1u << 16;
+        const std::uint64_t pixels = std::clamp<std::uint64_t>(budget / spp_, 1, std::uint64_t{img_.width} * img_.height);
+        double sink = 0;
+        std::uint64_t count = 0;
+        const auto t0 = clock_type::now();
+        for_each_source(seed, [&](std::uint32_t x, std::uint32_t y, const auto& make_source) {
+            if (std::uint64_t{y} * img_.width + x >= pixels) return;
+            for (std::uint64_t s = 0; s < spp_; ++s) {
+                const auto src = make_source(s);
+                if (sc_->film != eval::film_filter::none) {
+                    const eval::point2 f = src.film();
+                    sink += f.x + f.y;
+                }
+                for (std::size_t i = 0; i < sc_->subspaces.size(); ++i)
+                    for (int k = 0; k < sc_->subspaces[i].count; ++k) {
+                        const eval::point2 v = src.get(static_cast<int>(i), k);
+                        sink += v.x + v.y;
+                    }
+                ++count;
+            }
+        }, false);
+        const double ns = seconds_since(t0) * 1e9 / static_cast<double>(std::max<std::uint64_t>(count, 1));
+        volatile double keep = sink;
+        (void)keep;
+        return ns;
+    }
+
+    /// A baseline with fewer dimensions than the scene needs cannot sample it.
+    bool fits() const {
+        if (spec_) return true;
+        const auto b = make_baseline(name_, img_, spp_, 0);
+        return std::visit([&](const auto& s) { return s.max_dimensions() >= layout_.dimensions; }, b);
+    }
+
+private:
+    // Calls body(x, y, make_source) for every pixel (in parallel when `parallel`), where
+    // make_source(s) gives the sample_source of sample s of that pixel.
+    template <class Body>
+    void for_each_source(std::uint64_t seed, Body&& body, bool parallel) const {
+        const auto n = static_cast<std::int64_t>(img_.width) * img_.height;
+        const std::uint32_t w = img_.width;
+        if (spec_) {
+            const dynamic_sampler sampler{*spec_, img_, seed, samples_per_pixel{spp_}};
+            const auto entries = eval::entries_for(*sc_, spec_->ast());
+#pragma omp parallel for schedule(dynamic, 4) if (parallel)
+            for (std::int64_t i = 0; i < n; ++i) {
+                const auto x = static_cast<std::uint32_t>(i % w), y = static_cast<std::uint32_t>(i / w);
+                const auto px = sampler.pixel(x, y);
+                body(x, y, [&](std::uint64_t s) { return eval::dynamic_source{px.sample(s), &entries}; });
+            }
+        } else {
+            const auto any = make_baseline(name_, img_, spp_, seed);
+            std::visit([&](const auto& b) {
+                using B = std::decay_t<decltype(b)>;
+#pragma omp parallel for schedule(dynamic, 4) if (parallel)
+                for (std::int64_t i = 0; i < n; ++i) {
+                    const auto x = static_cast<std::uint32_t>(i % w), y = static_cast<std::uint32_t>(i / w);
+                    body(x, y, [&](std::uint64_t s) { return eval::baseline_source<B>{&b, &layout_, sc_, x, y, s}; });
+                }
+            }, any);
+        }
+    }
+
+    const scene* sc_;
+    std::string name_;
+    std::uint64_t spp_;
+    image img_;
+    eval::baseline_layout layout_;
+    std::unique_ptr<dynamic_spec> spec_;
+};
+
+// ---- references ---------------------------------------------------------------------------------
+
+struct reference {
+    image_buffer mean;
+    image_buffer variance; // of the mean, per pixel
+    double floor = 0;      // the mean over pixels of the variance: what an MSE cannot go below
+    bool cached = false;
+    double seconds = 0;
+};
+
+std::uint64_t fnv1a(const std::string& text) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    return h;
+}
+
+class progress_bar {
+public:
+    progress_bar(std::string label, std::uint64_t total) : label_{std::move(label)}, total_{total}, t0_{clock_type::now()} {}
+    void add(std::uint64_t n) { done_ += n; }
+    void draw(bool force = false) {
+        const double elapsed = seconds_since(t0_);
+        if (!force && elapsed - last_ < 0.25) return;
+        last_ = elapsed;
+        const double f = total_ ? static_cast<double>(done_.load()) / static_cast<double>(total_) : 1;
+        const int width = 30, filled = static_cast<int>(f * width);
+        std::ostringstream line;
+        line << '\r' << label_ << " [" << std::string(static_cast<std::size_t>(filled), '#')
+             << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << std::setw(3) << static_cast<int>(f * 100) << "% ";
+        if (f > 0 && f < 1) line << std::fixed << std::setprecision(1) << elapsed * (1 - f) / f << " s left   ";
+        else line << std::fixed << std::setprecision(1) << elapsed << " s        ";
+        std::cerr << line.str() << std::flush;
+    }
+    void finish() {
+        done_ = total_;
+        draw(true);
+        std::cerr << '\n';
+    }
+
+private:
+    std::string label_;
+    std::uint64_t total_;
+    std::atomic<std::uint64_t> done_{0};
+    clock_type::time_point t0_;
+    double last_ = -1;
+};
+
+/// The reference of a scene: nile-start (the paper's reference sampler) at plan.reference_spp over
+/// plan.reference_seeds seeds of its own, cached under DIR/cache.
+reference make_reference(const scene& sc, const plan& p, const fs::path& cache_dir) {
+    const image img{p.width, p.height};
+    const std::size_t n = static_cast<std::size_t>(p.width) * p.height;
+    const std::string key = sc.text + "|" + std::to_string(p.width) + "x" + std::to_string(p.height) + "|" +
+                            std::to_string(p.reference_spp) + "x" + std::to_string(p.reference_seeds) + "|simulator-1";
+    std::ostringstream name;
+    name << sc.name << '-' << p.width << 'x' << p.height << '-' << p.reference_spp << "spp-" << p.reference_seeds << "seeds-"
+         << std::hex << fnv1a(key) << ".ref";
+    const fs::path file = cache_dir / name.str();
+    reference ref;
+    if (std::ifstream in{file, std::ios::binary}) {
+        ref.mean.resize(n);
+        ref.variance.resize(n);
+        in.read(reinterpret_cast<char*>(ref.mean.data()), static_cast<std::streamsize>(n * sizeof(double)));
+        in.read(reinterpret_cast<char*>(ref.variance.data()), static_cast<std::streamsize>(n * sizeof(double)));
+        if (in) {
+            ref.cached = true;
+            ref.floor = std::accumulate(ref.variance.begin(), ref.variance.end(), 0.0) / static_cast<double>(n);
+            return ref;
+        }
+    }
+
+    const auto t0 = clock_type::now();
+    const int seeds = p.reference_seeds;
+    std::vector<image_buffer> per_seed;
+    progress_bar bar{"reference " + sc.name, static_cast<std::uint64_t>(seeds) * n};
+    // Rendered in strips of rows so the bar moves; each strip is a parallel render of the strip.
+    for (int r = 0; r < seeds; ++r) {
+        const std::uint64_t seed = 0x5eed0000u + static_cast<std::uint64_t>(r);
+        const dynamic_spec spec = load_text(eval::nile_spec_text(sc, "nile-start", p.reference_spp), "reference.nile");
+        const dynamic_sampler sampler{spec, img, seed, samples_per_pixel{p.reference_spp}};
+        const auto entries = eval::entries_for(sc, spec.ast());
+        const eval::camera cam{sc, p.width, p.height};
+        image_buffer out(n);
+#pragma omp parallel for schedule(dynamic, 1)
+        for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+            const auto x = static_cast<std::uint32_t>(static_cast<std::uint64_t>(i) % p.width);
+            const auto y = static_cast<std::uint32_t>(static_cast<std::uint64_t>(i) / p.width);
+            const auto px = sampler.pixel(x, y);
+            double sum = 0;
+            for (std::uint64_t s = 0; s < p.reference_spp; ++s)
+                sum += eval::radiance(sc, cam, x, y, eval::dynamic_source{px.sample(s), &entries});
+            out[static_cast<std::size_t>(i)] = sum / static_cast<double>(p.reference_spp);
+            bar.add(1);
+            if (main_thread()) bar.draw();
+        }
+        per_seed.push_back(std::move(out));
+    }
+    bar.finish();
+    ref.mean.assign(n, 0);
+    ref.variance.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        double m = 0;
+        for (const auto& img_s : per_seed) m += img_s[i];
+        m /= seeds;
+        double v = 0;
+        for (const auto& img_s : per_seed) v += (img_s[i] - m) * (img_s[i] - m);
+        ref.mean[i] = m;
+        ref.variance[i] = seeds > 1 ? v / (seeds - 1) / seeds : 0; // the variance of the mean
+    }
+    ref.floor = std::accumulate(ref.variance.begin(), ref.variance.end(), 0.0) / static_cast<double>(n);
+    ref.seconds = seconds_since(t0);
+    fs::create_directories(cache_dir);
+    std::ofstream out{file, std::ios::binary};
+    out.write(reinterpret_cast<const char*>(ref.mean.data()), static_cast<std::streamsize>(n * sizeof(double)));
+    out.write(reinterpret_cast<const char*>(ref.variance.data()), static_cast<std::streamsize>(n * sizeof(double)));
+    return ref;
+}
+
+// ---- measurements -------------------------------------------------------------------------------
+
+struct result_row {
+    std::string scene, sampler;
+    std::uint64_t spp;
+    double rmse, rmse_stderr, sampler_ns, total_seconds, rmse_uncorrected, floor_rmse;
+    int seeds;
+};
+
+double mse(const image_buffer& a, const image_buffer& b) {
+    double s = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+    return s / static_cast<double>(a.size());
+}
+
+/// The power spectrum |DFT|² of a W × H image, centred (DC in the middle), as rows.
+image_buffer power_spectrum(const image_buffer& e, std::uint32_t w, std::uint32_t h) {
+    image_buffer out(e.size());
+    for (std::uint32_t v = 0; v < h; ++v)
+        for (std::uint32_t u = 0; u < w; ++u) {
+            std::complex<double> sum = 0;
+            for (std::uint32_t y = 0; y < h; ++y)
+                for (std::uint32_t x = 0; x < w; ++x) {
+                    const double phase = -2 * std::numbers::pi * (static_cast<double>(u * x) / w + static_cast<double>(v * y) / h);
+                    sum += e[static_cast<std::size_t>(y) * w + x] * std::polar(1.0, phase);
+                }
+            const std::uint32_t cu = (u + w / 2) % w, cv = (v + h / 2) % h;
+            out[static_cast<std::size_t>(cv) * w + cu] = std::norm(sum) / static_cast<double>(e.size());
+        }
+    return out;
+}
+
+/// Mean power at radial frequencies below a quarter of Nyquist over the mean power at all nonzero
+/// frequencies: about 1 for white noise, below 1 for blue noise.
+double low_band_ratio(const image_buffer& spectrum, std::uint32_t w, std::uint32_t h) {
+    double low = 0, all = 0;
+    int nlow = 0, nall = 0;
+    for (std::uint32_t v = 0; v < h; ++v)
+        for (std::uint32_t u = 0; u < w; ++u) {
+            const double fu = (static_cast<double>(u) - w / 2.0) / w, fv = (static_cast<double>(v) - h / 2.0) / h;
+            const double r = std::sqrt(fu * fu + fv * fv);
+            if (r == 0) continue;
+            const double p = spectrum[static_cast<std::size_t>(v) * w + u];
+            all += p;
+            ++nall;
+            if (r < 0.125) {
+                low += p;
+                ++nlow;
+            }
+        }
+    return nlow && all > 0 ? (low / nlow) / (all / nall) : 0;
+}
+
+void write_matrix(const fs::path& file, const image_buffer& m, std::uint32_t w, std::uint32_t h) {
+    std::ofstream out{file};
+    out << std::setprecision(7);
+    for (std::uint32_t y = 0; y < h; ++y) {
+        for (std::uint32_t x = 0; x < w; ++x) out << (x ? " " : "") << m[static_cast<std::size_t>(y) * w + x];
+        out << '\n';
+    }
+}
+
+// ---- discrepancy ---------------------------------------------------------------------------------
+
+/// Hickernell's generalised L2 discrepancy (squared) of N points in [0,1)^s.
+double gl2_squared(const std::vector<std::vector<double>>& pts, std::size_t s) {
+    const double n = static_cast<double>(pts.size());
+    double a = 0, b = 0;
+    for (const auto& p : pts) {
+        double prod = 1, diag = 1;
+        for (std::size_t k = 0; k < s; ++k) {
+            prod *= (3 - p[k] * p[k]) / 2;
+            diag *= 2 - p[k];
+        }
+        a += prod;
+        b += diag;
+    }
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        for (std::size_t j = i + 1; j < pts.size(); ++j) {
+            double prod = 1;
+            for (std::size_t k = 0; k < s; ++k) prod *= 2 - std::max(pts[i][k], pts[j][k]);
+            b += 2 * prod;
+        }
+    return std::pow(4.0 / 3.0, static_cast<double>(s)) - 2 / n * a + b / (n * n);
+}
+
+/// GL2 discrepancy of per-pixel sample sets in the first s = 2, 4, ..., 2 + 2·pairs dimensions
+/// (film, then `pairs` 2D subspaces), averaged over `pixels` pixels and `seeds` seeds.
+std::vector<double> pixel_discrepancy(const std::string& name, std::uint64_t spp, int pairs, int pixels, int seeds) {
+    std::vector<double> out(static_cast<std::size_t>(pairs + 1), 0.0);
+    const image img{16, 16};
+    for (int seed = 0; seed < seeds; ++seed) {
+        std::vector<std::vector<std::vector<double>>> sets(static_cast<std::size_t>(pixels));
+        if (eval::is_nile_config(name)) {
+            const std::string text = "sampler disc {\n  dims 0.." + std::to_string(pairs - 1) + " = " + name.substr(5) + " as d;\n}\n";
+            const dynamic_spec spec = load_text(text, name + ".nile");
+            const dynamic_sampler sampler{spec, img, static_cast<std::uint64_t>(seed), samples_per_pixel{spp}};
+            for (int p = 0; p < pixels; ++p) {
+                const auto px = sampler.pixel(static_cast<std::uint32_t>(p % 16), static_cast<std::uint32_t>(p / 16));
+                for (std::uint64_t s = 0; s < spp; ++s) {
+                    const auto smp = px.sample(s);
+                    const value2 f = smp.film();
+                    std::vector<double> v{f.x, f.y};
+                    for (int k = 0; k < pairs; ++k) {
+                        const value2 d = std::get<value2>(smp.get("d", static_cast<std::size_t>(k)));
+                        v.push_back(d.x);
+                        v.push_back(d.y);
+                    }
+                    sets[static_cast<std::size_t>(p)].push_back(std::move(v));
+                }
+            }
+        } else {
+            const auto any = make_baseline(name, img, spp, static_cast<std::uint64_t>(seed));
+            std::visit([&](const auto& b) {
+                for (int p = 0; p < pixels; ++p) {
+                    const auto x = static_cast<std::uint32_t>(p % 16), y = static_cast<std::uint32_t>(p / 16);
+                    for (std::uint64_t s = 0; s < spp; ++s) {
+                        const film_fixed f = b.film(x, y, s);
+                        std::vector<double> v{to_unit_float(f.x), to_unit_float(f.y)};
+                        for (int d = 0; d < 2 * pairs; ++d) v.push_back(to_unit_float(b.value(x, y, s, d)));
+                        sets[static_cast<std::size_t>(p)].push_back(std::move(v));
+                    }
+                }
+            }, any);
+        }
+        for (const auto& set : sets)
+            for (int k = 0; k <= pairs; ++k)
+                out[static_cast<std::size_t>(k)] += std::sqrt(std::max(0.0, gl2_squared(set, static_cast<std::size_t>(2 + 2 * k))));
+    }
+    for (double& v : out) v /= pixels * seeds;
+    return out;
+}
+
+// ---- plots and report ----------------------------------------------------------------------------
+
+bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+
+bool run_gnuplot(const fs::path& script) {
+    const std::string cmd = "gnuplot '" + script.string() + "' 2>'" + script.string() + ".log'";
+    return std::system(cmd.c_str()) == 0;
+}
+
+struct scene_outcome {
+    std::string name, effects, subspaces;
+    double floor_rmse, reference_seconds;
+    bool reference_cached;
+    std::map<std::string, double> low_band; // sampler → low-band ratio of the error spectrum
+    double max_error = 0;                   // the largest |error| in the error images (their colour range)
+    double reference_max = 0;               // the brightest reference pixel (the images' colour range)
+    std::vector<std::string> skipped;
+};
+
+std::string fmt(double v, int precision = 3) {
+    std::ostringstream o;
+    o << std::setprecision(precision) << v;
+    return o.str();
+}
+
+struct options {
+    std::string scene;
+    std::string out = "nile-eval";
+    bool quick = false, full = false;
+};
+
+std::vector<scene> select_scenes(const options& opt) {
+    std::vector<scene> out;
+    if (opt.scene.empty()) {
+        for (const auto& [name, text] : eval_scenes::all) out.push_back(eval::parse_scene(text, std::string{name} + ".scene", std::string{name}));
+        return out;
+    }
+    for (const auto& [name, text] : eval_scenes::all)
+        if (opt.scene == name) {
+            out.push_back(eval::parse_scene(text, std::string{name} + ".scene", std::string{name}));
+            return out;
+        }
+    const fs::path file{opt.scene};
+    std::ifstream in{file, std::ios::binary};
+    if (!in) {
+        std::string known;
+        for (const auto& [name, text] : eval_scenes::all) known += (known.empty() ? "" : ", ") + std::string{name};
+        throw std::runtime_error("no built-in scene '" + opt.scene + "' (built in: " + known + ") and no such file");
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    out.push_back(eval::parse_scene(text.str(), file.string(), file.stem().string()));
+    return out;
+}
+
+int run_eval(const options& opt) {
+    const plan p = plan_for(opt.quick, opt.full);
+    const std::vector<scene> scenes = select_scenes(opt);
+    const fs::path dir{opt.out};
+    fs::create_directories(dir);
+    const fs::path cache = dir / "cache";
+    const image img{p.width, p.height};
+    const auto t_all = clock_type::now();
+    const std::vector<std::string> samplers = eval::sampler_names();
+
+    std::cerr << "nile eval (" << p.mode << "): " << scenes.size() << " scene(s), " << samplers.size() << " samplers, spp 1.."
+              << (1u << p.max_log2_spp) << ", " << p.seeds << " seeds, " << p.width << "x" << p.height << " pixels, "
+              << thread_count() << " thread(s); output in " << dir.string() << "\n";
+
+    std::ofstream csv{dir / "results.csv"};
+    csv << "scene,sampler,spp,rmse,rmse_stderr,sampler_ns_per_sample,total_seconds,seconds_per_image,rmse_uncorrected,"
+           "noise_floor_rmse,seeds,width,height,reference_spp\n";
+    std::vector<result_row> rows;
+    std::vector<scene_outcome> outcomes;
+
+    for (const scene& sc : scenes) {
+        scene_outcome outcome;
+        outcome.name = sc.name;
+        for (const auto& e : sc.effects()) outcome.effects += (outcome.effects.empty() ? "" : ", ") + e;
+        if (sc.film != eval::film_filter::none) outcome.subspaces = "film";
+        for (const auto& s : sc.subspaces)
+            outcome.subspaces += (outcome.subspaces.empty() ? "" : ", ") + s.name + (s.array ? "[" + std::to_string(s.count) + "]" : "");
+        if (outcome.subspaces.empty()) outcome.subspaces = "none";
+        const reference ref = make_reference(sc, p, cache);
+        outcome.floor_rmse = std::sqrt(ref.floor);
+        outcome.reference_seconds = ref.seconds;
+        outcome.reference_cached = ref.cached;
+        outcome.reference_max = *std::max_element(ref.mean.begin(), ref.mean.end());
+        const fs::path scene_dir = dir / sc.name;
+        fs::create_directories(scene_dir);
+        write_matrix(scene_dir / "reference.dat", ref.mean, p.width, p.height);
+
+        const auto t_scene = clock_type::now();
+        for (const std::string& name : samplers) {
+            const auto t_sampler = clock_type::now();
+            if (!prepared_sampler{sc, name, 1, img}.fits()) {
+                outcome.skipped.push_back(name);
+                std::cerr << "  " << sc.name << ": " << name << " skipped (too few dimensions)\n";
+                continue;
+            }
+            image_buffer spectrum_sum(static_cast<std::size_t>(p.width) * p.height, 0.0);
+            for (int m = 0; m <= p.max_log2_spp; ++m) {
+                const std::uint64_t spp = std::uint64_t{1} << m;
+                const prepared_sampler ps{sc, name, spp, img};
+                const auto t0 = clock_type::now();
+                std::vector<double> rmses;
+                double raw = 0;
+                for (int seed = 0; seed < p.seeds; ++seed) {
+                    const image_buffer est = ps.render(static_cast<std::uint64_t>(seed));
+                    const double e = mse(est, ref.mean);
+                    raw += e;
+                    rmses.push_back(std::sqrt(std::max(0.0, e - ref.floor)));
+                    if (spp == p.image_spp) {
+                        image_buffer err(est.size());
+                        for (std::size_t i = 0; i < est.size(); ++i) err[i] = est[i] - ref.mean[i];
+                        const image_buffer spec = power_spectrum(err, p.width, p.height);
+                        for (std::size_t i = 0; i < spec.size(); ++i) spectrum_sum[i] += spec[i] / p.seeds;
+                        if (seed == 0) {
+                            for (double v : err) outcome.max_error = std::max(outcome.max_error, std::abs(v));
+                            write_matrix(scene_dir / (name + "-error.dat"), err, p.width, p.height);
+                            write_matrix(scene_dir / (name + "-image.dat"), est, p.width, p.height);
+                        }
+                    }
+                }
+                const double total = seconds_since(t0);
+                const double mean = std::accumulate(rmses.begin(), rmses.end(), 0.0) / static_cast<double>(rmses.size());
+                double var = 0;
+                for (double r : rmses) var += (r - mean) * (r - mean);
+                const double stderr_ = rmses.size() > 1 ? std::sqrt(var / static_cast<double>(rmses.size() - 1) / static_cast<double>(rmses.size())) : 0;
+                const result_row row{sc.name, name, spp, mean, stderr_, ps.sampler_ns_per_sample(0), total,
+                                     std::sqrt(raw / p.seeds), std::sqrt(ref.floor), p.seeds};
+                rows.push_back(row);
+                csv << row.scene << ',' << row.sampler << ',' << row.spp << ',' << std::setprecision(6) << row.rmse << ','
+                    << row.rmse_stderr << ',' << row.sampler_ns << ',' << row.total_seconds << ',' << row.total_seconds / row.seeds << ','
+                    << row.rmse_uncorrected << ',' << row.floor_rmse << ',' << row.seeds << ',' << p.width << ',' << p.height << ','
+                    << p.reference_spp << '\n';
+                csv.flush();
+            }
+            write_matrix(scene_dir / (name + "-spectrum.dat"), spectrum_sum, p.width, p.height);
+            outcome.low_band[name] = low_band_ratio(spectrum_sum, p.width, p.height);
+            std::cerr << "  " << sc.name << ": " << std::left << std::setw(14) << name << std::right << " " << std::fixed
+                      << std::setprecision(1) << seconds_since(t_sampler) << " s\n"
+                      << std::defaultfloat;
+        }
+        std::cerr << "scene " << sc.name << " done in " << std::fixed << std::setprecision(1) << seconds_since(t_scene) << " s\n"
+                  << std::defaultfloat;
+        outcomes.push_back(std::move(outcome));
+    }
+
+    // Discrepancy of per-pixel sample sets, independent of the scenes.
+    const std::uint64_t disc_spp = opt.quick ? 16 : 64;
+    const int disc_pairs = opt.quick ? 3 : 7;
+    std::map<std::string, std::vector<double>> discrepancy;
+    {
+        std::ofstream dcsv{dir / "discrepancy.csv"};
+        dcsv << "sampler,spp,dimensions,gl2\n";
+        for (const auto& name : samplers) {
+            discrepancy[name] = pixel_discrepancy(name, disc_spp, disc_pairs, opt.quick ? 4 : 16, opt.quick ? 2 : 4);
+            for (int k = 0; k <= disc_pairs; ++k)
+                dcsv << name << ',' << disc_spp << ',' << 2 + 2 * k << ',' << std::setprecision(6) << discrepancy[name][static_cast<std::size_t>(k)] << '\n';
+        }
+    }
+
+    // Plots.
+    const bool plots = have_gnuplot();
+    if (plots) {
+        for (const auto& o : outcomes) {
+            const fs::path sd = dir / o.name;
+            // One data file per sampler: spp rmse stderr seconds_per_image.
+            std::string curves_spp, curves_time;
+            int style = 1;
+            for (const auto& name : samplers) {
+                std::ofstream d{sd / (name + ".dat")};
+                bool any = false;
+                for (const auto& r : rows)
+                    if (r.scene == o.name && r.sampler == name) {
+                        d << r.spp << ' ' << std::max(r.rmse, 1e-12) << ' ' << r.rmse_stderr << ' ' << r.total_seconds / r.seeds << '\n';
+                        any = true;
+                    }
+                if (!any) continue;
+                const std::string dash = eval::is_nile_config(name) ? "1" : "2";
+                curves_spp += "'" + name + ".dat' using 1:2 with linespoints lw 1.5 dt " + dash + " lc " + std::to_string(style) + " title '" + name + "', ";
+                curves_time += "'" + name + ".dat' using 4:2 with linespoints lw 1.5 dt " + dash + " lc " + std::to_string(style) + " title '" + name + "', ";
+                ++style;
+            }
+            const std::string floor = fmt(o.floor_rmse, 6);
+            std::ofstream g{sd / "plots.gp"};
+            g << "cd '" << sd.string() << "'\n"
+              << "set terminal pngcairo size 900,600 noenhanced\nset logscale xy\nset grid\nset key outside right\n"
+              << "set output 'rmse_vs_spp.png'\nset title '" << o.name << ": RMSE vs spp (reference noise floor dashed)'\n"
+              << "set xlabel 'samples per pixel'\nset ylabel 'RMSE (reference variance subtracted)'\n"
+              << "plot " << curves_spp << floor << " with lines dt 3 lw 2 lc rgb 'black' title 'noise floor'\n"
+              << "set output 'rmse_vs_time.png'\nset title '" << o.name << ": RMSE vs time'\nset xlabel 'seconds per image (wall, "
+              << thread_count() << " threads)'\n"
+              << "plot " << curves_time << floor << " with lines dt 3 lw 2 lc rgb 'black' title 'noise floor'\n"
+              << "unset logscale\nunset grid\nunset key\nunset xlabel\nunset ylabel\nset size ratio -1\nunset xtics\nunset ytics\n"
+              << "set palette defined (-1 'blue', 0 'white', 1 'red')\n";
+            // Error images, spectra and low-spp images next to the reference.
+            const std::size_t count = samplers.size();
+            const std::string err_range = fmt(o.max_error > 0 ? o.max_error : 1, 4);
+            const std::string ref_range = fmt(o.reference_max > 0 ? o.reference_max : 1, 4);
+            const int cols = 4, rowsn = static_cast<int>((count + 3) / 4);
+            g << "set terminal pngcairo size " << 240 * cols << "," << 240 * rowsn << " noenhanced\n"
+              << "set output 'errors.png'\nset multiplot layout " << rowsn << "," << cols << " title 'error (estimate - reference) at "
+              << p.image_spp << " spp, seed 0'\nset yrange [*:*] reverse\n";
+            for (const auto& name : samplers) {
+                if (!fs::exists(sd / (name + "-error.dat"))) continue;
+                g << "set title '" << name << "'\nset cbrange [-" << err_range << ":" << err_range << "]\nplot '" << name << "-error.dat' matrix with image\n";
+            }
+            g << "unset multiplot\nset output 'spectra.png'\nset multiplot layout " << rowsn << "," << cols
+              << " title 'error power spectrum (log10, DC centred), " << p.image_spp << " spp, mean of seeds'\n"
+              << "set palette grey\nset cbrange [*:*]\n";
+            for (const auto& name : samplers) {
+                if (!fs::exists(sd / (name + "-spectrum.dat"))) continue;
+                g << "set title '" << name << "'\nplot '" << name << "-spectrum.dat' matrix using 1:2:(log10($3+1e-12)) with image\n";
+            }
+            g << "unset multiplot\nset output 'images.png'\nset multiplot layout " << (count + 4) / 4 << "," << cols << " title '"
+              << p.image_spp << " spp images next to the reference'\nset palette grey\nset cbrange [0:" << ref_range << "]\n"
+              << "set title 'reference'\nplot 'reference.dat' matrix with image\n";
+            for (const auto& name : samplers) {
+                if (!fs::exists(sd / (name + "-image.dat"))) continue;
+                g << "set title '" << name << "'\nplot '" << name << "-image.dat' matrix with image\n";
+            }
+            g << "unset multiplot\n";
+            g.close();
+            if (!run_gnuplot(sd / "plots.gp")) std::cerr << "nile eval: gnuplot failed on " << (sd / "plots.gp").string() << " (see its .log)\n";
+        }
+        // Discrepancy plot.
+        std::ofstream g{dir / "discrepancy.gp"};
+        g << "cd '" << dir.string() << "'\nset terminal pngcairo size 900,600 noenhanced\nset output 'discrepancy.png'\nset logscale y\nset grid\n"
+          << "set key outside right\nset datafile separator ','\nset title 'generalised L2 discrepancy of per-pixel sets, " << disc_spp
+          << " spp'\nset xlabel 'dimensions (film, then 2D subspaces)'\nset ylabel 'GL2'\nplot ";
+        int style = 1;
+        for (const auto& name : samplers) {
+            g << "'discrepancy.csv' using ($3):(strcol(1) eq '" << name << "' ? $4 : 1/0) with linespoints dt "
+              << (eval::is_nile_config(name) ? 1 : 2) << " lc " << style++ << " title '" << name << "', ";
+        }
+        g << "\n";
+        g.close();
+        run_gnuplot(dir / "discrepancy.gp");
+    } else {
+        std::cerr << "nile eval: gnuplot not found: no plots (install gnuplot-nox; scripts/install-deps does)\n";
+    }
+
+    // The report.
+    std::ofstream md{dir / "report.md"};
+    md << "# nile eval report (" << p.mode << ")\n\n"
+       << "Command: `nile eval" << (opt.scene.empty() ? "" : " --scene " + opt.scene) << (opt.quick ? " --quick" : "")
+       << (opt.full ? " --full" : "") << " --out " << opt.out << "`; " << p.width << "x" << p.height << " pixels, spp 1.."
+       << (1u << p.max_log2_spp) << " (powers of two), " << p.seeds << " seeds, " << thread_count()
+       << " thread(s); wall time " << fmt(seconds_since(t_all), 4) << " s.\n\n"
+       << "RMSE is over the image, against a reference rendered with nile-start at " << p.reference_spp << " spp over "
+       << p.reference_seeds << " seeds of its own; the reference's own variance (the noise floor) is subtracted from each "
+       << "seed's MSE before the square root, and the table gives the mean over seeds ± its standard error. "
+       << "`sampler ns` is the sampler alone (film and every subspace of the scene, one thread); time is the wall time of "
+       << "one image (sampler and simulator, all threads). Columns of results.csv: scene, sampler, spp, rmse, rmse_stderr, "
+       << "sampler_ns_per_sample, total_seconds (all seeds), seconds_per_image, rmse_uncorrected, noise_floor_rmse, seeds, "
+       << "width, height, reference_spp.\n\n";
+    const std::uint64_t top = std::uint64_t{1} << p.max_log2_spp;
+    for (const auto& o : outcomes) {
+        md << "## " << o.name << "\n\nEffects: " << (o.effects.empty() ? "none" : o.effects) << ". Subspaces requested: " << o.subspaces
+           << ". Reference noise floor (RMSE): " << fmt(o.floor_rmse) << (o.reference_cached ? " (cached reference)" : "") << ".\n\n";
+        if (!o.skipped.empty()) {
+            md << "Skipped (the baseline has fewer dimensions than the scene needs):";
+            for (const auto& s : o.skipped) md << ' ' << s;
+            md << "\n\n";
+        }
+        md << "| sampler | RMSE @ " << p.image_spp << " spp | RMSE @ " << top << " spp | slope (log-log, last 4 spp) | sampler ns/sample | s/image @ " << top
+           << " | error low-band ratio @ " << p.image_spp << " spp |\n|---|---|---|---|---|---|---|\n";
+        std::vector<std::pair<double, std::string>> ranking;
+        for (const auto& name : samplers) {
+            std::vector<const result_row*> rs;
+            for (const auto& r : rows)
+                if (r.scene == o.name && r.sampler == name) rs.push_back(&r);
+            if (rs.empty()) continue;
+            const result_row* low = nullptr;
+            for (auto* r : rs)
+                if (r->spp == p.image_spp) low = r;
+            const result_row* hi = rs.back();
+            double slope = 0;
+            if (rs.size() >= 4) {
+                const auto* a = rs[rs.size() - 4];
+                if (a->rmse > 0 && hi->rmse > 0)
+                    slope = std::log(hi->rmse / a->rmse) / std::log(static_cast<double>(hi->spp) / static_cast<double>(a->spp));
+            }
+            md << "| " << name << " | " << (low ? fmt(low->rmse) + " ± " + fmt(low->rmse_stderr, 2) : "-") << " | " << fmt(hi->rmse)
+               << " ± " << fmt(hi->rmse_stderr, 2) << " | " << fmt(slope, 2) << " | " << fmt(hi->sampler_ns, 3) << " | "
+               << fmt(hi->total_seconds / hi->seeds, 3) << " | " << fmt(o.low_band.count(name) ? o.low_band.at(name) : 0, 2) << " |\n";
+            ranking.emplace_back(hi->rmse, name);
+        }
+        std::sort(ranking.begin(), ranking.end());
+        md << "\nRanking at " << top << " spp (lowest RMSE first):";
+        for (const auto& [e, name] : ranking) md << ' ' << name;
+        md << ".\n\n";
+        if (plots)
+            md << "![RMSE vs spp](" << o.name << "/rmse_vs_spp.png)\n![RMSE vs time](" << o.name << "/rmse_vs_time.png)\n\n"
+               << "Error images, their power spectra and " << p.image_spp << "-spp images next to the reference: [errors](" << o.name
+               << "/errors.png), [spectra](" << o.name << "/spectra.png), [images](" << o.name << "/images.png).\n\n";
+    }
+    md << "## Generalised L2 discrepancy of per-pixel sample sets\n\n" << disc_spp << " samples per pixel, the film then "
+       << disc_pairs << " 2D subspaces (NILE: the element on SZ dimensions 0.." << disc_pairs - 1
+       << "; baselines: dimensions 0.." << 2 * disc_pairs - 1 << "), Hickernell's GL2, averaged over pixels and seeds.\n\n| sampler |";
+    for (int k = 0; k <= disc_pairs; ++k) md << ' ' << 2 + 2 * k << "D |";
+    md << "\n|---|";
+    for (int k = 0; k <= disc_pairs; ++k) md << "---|";
+    md << '\n';
+    for (const auto& name : samplers) {
+        md << "| " << name << " |";
+        for (double v : discrepancy[name]) md << ' ' << fmt(v) << " |";
+        md << '\n';
+    }
+    if (plots) md << "\n![discrepancy](discrepancy.png)\n";
+    md.close();
+
+    std::cout << "nile eval: " << rows.size() << " rows in " << (dir / "results.csv").string() << "; report: "
+              << (dir / "report.md").string() << " (" << fmt(seconds_since(t_all), 4) << " s)\n";
+    return exit_ok;
+}
+
+int run_eval_checked(const options& opt) {
+    try {
+        return run_eval(opt);
+    } catch (const eval::scene_error& e) {
+        std::cerr << e.what() << '\n'; // FILE:LINE:COL: error: MESSAGE
+        return exit_input_error;
+    }
+}
+
+} // namespace
+
+action add_eval_command(CLI::App& app) {
+    auto opt = std::make_shared<options>();
+    auto* cmd = app.add_subcommand("eval", "Accuracy versus time: render scenes with every sampler and write a report");
+    cmd->add_option("--scene", opt->scene, "a built-in scene name or a .scene file (default: every built-in scene)");
+    auto* quick = cmd->add_flag("--quick", opt->quick, "a small run: 16x16 pixels, spp up to 64, 4 seeds (default: 32x32, spp up to 256, 4 seeds)");
+    auto* full = cmd->add_flag("--full", opt->full, "a large run: 64x64 pixels, spp up to 4096, 16 seeds");
+    quick->excludes(full);
+    cmd->add_option("--out", opt->out, "the output folder (default nile-eval)");
+    return [opt] { return run_eval_checked(*opt); };
+}
+
+} // namespace nile::cli

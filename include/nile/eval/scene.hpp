@@ -1,0 +1,417 @@
+// Scenes for the evaluation (docs/SCENES.md): a small line-based file format that lists geometry,
+// materials and effects. Each effect requests named subspaces from the sampler; the simulator
+// (eval/simulator.hpp) asks for exactly those and nothing else. Parse errors throw scene_error,
+// whose message reads `FILE:LINE:COL: error: MESSAGE` at the offending token.
+#pragma once
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+namespace nile::eval {
+
+struct vec3 {
+    double x = 0, y = 0, z = 0;
+    friend constexpr vec3 operator+(vec3 a, vec3 b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+    friend constexpr vec3 operator-(vec3 a, vec3 b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+    friend constexpr vec3 operator*(double s, vec3 a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
+    friend constexpr vec3 operator-(vec3 a) noexcept { return {-a.x, -a.y, -a.z}; }
+};
+constexpr double dot(vec3 a, vec3 b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }
+constexpr vec3 cross(vec3 a, vec3 b) noexcept {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline double length(vec3 a) noexcept { return std::sqrt(dot(a, a)); }
+inline vec3 normalize(vec3 a) noexcept { return (1.0 / length(a)) * a; }
+
+/// `FILE:LINE:COL: error: MESSAGE`, positions 1-based, the column in bytes.
+class scene_error : public std::runtime_error {
+public:
+    scene_error(const std::string& file, int line, int column, const std::string& message)
+        : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message),
+          file_{file}, line_{line}, column_{column} {}
+    const std::string& file() const noexcept { return file_; }
+    int line() const noexcept { return line_; }
+    int column() const noexcept { return column_; }
+
+private:
+    std::string file_;
+    int line_, column_;
+};
+
+enum class material_kind { diffuse, glossy, emit, checker, emit_checker };
+
+struct material {
+    std::string name;
+    material_kind kind = material_kind::diffuse;
+    double albedo = 0.5;    // diffuse, glossy; checker: the first colour
+    double albedo2 = 0.5;   // checker: the second colour
+    double exponent = 1;    // glossy: the Phong exponent
+    double radiance = 0;    // emit; emit_checker: the first radiance
+    double radiance2 = 0;   // emit_checker: the second radiance
+    double size = 1;        // checker: the cell size in world units
+};
+
+enum class shape_kind { sphere, plane, quad, triangle };
+
+struct shape {
+    shape_kind kind = shape_kind::sphere;
+    vec3 a, b, c;          // sphere: centre a; plane: point a, normal b; quad: corner a, edges b, c; triangle: a, b, c
+    double radius = 0;     // sphere
+    vec3 velocity;         // sphere with motion: centre(t) = a + (t - 1/2) velocity
+    int material = 0;
+    int light = -1;        // the light this shape is, or -1
+};
+
+/// What the simulator expects a subspace's value to be; a sampler whose element gives another
+/// domain maps a unit-square value onto it (eval/warp.hpp).
+enum class domain { unit1, square, disc, triangle };
+
+/// One named subspace the scene requests: a scalar (count 1, no index) or an array `name[k]`.
+struct subspace {
+    std::string name;
+    domain kind = domain::square;
+    int count = 1;
+    bool array = false;
+};
+
+enum class film_filter { none, box, tent };
+
+struct area_light {
+    std::string name;
+    int shape = 0;          // index into scene::shapes (a quad or a triangle)
+    double radiance = 1;
+    int subspace = 0;       // index into scene::subspaces
+};
+
+struct scene {
+    std::string name;
+    std::string text;       // the file's text (for cache keys)
+    vec3 eye{0, 0, 0}, target{0, 0, -1};
+    double fov_degrees = 40;
+    double sky = 0;
+    std::vector<material> materials;
+    std::vector<shape> shapes;
+    std::vector<area_light> lights;
+
+    // Effects.
+    film_filter film = film_filter::none;
+    bool lens = false;
+    double lens_radius = 0, focus_distance = 1;
+    bool motion = false;
+    int bounces = 0;
+
+    // The subspaces the effects request, and where each effect's lives in `subspaces` (-1: absent).
+    std::vector<subspace> subspaces;
+    int lens_subspace = -1, time_subspace = -1, bounce_subspace = -1;
+
+    /// The number of path vertices that scatter or gather light: 1 + bounces.
+    int vertices() const noexcept { return 1 + bounces; }
+    std::vector<std::string> effects() const {
+        std::vector<std::string> out;
+        if (film != film_filter::none) out.push_back(film == film_filter::box ? "film(box)" : "film(tent)");
+        if (lens) out.push_back("lens");
+        if (motion) out.push_back("motion");
+        for (const auto& l : lights)
+            out.push_back(std::string{"light:"} + (shapes[static_cast<std::size_t>(l.shape)].kind == shape_kind::quad ? "quad" : "triangle"));
+        if (bounces > 0) out.push_back("bounces " + std::to_string(bounces));
+        return out;
+    }
+};
+
+inline constexpr int max_bounces = 64;
+
+namespace detail {
+
+struct token {
+    std::string_view text;
+    int column;
+};
+
+class line_parser {
+public:
+    line_parser(const std::string& file, int line, std::vector<token> tokens)
+        : file_{file}, line_{line}, tokens_{std::move(tokens)} {}
+
+    [[noreturn]] void fail(std::size_t i, const std::string& message) const {
+        const int column = i < tokens_.size() ? tokens_[i].column
+                                              : (tokens_.empty() ? 1 : tokens_.back().column + static_cast<int>(tokens_.back().text.size()));
+        throw scene_error(file_, line_, column, message);
+    }
+    std::size_t size() const noexcept { return tokens_.size(); }
+    std::string_view at(std::size_t i) const {
+        if (i >= tokens_.size()) fail(i, "'" + std::string{tokens_[0].text} + "' needs more arguments");
+        return tokens_[i].text;
+    }
+    double number(std::size_t i) const {
+        const std::string_view t = at(i);
+        double v = 0;
+        const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+        if (ec != std::errc{} || end != t.data() + t.size() || !std::isfinite(v))
+            fail(i, "expected a number, found '" + std::string{t} + "'");
+        return v;
+    }
+    double positive(std::size_t i) const {
+        const double v = number(i);
+        if (!(v > 0)) fail(i, "expected a positive number, found '" + std::string{at(i)} + "'");
+        return v;
+    }
+    double unit(std::size_t i) const {
+        const double v = number(i);
+        if (v < 0 || v > 1) fail(i, "expected a number in [0, 1], found '" + std::string{at(i)} + "'");
+        return v;
+    }
+    vec3 point(std::size_t i) const { return {number(i), number(i + 1), number(i + 2)}; }
+    void end(std::size_t n) const {
+        if (tokens_.size() > n) fail(n, "unexpected '" + std::string{tokens_[n].text} + "' after '" + std::string{tokens_[0].text} + "'");
+        if (tokens_.size() < n) fail(tokens_.size(), "'" + std::string{tokens_[0].text} + "' needs " + std::to_string(n - 1) + " arguments");
+    }
+
+private:
+    const std::string& file_;
+    int line_;
+    std::vector<token> tokens_;
+};
+
+inline bool is_identifier(std::string_view s) {
+    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+    for (char ch : s)
+        if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_')) return false;
+    return true;
+}
+
+} // namespace detail
+
+/// Parses a scene file's text; `file` names it in messages and `default_name` is the scene's name
+/// unless a `scene NAME` line gives one.
+inline scene parse_scene(std::string_view text, const std::string& file, const std::string& default_name) {
+    scene sc;
+    sc.name = default_name;
+    sc.text = std::string{text};
+    bool have_camera = false, have_scene = false, have_bounces = false;
+    int film_line = 0, lens_line = 0, motion_line = 0;
+    struct pending_velocity {
+        int line, column;
+    };
+    std::vector<pending_velocity> velocities;
+
+    int line_number = 0;
+    std::size_t pos = 0;
+    while (pos <= text.size()) {
+        std::size_t eol = text.find('\n', pos);
+        if (eol == std::string_view::npos) eol = text.size();
+        std::string_view line = text.substr(pos, eol - pos);
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        ++line_number;
+        pos = eol + 1;
+        if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+
+        std::vector<detail::token> tokens;
+        for (std::size_t i = 0; i < line.size();) {
+            if (line[i] == ' ' || line[i] == '\t') { ++i; continue; }
+            std::size_t j = i;
+            while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
+            tokens.push_back({line.substr(i, j - i), static_cast<int>(i) + 1});
+            i = j;
+        }
+        if (tokens.empty()) continue;
+        const detail::line_parser p{file, line_number, tokens};
+        const std::string_view key = p.at(0);
+
+        auto find_material = [&](std::size_t i) {
+            const std::string_view name = p.at(i);
+            for (std::size_t k = 0; k < sc.materials.size(); ++k)
+                if (sc.materials[k].name == name) return static_cast<int>(k);
+            p.fail(i, "unknown material '" + std::string{name} + "' (define it with a 'material' line first)");
+        };
+
+        if (key == "scene") {
+            if (have_scene) p.fail(0, "duplicate 'scene' line");
+            if (!detail::is_identifier(p.at(1))) p.fail(1, "a scene name is an identifier");
+            p.end(2);
+            sc.name = std::string{p.at(1)};
+            have_scene = true;
+        } else if (key == "camera") {
+            if (have_camera) p.fail(0, "duplicate 'camera' line");
+            p.end(8);
+            sc.eye = p.point(1);
+            sc.target = p.point(4);
+            sc.fov_degrees = p.positive(7);
+            if (sc.fov_degrees >= 180) p.fail(7, "the field of view must be below 180 degrees");
+            if (length(sc.target - sc.eye) == 0) p.fail(4, "the camera looks at its own position");
+            have_camera = true;
+        } else if (key == "sky") {
+            p.end(2);
+            sc.sky = p.number(1);
+            if (sc.sky < 0) p.fail(1, "radiance must not be negative");
+        } else if (key == "material") {
+            const std::string_view name = p.at(1);
+            if (!detail::is_identifier(name)) p.fail(1, "a material name is an identifier");
+            for (const auto& m : sc.materials)
+                if (m.name == name) p.fail(1, "duplicate material '" + std::string{name} + "'");
+            material m;
+            m.name = std::string{name};
+            const std::string_view kind = p.at(2);
+            if (kind == "diffuse") {
+                p.end(4);
+                m.kind = material_kind::diffuse;
+                m.albedo = p.unit(3);
+            } else if (kind == "glossy") {
+                p.end(5);
+                m.kind = material_kind::glossy;
+                m.albedo = p.unit(3);
+                m.exponent = p.positive(4);
+            } else if (kind == "emit") {
+                p.end(4);
+                m.kind = material_kind::emit;
+                m.radiance = p.number(3);
+                if (m.radiance < 0) p.fail(3, "radiance must not be negative");
+            } else if (kind == "emitchecker") {
+                p.end(6);
+                m.kind = material_kind::emit_checker;
+                m.radiance = p.number(3);
+                m.radiance2 = p.number(4);
+                if (m.radiance < 0) p.fail(3, "radiance must not be negative");
+                if (m.radiance2 < 0) p.fail(4, "radiance must not be negative");
+                m.size = p.positive(5);
+            } else if (kind == "checker") {
+                p.end(6);
+                m.kind = material_kind::checker;
+                m.albedo = p.unit(3);
+                m.albedo2 = p.unit(4);
+                m.size = p.positive(5);
+            } else {
+                p.fail(2, "unknown material kind '" + std::string{kind} + "' (diffuse, glossy, emit, checker, emitchecker)");
+            }
+            sc.materials.push_back(m);
+        } else if (key == "sphere") {
+            shape s;
+            s.kind = shape_kind::sphere;
+            s.a = p.point(1);
+            s.radius = p.positive(4);
+            s.material = find_material(5);
+            if (p.size() > 6) {
+                if (p.at(6) != "velocity") p.fail(6, "unexpected '" + std::string{p.at(6)} + "' (did you mean 'velocity'?)");
+                p.end(10);
+                s.velocity = p.point(7);
+                velocities.push_back({line_number, tokens[6].column});
+            }
+            sc.shapes.push_back(s);
+        } else if (key == "plane") {
+            p.end(8);
+            shape s;
+            s.kind = shape_kind::plane;
+            s.a = p.point(1);
+            s.b = p.point(4);
+            if (length(s.b) == 0) p.fail(4, "a plane's normal must not be zero");
+            s.b = normalize(s.b);
+            s.material = find_material(7);
+            sc.shapes.push_back(s);
+        } else if (key == "quad" || key == "triangle") {
+            p.end(11);
+            shape s;
+            s.kind = key == "quad" ? shape_kind::quad : shape_kind::triangle;
+            s.a = p.point(1);
+            s.b = p.point(4);
+            s.c = p.point(7);
+            const vec3 n = s.kind == shape_kind::quad ? cross(s.b, s.c) : cross(s.b - s.a, s.c - s.a);
+            if (length(n) == 0) p.fail(1, "a degenerate " + std::string{key});
+            s.material = find_material(10);
+            sc.shapes.push_back(s);
+        } else if (key == "film") {
+            if (film_line) p.fail(0, "duplicate effect 'film' (first on line " + std::to_string(film_line) + ")");
+            p.end(2);
+            if (p.at(1) == "box") sc.film = film_filter::box;
+            else if (p.at(1) == "tent") sc.film = film_filter::tent;
+            else p.fail(1, "unknown pixel filter '" + std::string{p.at(1)} + "' (box, tent)");
+            film_line = line_number;
+        } else if (key == "lens") {
+            if (lens_line) p.fail(0, "duplicate effect 'lens' (first on line " + std::to_string(lens_line) + ")");
+            p.end(3);
+            sc.lens = true;
+            sc.lens_radius = p.positive(1);
+            sc.focus_distance = p.positive(2);
+            lens_line = line_number;
+        } else if (key == "motion") {
+            if (motion_line) p.fail(0, "duplicate effect 'motion' (first on line " + std::to_string(motion_line) + ")");
+            p.end(1);
+            sc.motion = true;
+            motion_line = line_number;
+        } else if (key == "bounces") {
+            if (have_bounces) p.fail(0, "duplicate effect 'bounces'");
+            p.end(2);
+            const double n = p.number(1);
+            if (n < 1 || n > max_bounces || n != std::floor(n))
+                p.fail(1, "bounces must be an integer in [1, " + std::to_string(max_bounces) + "]");
+            sc.bounces = static_cast<int>(n);
+            have_bounces = true;
+        } else if (key == "light") {
+            const std::string_view name = p.at(1);
+            if (!detail::is_identifier(name)) p.fail(1, "a light's subspace name is an identifier");
+            if (name == "film" || name == "lens" || name == "time" || name == "bounce")
+                p.fail(1, "'" + std::string{name} + "' is the subspace of another effect");
+            for (const auto& l : sc.lights)
+                if (l.name == name) p.fail(1, "duplicate light '" + std::string{name} + "'");
+            const std::string_view kind = p.at(2);
+            if (kind != "quad" && kind != "triangle") p.fail(2, "a light is a quad or a triangle, not '" + std::string{kind} + "'");
+            p.end(13);
+            shape s;
+            s.kind = kind == "quad" ? shape_kind::quad : shape_kind::triangle;
+            s.a = p.point(3);
+            s.b = p.point(6);
+            s.c = p.point(9);
+            const vec3 n = s.kind == shape_kind::quad ? cross(s.b, s.c) : cross(s.b - s.a, s.c - s.a);
+            if (length(n) == 0) p.fail(3, "a degenerate light " + std::string{kind});
+            area_light l;
+            l.name = std::string{name};
+            l.radiance = p.number(12);
+            if (l.radiance < 0) p.fail(12, "radiance must not be negative");
+            material m;
+            m.name = "<light " + l.name + ">";
+            m.kind = material_kind::emit;
+            m.radiance = l.radiance;
+            sc.materials.push_back(m);
+            s.material = static_cast<int>(sc.materials.size() - 1);
+            s.light = static_cast<int>(sc.lights.size());
+            l.shape = static_cast<int>(sc.shapes.size());
+            sc.shapes.push_back(s);
+            sc.lights.push_back(l);
+        } else {
+            p.fail(0, "unknown keyword '" + std::string{key} +
+                          "' (scene, camera, sky, material, sphere, plane, quad, triangle, film, lens, motion, light, bounces)");
+        }
+    }
+    if (!have_camera) throw scene_error(file, 1, 1, "the scene has no 'camera' line");
+    if (!sc.motion && !velocities.empty())
+        throw scene_error(file, velocities.front().line, velocities.front().column,
+                          "a moving sphere needs the 'motion' effect (nothing the scene does not ask for is simulated)");
+
+    // The subspaces, in the order the samplers lay them out.
+    if (sc.lens) {
+        sc.lens_subspace = static_cast<int>(sc.subspaces.size());
+        sc.subspaces.push_back({"lens", domain::disc, 1, false});
+    }
+    if (sc.motion) {
+        sc.time_subspace = static_cast<int>(sc.subspaces.size());
+        sc.subspaces.push_back({"time", domain::unit1, 1, false});
+    }
+    for (auto& l : sc.lights) {
+        l.subspace = static_cast<int>(sc.subspaces.size());
+        const bool tri = sc.shapes[static_cast<std::size_t>(l.shape)].kind == shape_kind::triangle;
+        sc.subspaces.push_back({l.name, tri ? domain::triangle : domain::square, sc.vertices(), sc.bounces > 0});
+    }
+    if (sc.bounces > 0) {
+        sc.bounce_subspace = static_cast<int>(sc.subspaces.size());
+        sc.subspaces.push_back({"bounce", domain::square, sc.bounces, true});
+    }
+    return sc;
+}
+
+} // namespace nile::eval

@@ -1,0 +1,14 @@
+# nile eval: the command line, scene errors, and the harness on a tiny scene.
+nile_cli_test(eval_help EXIT 0 STDOUT "--scene.*--quick.*--full.*--out" ARGS eval --help)
+nile_cli_test(eval_listed EXIT 0 STDOUT "eval" ARGS --help)
+nile_cli_test(eval_quick_and_full EXIT 2 STDERR "Usage" ARGS eval --quick --full)
+nile_cli_test(eval_unknown_option EXIT 2 STDERR "Usage" ARGS eval --bogus)
+nile_cli_test(eval_scene_without_value EXIT 2 STDERR "Usage" ARGS eval --scene)
+nile_cli_test(eval_unknown_scene EXIT 1 STDERR "no built-in scene 'no_such_scene'.*deep" ARGS eval --scene no_such_scene --out ${CMAKE_CURRENT_BINARY_DIR}/eval-none)
+nile_cli_test(eval_bad_scene EXIT 1 STDERR "bad_effect.scene:3:6: error: unknown pixel filter 'gauss'"
+  ARGS eval --quick --scene tests/cli/scenes/bad_effect.scene --out ${CMAKE_CURRENT_BINARY_DIR}/eval-bad)
+
+add_test(NAME cli.eval_quick_tiny
+  COMMAND ${CMAKE_COMMAND} -DNILE=$<TARGET_FILE:nile_cli> -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/scenes/tiny.scene
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/eval-tiny -P ${CMAKE_CURRENT_SOURCE_DIR}/eval_run.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
