@@ -32,4 +32,11 @@ inline constexpr std::uint64_t zindex_spp = 8, zindex_samples = 16;
 // Film positions: every within-pixel sample for these log2 spp, jitter key hash_combine(seed, s).
 inline constexpr std::array<int, 3> film_log2_spp{0, 3, 4};
 
+// Elements (golden_elements.hpp): V = SZ dimension element_dimension (and the next, for the O2
+// pair) at indices 0 .. element_samples - 1 and then `indices`, under the context of a spp 16
+// sampler with `seed` for that dimension.
+inline constexpr int element_dimension = 0;
+inline constexpr std::uint64_t element_samples = 16;
+inline constexpr int element_log2_spp = 4;
+
 } // namespace nile::golden

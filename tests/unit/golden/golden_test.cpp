@@ -1,8 +1,9 @@
 // Golden values: the first values of every baseline, both sequences, every scrambler, the Z-index,
-// film positions and the hashes, for fixed seeds, stored under a version tag (golden_data.hpp).
+// film positions, the hashes and every element, for fixed seeds, stored under a version tag (golden_data.hpp).
 // Any unintended change to a sequence fails here; an intentional one regenerates the data with
 // scripts/regenerate-golden, bumps the version and records it in CHANGELOG.md.
 #include "unit/golden/golden_data.hpp"
+#include "unit/golden/golden_elements.hpp"
 #include "unit/golden/golden_inputs.hpp"
 
 #include "nile/baseline/by_name.hpp"
@@ -125,6 +126,20 @@ TEST(Golden, ZIndexFilmAndHashes) {
         hashes.push_back(nile::mix32(static_cast<std::uint32_t>(i)));
     }
     expect_golden(hashes, g::hashes, "hashes");
+}
+
+TEST(Golden, Elements) {
+    const auto elements = g::all_element_values();
+    ASSERT_EQ(elements.size(), g::element_names.size());
+    for (std::size_t k = 0; k < elements.size(); ++k) {
+        ASSERT_EQ(elements[k].name, g::element_names[k]);
+        const std::size_t first = g::element_offsets[k];
+        const std::size_t end = k + 1 < elements.size() ? g::element_offsets[k + 1] : g::elements.size();
+        const std::vector<std::uint32_t> stored(g::elements.begin() + static_cast<std::ptrdiff_t>(first),
+                                                g::elements.begin() + static_cast<std::ptrdiff_t>(end));
+        EXPECT_EQ(elements[k].words, stored)
+            << "element " << elements[k].name << " (golden version " << g::version << ")";
+    }
 }
 
 // The changelog's newest golden entry names the version the data carries, so a regeneration

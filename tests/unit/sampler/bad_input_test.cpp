@@ -1,0 +1,103 @@
+// Misuse of the sampler API and what the user sees (docs/BAD_INPUT.md, "C++ API: samplers"): each
+// error names what was wrong, so a user can tell a typo from a spp that no longer fits.
+#include "nile/load.hpp"
+#include "nile/runtime/spec_parser.hpp"
+#include "nile/sampler/sampler.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+constexpr char demo_text[] = R"nile(sampler demo {
+  spp 16;
+  dim 0 = start as light;
+  dim 2 = cmj as area;
+  dims 16..19 = start as bounce;
+})nile";
+using demo = nile::sampler<demo_text>;
+
+/// The message of the exception `f` throws as E ("" if it throws nothing).
+template <class E, class F>
+std::string message_of(F&& f) {
+    try {
+        f();
+    } catch (const E& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(SamplerBadInput, UnknownNamesAreNamedInTheMessage) {
+    const nile::dynamic_sampler d{nile::load_text(demo_text), nile::image{2, 2}};
+    const auto smp = d.pixel(1, 1).sample(3);
+    EXPECT_NE(message_of<std::invalid_argument>([&] { (void)smp.get("lens"); }).find("'lens'"),
+              std::string::npos);
+    EXPECT_NE(message_of<std::invalid_argument>([&] { (void)smp.get("lens", 0); }).find("'lens'"),
+              std::string::npos);
+    EXPECT_NE(
+        message_of<std::invalid_argument>([&] { (void)smp.get("bounce"); }).find("is an array"),
+        std::string::npos);
+    EXPECT_NE(
+        message_of<std::invalid_argument>([&] { (void)smp.get("light", 0); }).find("not an array"),
+        std::string::npos);
+    // Names are exact: no case folding, no prefix match, no brackets in the name.
+    for (const char* name : {"Light", "ligh", "light ", "bounce[0]", "d0", ""})
+        EXPECT_THROW((void)smp.get(name), std::invalid_argument) << name;
+}
+
+TEST(SamplerBadInput, ArrayIndexBeyondTheArrayNamesTheArraySize) {
+    const demo t{nile::image{2, 2}};
+    const nile::dynamic_sampler d{nile::load_text(demo_text), nile::image{2, 2}};
+    const std::string typed =
+        message_of<std::out_of_range>([&] { (void)t.pixel(0, 0).sample(0).get<"bounce">(4); });
+    const std::string dynamic =
+        message_of<std::out_of_range>([&] { (void)d.pixel(0, 0).sample(0).get("bounce", 4); });
+    EXPECT_NE(typed.find("4-element"), std::string::npos) << typed;
+    EXPECT_NE(dynamic.find("4-element"), std::string::npos) << dynamic;
+    EXPECT_THROW((void)t.pixel(0, 0).sample(0).get<"bounce">(~std::size_t{0}), std::out_of_range);
+}
+
+TEST(SamplerBadInput, SppOverrideBreakingTheBitBudgetNamesTheBudget) {
+    // CMJ's order and code digits, ceil(m / 2) each, must fit its 16: spp 2^16 fits, 2^17 does not.
+    EXPECT_NO_THROW((demo{nile::image{2, 2}, 0, nile::samples_per_pixel{1u << 16}}));
+    const std::string typed = message_of<std::invalid_argument>([] {
+        (void)demo{nile::image{2, 2}, 0, nile::samples_per_pixel{1u << 17}};
+    });
+    const std::string dynamic = message_of<std::invalid_argument>([] {
+        (void)nile::dynamic_sampler{nile::load_text(demo_text), nile::image{2, 2}, 0,
+                                    nile::samples_per_pixel{1u << 17}};
+    });
+    EXPECT_NE(typed.find("bit budget"), std::string::npos) << typed;
+    EXPECT_NE(typed.find("line 4"), std::string::npos) << typed; // the cmj binding
+    EXPECT_EQ(typed, dynamic);
+    // Not a power of two, or beyond 2^20: the spp itself is named.
+    for (const std::uint64_t spp : {std::uint64_t{0}, std::uint64_t{12}, std::uint64_t{1} << 21})
+        EXPECT_NE(message_of<std::invalid_argument>([&] {
+                      (void)demo{nile::image{2, 2}, 0, nile::samples_per_pixel{spp}};
+                  }).find("spp " + std::to_string(spp)),
+                  std::string::npos)
+            << spp;
+}
+
+TEST(SamplerBadInput, PixelsOutsideTheImageAndSamplesPastTheIndexAreOutOfRange) {
+    const demo t{nile::image{3, 2}};
+    const nile::dynamic_sampler d{nile::load_text(demo_text), nile::image{3, 2}};
+    EXPECT_THROW((void)t.pixel(3, 0), std::out_of_range);
+    EXPECT_THROW((void)t.pixel(0, 2), std::out_of_range);
+    EXPECT_THROW((void)d.pixel(3, 0), std::out_of_range);
+    EXPECT_THROW((void)d.pixel(0, 2), std::out_of_range);
+    EXPECT_THROW((void)t.pixel(2, 1).sample(~std::uint64_t{0}), std::out_of_range);
+    EXPECT_THROW((void)d.pixel(2, 1).sample(~std::uint64_t{0}), std::out_of_range);
+    EXPECT_THROW((demo{nile::image{0, 2}}), std::invalid_argument);
+}
+
+TEST(SamplerBadInput, ADynamicSpecNeedsAValidAst) {
+    const nile::spec::spec_ast bad = nile::runtime::parse_spec("sampler s { dim 0 = strat; }");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_THROW((void)nile::dynamic_spec{bad}, std::invalid_argument);
+}
+
+} // namespace
