@@ -24,9 +24,10 @@ struct usage_error : std::runtime_error {
 
 using action = std::function<int()>;
 
-/// A validator for options that take an unsigned 64-bit integer: CLI11 alone would wrap "-1" and
-/// saturate values past 2^64 - 1, silently giving another number.
-inline CLI::Validator unsigned_64() {
+/// A transform for options that take an unsigned integer, read in decimal: CLI11 alone would wrap
+/// "-1", saturate values past 2^64 - 1 and read "010" as octal, silently giving another number.
+/// It rewrites the text in canonical decimal, which CLI11 then converts unchanged.
+inline CLI::Validator unsigned_decimal() {
     return CLI::Validator(
         [](std::string& text) -> std::string {
             std::uint64_t value = 0;
@@ -34,9 +35,10 @@ inline CLI::Validator unsigned_64() {
             const auto [at, ec] = std::from_chars(text.data(), end, value);
             if (text.empty() || ec != std::errc{} || at != end)
                 return "'" + text + "' is not an integer in [0, 2^64 - 1]";
+            text = std::to_string(value);
             return {};
         },
-        "UINT64");
+        "UINT");
 }
 
 action add_matrices_command(CLI::App& app);

@@ -143,13 +143,19 @@ action add_sample_command(CLI::App& app) {
     opt->dims_given = cmd->add_option("--dims", opt->dims, "baselines: dimensions per sample (columns d0..d<D-1>)")
                           ->check(CLI::NonNegativeNumber)
                           ->needs(baseline);
-    cmd->add_option("--width", opt->width, "image width")->required()->check(CLI::Range(1u, max_image_side));
-    cmd->add_option("--height", opt->height, "image height")->required()->check(CLI::Range(1u, max_image_side));
+    cmd->add_option("--width", opt->width, "image width")
+        ->required()
+        ->transform(unsigned_decimal())
+        ->check(CLI::Range(1u, max_image_side));
+    cmd->add_option("--height", opt->height, "image height")
+        ->required()
+        ->transform(unsigned_decimal())
+        ->check(CLI::Range(1u, max_image_side));
     opt->spp_given = cmd->add_option("--spp", opt->spp, "samples per pixel, a power of two <= 2^20 (replaces the spec's)")
-                         ->check(unsigned_64());
-    opt->seed_given = cmd->add_option("--seed", opt->seed, "seed (replaces the spec's)")->check(unsigned_64());
+                         ->transform(unsigned_decimal());
+    opt->seed_given = cmd->add_option("--seed", opt->seed, "seed (replaces the spec's)")->transform(unsigned_decimal());
     cmd->add_option("--passes", opt->passes, "passes of spp samples per pixel")
-        ->check(unsigned_64() & CLI::PositiveNumber)
+        ->transform(unsigned_decimal())->check(CLI::PositiveNumber)
         ->capture_default_str();
     cmd->add_option("--region", opt->region, "only pixels X0 <= px < X1, Y0 <= py < Y1")->delimiter(',')->expected(4);
 

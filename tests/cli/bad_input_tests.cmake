@@ -58,3 +58,7 @@ nile_cli_test(bad.matrices_index_bits_not_a_number EXIT 2 STDOUT "^$" STDERR "--
   ARGS matrices --sequence sz --dims 2 --index-bits abc)
 # General
 nile_cli_test(bad.option_without_command EXIT 2 STDOUT "^$" STDERR "Usage" ARGS --bogus)
+# Integers are decimal: a leading zero is not octal, a 0x prefix is not hexadecimal.
+nile_cli_test(sample_leading_zero_is_decimal EXIT 0 LINES 11
+  ARGS sample --baseline zsz --width 1 --height 1 --spp 1 --passes 010)
+nile_cli_test(bad.sample_hex_width EXIT 2 STDERR "'0x2' is not an integer" ARGS sample --baseline zsz --width 0x2 --height 1)
