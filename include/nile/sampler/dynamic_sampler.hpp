@@ -42,25 +42,38 @@ struct subspace_entry {
     bool pair;
 };
 
+/// The label of element k of binding b: its name, `d<dim>` without one, `[k]` for arrays.
+inline std::string subspace_label(const spec::binding& b, std::size_t k) {
+    // Appended piece by piece: g++ 12 warns spuriously (-Wrestrict) on "literal" + string.
+    std::string label{b.named ? b.subspace.view() : std::string_view{"d"}};
+    if (!b.named) label += std::to_string(element_dimension(b, k));
+    if (is_array(b)) {
+        label += '[';
+        label += std::to_string(k);
+        label += ']';
+    }
+    return label;
+}
+
 /// Every subspace of a spec in binding order, arrays element by element.
 inline std::vector<subspace_entry> list_subspaces(const spec::spec_ast& ast) {
     std::vector<subspace_entry> out;
     for (std::size_t i = 0; i < ast.binding_count; ++i) {
         const spec::binding& b = ast.bindings[i];
-        const bool pair = spec::detail::is_pair_target(b.target);
-        for (std::size_t k = 0; k < element_count(b); ++k) {
-            // Appended piece by piece: g++ 12 warns spuriously (-Wrestrict) on "literal" + string.
-            std::string label{b.named ? b.subspace.view() : std::string_view{"d"}};
-            if (!b.named) label += std::to_string(element_dimension(b, k));
-            if (is_array(b)) {
-                label += '[';
-                label += std::to_string(k);
-                label += ']';
-            }
-            out.push_back({std::move(label), static_cast<int>(i), k, pair});
-        }
+        for (std::size_t k = 0; k < element_count(b); ++k)
+            out.push_back({subspace_label(b, k), static_cast<int>(i), k, spec::detail::is_pair_target(b.target)});
     }
     return out;
+}
+
+/// Throws std::invalid_argument unless `entry` is one list_subspaces(ast) gives: an entry of
+/// another spec must not index this one's bindings.
+inline void check_entry(const spec::spec_ast& ast, const subspace_entry& entry) {
+    const bool fits = entry.binding >= 0 && static_cast<std::size_t>(entry.binding) < ast.binding_count &&
+                      entry.index < element_count(ast.bindings[entry.binding]) &&
+                      entry.pair == spec::detail::is_pair_target(ast.bindings[entry.binding].target) &&
+                      entry.label == subspace_label(ast.bindings[entry.binding], entry.index);
+    if (!fits) throw std::invalid_argument("nile: subspace entry '" + entry.label + "' is not one of this spec's");
 }
 
 class dynamic_sampler {
@@ -102,6 +115,7 @@ public:
 
         /// The subspace a list_subspaces entry names.
         any_value get(const subspace_entry& entry) const {
+            check_entry(sampler_->ast(), entry);
             const spec::binding& b = sampler_->ast().bindings[entry.binding];
             return sampler_->evaluate({entry.binding, 0, element_count(b), entry.pair}, entry.index, n_);
         }

@@ -97,6 +97,7 @@ public:
 
         /// Any subspace, chosen at run time (for tools that list a spec's subspaces).
         any_value get(const subspace_entry& entry) const {
+            check_entry(ast, entry);
             return dispatch(entry, std::make_index_sequence<ast.binding_count>{});
         }
 

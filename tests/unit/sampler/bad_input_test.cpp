@@ -94,6 +94,29 @@ TEST(SamplerBadInput, PixelsOutsideTheImageAndSamplesPastTheIndexAreOutOfRange) 
     EXPECT_THROW((demo{nile::image{0, 2}}), std::invalid_argument);
 }
 
+TEST(SamplerBadInput, ForeignSubspaceEntriesAreRejected) {
+    const demo typed{nile::image{2, 2}};
+    const nile::dynamic_sampler dynamic{nile::load_text(demo_text), nile::image{2, 2}};
+    const auto own = nile::list_subspaces(dynamic.ast());
+    const auto other = nile::list_subspaces(nile::load_text("sampler other { dim 0 = start as lens; dims 2, 3 = o2; }").ast());
+    const auto typed_sample = typed.pixel(1, 1).sample(3);
+    const auto dynamic_sample = dynamic.pixel(1, 1).sample(3);
+    for (const auto& entry : own) {
+        EXPECT_NO_THROW((void)typed_sample.get(entry));
+        EXPECT_NO_THROW((void)dynamic_sample.get(entry));
+    }
+    for (const auto& entry : other) { // same binding numbers, other names or shapes
+        EXPECT_NE(message_of<std::invalid_argument>([&] { (void)typed_sample.get(entry); }), "") << entry.label;
+        EXPECT_NE(message_of<std::invalid_argument>([&] { (void)dynamic_sample.get(entry); }), "") << entry.label;
+    }
+    nile::subspace_entry beyond = own.back();
+    beyond.binding = 7;
+    EXPECT_THROW((void)dynamic_sample.get(beyond), std::invalid_argument);
+    beyond = own.back();
+    beyond.index = 4; // bounce[3] is the last
+    EXPECT_THROW((void)typed_sample.get(beyond), std::invalid_argument);
+}
+
 TEST(SamplerBadInput, ADynamicSpecNeedsAValidAst) {
     const nile::spec::spec_ast bad = nile::runtime::parse_spec("sampler s { dim 0 = strat; }");
     ASSERT_FALSE(bad.ok());
