@@ -3,6 +3,8 @@
 #include "nile/baseline/by_name.hpp"
 #include "nile/core/fixed_point.hpp"
 
+#include "support/run_nile.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -10,28 +12,10 @@
 #include <string>
 #include <vector>
 
-#ifndef NILE_CLI_PATH
-#error "NILE_CLI_PATH must name the built nile tool"
-#endif
-
 namespace {
 
-struct run_result {
-    std::string out;
-    int status;
-};
-
-run_result run_nile(const std::string& args) {
-    const std::string command = std::string{"'"} + NILE_CLI_PATH + "' " + args + " 2>/dev/null";
-    run_result r{{}, -1};
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return r;
-    char buffer[1 << 14];
-    std::size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-    r.status = pclose(pipe);
-    return r;
-}
+using nile::test::run_nile;
+using nile::test::run_result;
 
 std::string formatted(std::uint32_t fixed) {
     char buffer[32];

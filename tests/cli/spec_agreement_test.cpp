@@ -7,6 +7,8 @@
 #include "nile/load.hpp"
 #include "nile/sampler/sampler.hpp"
 
+#include "support/run_nile.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -15,30 +17,12 @@
 #include <string>
 #include <variant>
 
-#ifndef NILE_CLI_PATH
-#error "NILE_CLI_PATH must name the built nile tool"
-#endif
-
 namespace {
 
 namespace examples = nile::test::examples;
 
-struct run_result {
-    std::string out;
-    int status;
-};
-
-run_result run_nile(const std::string& args) {
-    const std::string command = std::string{"'"} + NILE_CLI_PATH + "' " + args + " 2>/dev/null";
-    run_result r{{}, -1};
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return r;
-    char buffer[1 << 14];
-    std::size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-    r.status = pclose(pipe);
-    return r;
-}
+using nile::test::run_nile;
+using nile::test::run_result;
 
 void append(std::string& row, float v) {
     char buffer[32];
