@@ -21,14 +21,6 @@ concept baseline_sampler = requires(const B& b, std::uint32_t x, std::uint32_t y
     { b.max_dimensions() } -> std::convertible_to<int>;
 };
 
-/// Throws std::out_of_range unless `dimensions` dimensions fit the baseline's table.
-inline void check_baseline_dimensions(int dimensions, int max_dimensions, const char* name) {
-    if (dimensions < 0 || dimensions > max_dimensions)
-        throw std::out_of_range(std::string{"nile: baseline "} + name + " has " +
-                                std::to_string(max_dimensions) + " dimensions, " +
-                                std::to_string(dimensions) + " requested");
-}
-
 /// Throws std::out_of_range unless dimension d is in [0, max_dimensions).
 inline void check_baseline_dimension(int d, int max_dimensions) {
     if (d < 0 || d >= max_dimensions)
