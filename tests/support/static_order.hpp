@@ -17,16 +17,17 @@ namespace nile::test {
 /// ℓ = 2k a square of k digits, the four intervals below one level-(ℓ−2) interval in four
 /// different quadrants; for odd ℓ = 2k + 1 one axis-aligned half of a square (the two quadrants
 /// its next V bit reaches, along x or y per node), its sibling in the other half. Levels up to 10
-/// are checked for every interval, deeper ones for 1024 pseudo-random intervals.
+/// are checked for every interval (up to `exhaustive_levels`), deeper ones for 1024 pseudo-random
+/// intervals.
 template <class DigitMap>
-std::string first_static_order_failure(const DigitMap& digits, int max_level = 32) {
+std::string first_static_order_failure(const DigitMap& digits, int max_level = 32, int exhaustive_levels = 10) {
     std::uint64_t state = 0x243f6a8885a308d3ull;
     const auto random_word = [&state] { return static_cast<std::uint32_t>(state = nile::mix64(state + 1)); };
     const auto quadrant = [&digits](std::uint32_t v, int k) { return (digits(v) >> (30 - 2 * k)) & 3u; };
     for (int level = 1; level <= max_level; ++level) {
         const int k = level / 2;
         const std::uint32_t inside = level == 32 ? 0u : ~0u >> level;
-        const bool every_interval = level <= 10;
+        const bool every_interval = level <= exhaustive_levels;
         const std::uint32_t probes = every_interval ? 1u << level : 1024u;
         for (std::uint32_t p = 0; p < probes; ++p) {
             const std::uint32_t lo = every_interval ? p << (32 - level) : nile::leading_bits(random_word(), level);

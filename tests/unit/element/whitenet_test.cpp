@@ -3,6 +3,8 @@
 #include "support/element_harness.hpp"
 #include "support/nets.hpp"
 
+#include "support/static_order.hpp"
+
 #include <gtest/gtest.h>
 
 #include <set>
@@ -122,29 +124,9 @@ TEST(Whitenet, StaticIntervalOrderAtEveryLevel) {
     for (std::uint32_t points : {4u, 16u, 64u}) {
         const whitenet<> e{points, 11};
         const nile::element_context c{4, 77};
-        for (int level = 1; level <= 2 * nile::log2_floor(points) + 4; ++level) {
-            const int k = level / 2;
-            std::vector<bool> taken(std::size_t{1} << level, false);
-            for (std::uint32_t interval = 0; interval < (1u << level); ++interval) {
-                const std::uint32_t lo = interval << (32 - level), hi = lo | (~0u >> level);
-                const std::uint64_t square = nile::test::leading_digits(e.digits(lo, c), 2 * k);
-                for (std::uint32_t v : {hi, lo ^ (0x5a5a5a5au >> level)})
-                    ASSERT_EQ(nile::test::leading_digits(e.digits(v, c), 2 * k), square)
-                        << "points " << points << " level " << level;
-                if (level % 2 == 0) {
-                    ASSERT_FALSE(taken[square]) << "points " << points << " level " << level;
-                    taken[square] = true;
-                    continue;
-                }
-                const auto quadrant = [&](std::uint32_t v) { return (e.digits(v, c) >> (30 - 2 * k)) & 3u; };
-                const std::uint32_t q0 = quadrant(lo), q1 = quadrant(lo | (1u << (30 - 2 * k)));
-                ASSERT_TRUE((q0 ^ q1) == 1u || (q0 ^ q1) == 2u) << "points " << points << " level " << level;
-                const std::uint32_t sibling = lo ^ (1u << (31 - 2 * k));
-                const std::uint32_t q2 = quadrant(sibling), q3 = quadrant(sibling | (1u << (30 - 2 * k)));
-                ASSERT_EQ(q2 ^ q3, q0 ^ q1) << "points " << points << " level " << level;
-                ASSERT_TRUE(q2 != q0 && q2 != q1 && q3 != q0 && q3 != q1) << "points " << points << " level " << level;
-            }
-        }
+        const int levels = 2 * nile::log2_floor(points) + 4;
+        const auto digits = [&](std::uint32_t v) { return e.digits(v, c); };
+        EXPECT_EQ(nile::test::first_static_order_failure(digits, levels, levels), "") << "points " << points;
     }
 }
 
