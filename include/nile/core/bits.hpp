@@ -8,12 +8,13 @@
 
 namespace nile {
 
+/// Swaps within bytes, then one byte swap (a single instruction; g++ and clang both evaluate the
+/// builtin in constant expressions) in place of the last two swap stages.
 constexpr std::uint32_t reverse_bits(std::uint32_t v) noexcept {
     v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
     v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
     v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
-    v = ((v >> 8) & 0x00ff00ffu) | ((v & 0x00ff00ffu) << 8);
-    return (v >> 16) | (v << 16);
+    return __builtin_bswap32(v);
 }
 
 constexpr std::uint64_t reverse_bits(std::uint64_t v) noexcept {
@@ -41,6 +42,29 @@ constexpr std::uint32_t compact_bits(std::uint64_t v) noexcept {
     v = (v | (v >> 8)) & 0x0000ffff0000ffffull;
     v = (v | (v >> 16)) & 0x00000000ffffffffull;
     return static_cast<std::uint32_t>(v);
+}
+
+/// The outer unshuffle of a 32-bit word: its even bits, in order, to the low half and its odd bits
+/// to the high half (four delta swaps, Hacker's Delight §7-2), cheaper than two compact_bits.
+constexpr std::uint32_t outer_unshuffle(std::uint32_t v) noexcept {
+    constexpr std::uint32_t masks[4] = {0x22222222u, 0x0c0c0c0cu, 0x00f000f0u, 0x0000ff00u};
+    for (int step = 0; step < 4; ++step) {
+        const int shift = 1 << step;
+        const std::uint32_t t = (v ^ (v >> shift)) & masks[step];
+        v ^= t ^ (t << shift);
+    }
+    return v;
+}
+
+/// The inverse of outer_unshuffle: the low half to the even bits, the high half to the odd bits.
+constexpr std::uint32_t outer_shuffle(std::uint32_t v) noexcept {
+    constexpr std::uint32_t masks[4] = {0x22222222u, 0x0c0c0c0cu, 0x00f000f0u, 0x0000ff00u};
+    for (int step = 3; step >= 0; --step) {
+        const int shift = 1 << step;
+        const std::uint32_t t = (v ^ (v >> shift)) & masks[step];
+        v ^= t ^ (t << shift);
+    }
+    return v;
 }
 
 constexpr std::uint64_t morton_encode(std::uint32_t x, std::uint32_t y) noexcept {

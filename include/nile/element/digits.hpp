@@ -13,12 +13,13 @@ namespace nile {
 
 /// Splits an interleaved 2D digit string into its x and y halves, 16 digits each, as fractions.
 constexpr fixed2 deinterleave(std::uint32_t digits) noexcept {
-    return {compact_bits(digits >> 1) << 16, compact_bits(digits) << 16};
+    const std::uint32_t halves = outer_unshuffle(digits); // x (odd bits) on top, y below
+    return {halves & 0xffff0000u, halves << 16};
 }
 
 /// The inverse of deinterleave on the 16 leading bits of each axis.
 constexpr std::uint32_t interleave(fixed2 p) noexcept {
-    return static_cast<std::uint32_t>((spread_bits(p.x >> 16) << 1) | spread_bits(p.y >> 16));
+    return outer_shuffle((p.x & 0xffff0000u) | (p.y >> 16));
 }
 
 /// The first `bits` binary digits of V (0 <= bits <= 32), as a fraction (the rest cleared).

@@ -12,23 +12,14 @@
 #include "nile/element/element.hpp"
 #include "nile/scramble/fast_owen4_half.hpp"
 
-#include <array>
-#include <cstddef>
 #include <cstdint>
 
 namespace nile::element {
 
 /// The x and y halves (16 digits each, as fractions) of a bit-reversed digit string: one outer
-/// unshuffle (even bits to the low half, odd to the high half, by four delta swaps) and one
-/// reversal, cheaper than reversing the string and deinterleaving it.
+/// unshuffle and one reversal, cheaper than reversing the string and deinterleaving it.
 constexpr fixed2 split_reversed_digits(std::uint32_t r) noexcept {
-    constexpr std::array<std::uint32_t, 4> masks{0x22222222u, 0x0c0c0c0cu, 0x00f000f0u, 0x0000ff00u};
-    for (int step = 0; step < 4; ++step) {
-        const int shift = 1 << step;
-        const std::uint32_t t = (r ^ (r >> shift)) & masks[static_cast<std::size_t>(step)];
-        r ^= t ^ (t << shift);
-    }
-    const std::uint32_t halves = reverse_bits(r); // x digits on top, y digits below
+    const std::uint32_t halves = reverse_bits(outer_unshuffle(r)); // x digits on top, y digits below
     return {halves & 0xffff0000u, halves << 16};
 }
 
