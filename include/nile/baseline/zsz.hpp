@@ -27,7 +27,7 @@ public:
 
     film_fixed film(std::uint32_t x, std::uint32_t y, std::uint64_t s) const {
         const std::uint64_t n = zindex_.index(x, y, s);
-        return film_position(s & low_mask(zindex_.log2_spp()), zindex_.log2_spp(), film_jitter_key(seed_, n));
+        return film_position(s & low_mask(zindex_.log2_spp()), zindex_.log2_spp(), film_jitter_key(film_seed(seed_), n));
     }
 
 private:

@@ -46,12 +46,25 @@ constexpr std::uint64_t hash_words(std::initializer_list<std::uint64_t> words) n
     return hash_combine(h, n);
 }
 
-/// The documented seed function (DESIGN §4): the seed of the element or provider at `role_path`
-/// (0 for the element itself; a provider's role id appended per nesting level, see the spec
-/// registry) bound to SZ dimension `dimension`, under the sampler's global seed.
-constexpr std::uint64_t derive_seed(std::uint64_t global_seed, std::uint64_t dimension,
-                                    std::uint64_t role_path = 0) noexcept {
-    return hash_words({global_seed, dimension, role_path});
+/// The part of every seed that depends on the global seed alone. Samplers compute it once, so
+/// that a dimension's seed costs one mix per sample rather than a hash of three words.
+constexpr std::uint64_t seed_key(std::uint64_t global_seed) noexcept {
+    return mix64(global_seed + 0x9e3779b97f4a7c15ull);
+}
+
+/// The seed of the element bound to SZ dimension `dimension`, from seed_key(global seed). An odd
+/// multiplier keeps distinct dimensions distinct and the mix is a bijection, so no two dimensions
+/// of one sampler share a seed.
+constexpr std::uint64_t dimension_seed(std::uint64_t key, std::uint64_t dimension) noexcept {
+    return mix64(key ^ (dimension * 0xd1b54a32d192ed03ull));
+}
+
+/// The documented seed function (DESIGN §4): the seed of the element bound to SZ dimension
+/// `dimension` under the sampler's global seed. A provider's seed extends its host's by one
+/// hash_combine with its role per nesting level (provider_context in element/element.hpp), so the
+/// seed of any node is a function of (global seed, dimension, role path) alone.
+constexpr std::uint64_t derive_seed(std::uint64_t global_seed, std::uint64_t dimension) noexcept {
+    return dimension_seed(seed_key(global_seed), dimension);
 }
 
 } // namespace nile

@@ -21,7 +21,8 @@ enum class order_proof : std::uint8_t {
 };
 
 /// What an element knows besides V: the design spp = 2^log2_spp (its first log2_spp bits of V
-/// are the order digits) and its own seed, derive_seed(global seed, dimension, role path).
+/// are the order digits) and its own seed: derive_seed(global seed, dimension) for an element,
+/// extended by provider_context for each level of providers below it.
 struct element_context {
     int log2_spp;
     std::uint64_t seed;
@@ -65,7 +66,8 @@ concept square_provider = digit_map<E> && requires(const E& e, std::uint32_t v, 
 enum class provider_role : std::uint8_t { order = 1, sequence = 2, jitter = 3 };
 
 /// The context a provider runs in: the host's spp, and the seed of the host's role path extended
-/// by this role (so the seed of a nested provider is derive_seed's role path, one hash per level).
+/// by this role: one hash per nesting level, so a seed is a function of (global seed, dimension,
+/// role path) alone.
 constexpr element_context provider_context(const element_context& host, provider_role role) noexcept {
     return {host.log2_spp, hash_combine(host.seed, static_cast<std::uint64_t>(role))};
 }

@@ -30,12 +30,17 @@ constexpr film_fixed film_position(std::uint64_t within, int log2_spp, std::uint
             place(cell.y, y_bits, static_cast<std::uint32_t>(jitter >> 32))};
 }
 
-/// The jitter key of the sample with composite index n under a sampler's seed: the film is its
-/// own stream, seeded like a dimension past the last SZ dimension, so it never shares a seed with
-/// an element.
-constexpr std::uint64_t film_jitter_key(std::uint64_t seed, std::uint64_t n) noexcept {
+/// The seed of the film's stream under a sampler's global seed: the film is seeded like a
+/// dimension past the last SZ dimension, so it never shares a seed with an element. Samplers
+/// compute it once.
+constexpr std::uint64_t film_seed(std::uint64_t global_seed) noexcept {
     constexpr std::uint64_t film_stream = 0x66696c6dull; // "film"
-    return hash_combine(derive_seed(seed, film_stream), n);
+    return derive_seed(global_seed, film_stream);
+}
+
+/// The jitter key of the sample with composite index n, from film_seed(global seed).
+constexpr std::uint64_t film_jitter_key(std::uint64_t film_seed, std::uint64_t n) noexcept {
+    return hash_combine(film_seed, n);
 }
 
 } // namespace nile

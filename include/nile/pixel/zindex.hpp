@@ -47,6 +47,7 @@ public:
 
     const nile::image& frame() const noexcept { return image_; }
     int log2_spp() const noexcept { return log2_spp_; }
+    std::uint64_t seed() const noexcept { return seed_; }
     std::uint32_t spp() const noexcept { return std::uint32_t{1} << log2_spp_; }
     /// R = 2^log2_resolution is the padded square side, the smallest power of two >= max(W, H).
     int log2_resolution() const noexcept { return log2_resolution_; }

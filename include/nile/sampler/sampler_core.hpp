@@ -29,15 +29,15 @@ public:
     /// Throws std::invalid_argument when spp is not a valid design spp or, differing from the
     /// spec's own, breaks the spec's bit budget.
     sampler_core(const spec::spec_ast& ast, image img, std::uint64_t seed, std::uint64_t spp)
-        : zindex_{img, rechecked_spp(ast, spp), seed, settings_of(ast).pixels}, seed_{seed},
-          sequence_{settings_of(ast).sequence} {}
+        : zindex_{img, rechecked_spp(ast, spp), seed, settings_of(ast).pixels},
+          seed_key_{seed_key(seed)}, film_seed_{film_seed(seed)}, sequence_{settings_of(ast).sequence} {}
 
     const zindex& indexer() const noexcept { return zindex_; }
-    std::uint64_t seed() const noexcept { return seed_; }
+    std::uint64_t seed() const noexcept { return zindex_.seed(); }
 
     value2 film(std::uint64_t s, std::uint64_t n) const noexcept {
         const int m = zindex_.log2_spp();
-        const film_fixed f = film_position(s & low_mask(m), m, film_jitter_key(seed_, n));
+        const film_fixed f = film_position(s & low_mask(m), m, film_jitter_key(film_seed_, n));
         return to_value(fixed2{f.x, f.y});
     }
 
@@ -45,7 +45,7 @@ public:
     template <bool Pair, class Element>
     auto evaluate(const Element& element, const spec::binding& b, std::size_t i, std::uint64_t n) const {
         const std::uint64_t d = element_dimension(b, i);
-        const element_context context{zindex_.log2_spp(), derive_seed(seed_, d)};
+        const element_context context{zindex_.log2_spp(), dimension_seed(seed_key_, d)};
         if constexpr (Pair)
             return to_value(element.sample(sequence_value(n, d), sequence_value(n, d + 1), context));
         else
@@ -71,7 +71,8 @@ private:
     }
 
     zindex zindex_;
-    std::uint64_t seed_;
+    std::uint64_t seed_key_;  // seed_key(seed): each get's seed is one mix away
+    std::uint64_t film_seed_; // film_seed(seed)
     sequence_kind sequence_;
 };
 

@@ -1,8 +1,10 @@
 #include "nile/core/bits.hpp"
 #include "nile/core/hash.hpp"
+#include "nile/element/element.hpp"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <set>
 
 namespace {
@@ -30,13 +32,22 @@ TEST(Hash, SingleBitFlipsAvalanche) {
     }
 }
 
+// Every element seed (seed, dimension) and every provider seed below it (one role per level, two
+// levels deep, as provider_context extends them) is distinct.
 TEST(Hash, DeriveSeedSeparatesSeedsDimensionsAndRoles) {
     std::set<std::uint64_t> seen;
+    constexpr std::array roles{nile::provider_role::order, nile::provider_role::sequence, nile::provider_role::jitter};
     for (std::uint64_t seed = 0; seed < 8; ++seed)
-        for (std::uint64_t dim = 0; dim < 256; ++dim)
-            for (std::uint64_t role = 0; role < 4; ++role)
-                seen.insert(nile::derive_seed(seed, dim, role));
-    EXPECT_EQ(seen.size(), 8u * 256u * 4u);
+        for (std::uint64_t dim = 0; dim < 256; ++dim) {
+            const nile::element_context element{4, nile::derive_seed(seed, dim)};
+            seen.insert(element.seed);
+            for (auto outer : roles) {
+                const nile::element_context provider = nile::provider_context(element, outer);
+                seen.insert(provider.seed);
+                for (auto inner : roles) seen.insert(nile::provider_context(provider, inner).seed);
+            }
+        }
+    EXPECT_EQ(seen.size(), 8u * 256u * (1u + 3u + 9u));
     EXPECT_NE(nile::hash_words({1}), nile::hash_words({1, 0}));
     EXPECT_NE(nile::hash_words({1, 2}), nile::hash_words({2, 1}));
 }
