@@ -3,11 +3,11 @@
 // constructor arguments. The typed sampler's element bank; dynamic_elements.hpp mirrors it at run
 // time, and the typed/dynamic equality tests hold the two together.
 //
-// No Boost.Hana (nor Mp11) here, on purpose: the checked spec is a constexpr value, so each
-// binding's element type falls out of `if constexpr` on that value and a `get` builds its element
-// in place (elements are empty or a few words). No type list or tuple of elements is ever formed,
-// which is what Hana would compose; notes/dsl.md measured Hana 7× slower than Mp11 at that job, and
-// the Fig. 1 sampler costs 4.4 s (g++) of compile time without either (docs/BENCHMARKS.md).
+// The type-level part, finding a user's element among the sampler's bind types, is a Boost.Hana
+// search over the type list of the binds. The catalogue needs none: the checked spec is a
+// constexpr value, so each binding's element type falls out of `if constexpr` on that value and a
+// `get` builds its element in place (elements are empty or a few words); no tuple of elements is
+// ever formed. The Fig. 1 sampler's compile time is in docs/BENCHMARKS.md.
 #pragma once
 
 #include "nile/element/bn.hpp"
@@ -24,10 +24,14 @@
 #include "nile/spec/ast.hpp"
 #include "nile/spec/registry.hpp"
 
-#include <cstddef>
+#include <boost/hana/find_if.hpp>
+#include <boost/hana/optional.hpp>
+#include <boost/hana/tuple.hpp>
+#include <boost/hana/type.hpp>
+
 #include <cstdint>
 #include <string_view>
-#include <tuple>
+#include <type_traits>
 
 namespace nile::detail {
 
@@ -65,21 +69,22 @@ constexpr auto make_provider() {
         return make_element<Ast, child, Binds...>();
 }
 
-/// The position of the bind called `kind` among Binds, or sizeof...(Binds) when none is.
-template <class... Binds>
-constexpr std::size_t bind_index([[maybe_unused]] std::string_view kind) noexcept {
-    std::size_t i = 0, found = sizeof...(Binds);
-    (void)((kind == Binds::info.name ? (found = i, true) : (++i, false)) || ...);
-    return found;
+/// The bind named like element `Node`: hana::just(hana::type_c<bind>), or hana::nothing when the
+/// node names a catalogue element.
+template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
+constexpr auto find_bind() {
+    return boost::hana::find_if(boost::hana::tuple_t<Binds...>, [](auto bind) {
+        return boost::hana::bool_c<decltype(bind)::type::info.name == Ast.elements[Node].kind.view()>;
+    });
 }
 
 template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
 constexpr auto make_element() {
     using spec::role;
     constexpr std::string_view kind = Ast.elements[Node].kind.view();
-    constexpr std::size_t bound = bind_index<Binds...>(kind);
-    if constexpr (bound < sizeof...(Binds)) {
-        return typename std::tuple_element_t<bound, std::tuple<Binds...>>::element_type{};
+    constexpr auto bound = find_bind<Ast, Node, Binds...>();
+    if constexpr (boost::hana::is_just(bound)) {
+        return typename std::remove_reference_t<decltype(bound.value())>::type::element_type{};
     } else if constexpr (kind == "raw") {
         return element::raw{};
     } else if constexpr (kind == "start1") {
