@@ -75,7 +75,7 @@ struct plan {
 
 plan plan_for(bool quick, bool full) {
     // The default caps are spp <= 1024 and 8 seeds; the default stays below them (spp <= 256,
-    // 4 seeds) to finish in about 5 minutes on 2 cores. docs/EVALUATION.md states the gap.
+    // 4 seeds) to finish in about 5 minutes on 2 cores. docs/RESULTS.md states the gap.
     if (quick) return {"quick", 16, 16, 6, 4, 1024, 4, 4};
     if (full) return {"full", 64, 64, 12, 16, 1u << 16, 4, 16};
     return {"default", 32, 32, 8, 4, 4096, 4, 16};
