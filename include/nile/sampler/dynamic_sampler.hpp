@@ -4,6 +4,7 @@
 // typed sampler's bit for bit for the same spec, image and seed.
 #pragma once
 
+#include "nile/core/hash.hpp"
 #include "nile/sampler/dynamic_elements.hpp"
 #include "nile/sampler/layout.hpp"
 #include "nile/sampler/sampler_core.hpp"
@@ -34,13 +35,25 @@ private:
     std::shared_ptr<const spec::spec_ast> ast_;
 };
 
-/// One subspace as a tool lists it: `light`, `d5`, `bounce[3]`.
+/// One subspace as a tool lists it: `light`, `d5`, `bounce[3]`. `digest` is its binding's
+/// binding_digest, by which a sampler tells an entry of another spec at a glance.
 struct subspace_entry {
     std::string label;
     int binding;
     std::size_t index;
     bool pair;
+    std::uint64_t digest;
 };
+
+/// A digest of everything a binding's labels and values depend on: its target (kind and
+/// dimensions), its name and its element's kind. Constexpr, so a typed sampler holds its
+/// bindings' digests as constants.
+constexpr std::uint64_t binding_digest(const spec::spec_ast& ast, const spec::binding& b) noexcept {
+    std::uint64_t h = hash_words({static_cast<std::uint64_t>(b.target), b.first.value, b.second.value, b.named});
+    for (const char c : b.subspace.view()) h = hash_combine(h, static_cast<unsigned char>(c));
+    for (const char c : ast.elements[b.root].kind.view()) h = hash_combine(h, static_cast<unsigned char>(c));
+    return h;
+}
 
 /// The label of element k of binding b: its name, `d<dim>` without one, `[k]` for arrays.
 inline std::string subspace_label(const spec::binding& b, std::size_t k) {
@@ -61,18 +74,20 @@ inline std::vector<subspace_entry> list_subspaces(const spec::spec_ast& ast) {
     for (std::size_t i = 0; i < ast.binding_count; ++i) {
         const spec::binding& b = ast.bindings[i];
         for (std::size_t k = 0; k < element_count(b); ++k)
-            out.push_back({subspace_label(b, k), static_cast<int>(i), k, spec::detail::is_pair_target(b.target)});
+            out.push_back({subspace_label(b, k), static_cast<int>(i), k, spec::detail::is_pair_target(b.target),
+                           binding_digest(ast, b)});
     }
     return out;
 }
 
 /// Throws std::invalid_argument unless `entry` is one list_subspaces(ast) gives: an entry of
-/// another spec must not index this one's bindings.
-inline void check_entry(const spec::spec_ast& ast, const subspace_entry& entry) {
+/// another spec must not index this one's bindings. `digests` holds binding_digest of each binding
+/// of ast, computed once by the sampler, so the check compares numbers, not labels.
+inline void check_entry(const spec::spec_ast& ast, const std::uint64_t* digests, const subspace_entry& entry) {
     const bool fits = entry.binding >= 0 && static_cast<std::size_t>(entry.binding) < ast.binding_count &&
+                      entry.digest == digests[entry.binding] &&
                       entry.index < element_count(ast.bindings[entry.binding]) &&
-                      entry.pair == spec::detail::is_pair_target(ast.bindings[entry.binding].target) &&
-                      entry.label == subspace_label(ast.bindings[entry.binding], entry.index);
+                      entry.pair == spec::detail::is_pair_target(ast.bindings[entry.binding].target);
     if (!fits) throw std::invalid_argument("nile: subspace entry '" + entry.label + "' is not one of this spec's");
 }
 
@@ -115,7 +130,7 @@ public:
 
         /// The subspace a list_subspaces entry names.
         any_value get(const subspace_entry& entry) const {
-            check_entry(sampler_->ast(), entry);
+            check_entry(sampler_->ast(), sampler_->bank_->digests.data(), entry);
             const spec::binding& b = sampler_->ast().bindings[entry.binding];
             return sampler_->evaluate({entry.binding, 0, element_count(b), entry.pair}, entry.index, n_);
         }
@@ -153,19 +168,24 @@ private:
     }
 
     any_value evaluate(const subspace_location& at, std::size_t i, std::uint64_t n) const {
-        return (*bank_)[static_cast<std::size_t>(at.binding)](core_, ast().bindings[at.binding], i, n);
+        return bank_->evaluators[static_cast<std::size_t>(at.binding)](core_, ast().bindings[at.binding], i, n);
     }
 
     // One evaluator per binding, built once: the element object with its providers, called through
-    // the same sampler_core::evaluate as in the typed sampler.
+    // the same sampler_core::evaluate as in the typed sampler; and each binding's digest.
     using evaluator = std::function<any_value(const sampler_core&, const spec::binding&, std::size_t, std::uint64_t)>;
+    struct binding_bank {
+        std::vector<evaluator> evaluators;
+        std::vector<std::uint64_t> digests;
+    };
 
-    static std::shared_ptr<const std::vector<evaluator>> make_bank(const spec::spec_ast& ast) {
-        auto bank = std::make_shared<std::vector<evaluator>>();
+    static std::shared_ptr<const binding_bank> make_bank(const spec::spec_ast& ast) {
+        auto bank = std::make_shared<binding_bank>();
         for (std::size_t i = 0; i < ast.binding_count; ++i) {
             const spec::binding& b = ast.bindings[i];
             const bool pair = spec::detail::is_pair_target(b.target);
-            bank->push_back(visit_dynamic_element(ast, b.root, [pair](const auto& element) -> evaluator {
+            bank->digests.push_back(binding_digest(ast, b));
+            bank->evaluators.push_back(visit_dynamic_element(ast, b.root, [pair](const auto& element) -> evaluator {
                 using element_type = std::decay_t<decltype(element)>;
                 if constexpr (pair_element<element_type>) {
                     if (pair)
@@ -187,7 +207,7 @@ private:
 
     dynamic_spec spec_;
     sampler_core core_;
-    std::shared_ptr<const std::vector<evaluator>> bank_;
+    std::shared_ptr<const binding_bank> bank_;
 };
 
 } // namespace nile

@@ -12,6 +12,7 @@
 #include "nile/sampler/sampler_core.hpp"
 #include "nile/spec/diagnose.hpp"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -38,6 +39,11 @@ class typed_sampler {
 public:
     static constexpr const spec::spec_ast& ast = spec::checked_ast<Spec, detail::sampler_rules<Binds...>>;
     static constexpr sampler_settings defaults = settings_of(ast);
+    static constexpr std::array<std::uint64_t, ast.binding_count> binding_digests = [] {
+        std::array<std::uint64_t, ast.binding_count> out{};
+        for (std::size_t i = 0; i < ast.binding_count; ++i) out[i] = binding_digest(ast, ast.bindings[i]);
+        return out;
+    }();
 
     explicit typed_sampler(image img) : typed_sampler(img, defaults.seed) {}
     typed_sampler(image img, std::uint64_t seed) : typed_sampler(img, seed, samples_per_pixel{defaults.spp}) {}
@@ -97,7 +103,7 @@ public:
 
         /// Any subspace, chosen at run time (for tools that list a spec's subspaces).
         any_value get(const subspace_entry& entry) const {
-            check_entry(ast, entry);
+            check_entry(ast, binding_digests.data(), entry);
             return dispatch(entry, std::make_index_sequence<ast.binding_count>{});
         }
 
