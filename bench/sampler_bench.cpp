@@ -2,6 +2,7 @@
 // Z-index included, amortised over a pixel whose key is computed once), and a full composite
 // sample of the Fig. 1 sampler (film plus eight elements). 64 x 64 pixels at 16 spp, visited
 // pixel by pixel as a renderer does.
+#include "fig1_spec.hpp"
 #include "nile/load.hpp"
 #include "nile/sampler/sampler.hpp"
 
@@ -60,20 +61,8 @@ void typed_index_only(benchmark::State& state) {
 }
 BENCHMARK(typed_index_only)->Name("typed/index_only");
 
-constexpr char fig1[] = R"nile(sampler fig1 {
-  spp 16; seed 7;
-  dim 0 = start as a;
-  dim 1 = jg { order = start; } as b;
-  dim 2 = cmj as c;
-  dim 3 = bn(resolution = 16) as d;
-  dim 4 = whitenet(points = 16) as e;
-  dim 5 = start1 as time;
-  dim 6 = triangle as g;
-  dim 7 = disc as h;
-})nile";
-
 void typed_fig1(benchmark::State& state) {
-    const nile::sampler<fig1> s{nile::image{side, side}};
+    const nile::sampler<nile::bench::fig1_spec> s{nile::image{side, side}};
     per_sample(state, s, [](const auto& smp) {
         benchmark::DoNotOptimize(smp.film());
         benchmark::DoNotOptimize(smp.template get<"a">());
@@ -89,7 +78,7 @@ void typed_fig1(benchmark::State& state) {
 BENCHMARK(typed_fig1)->Name("typed/fig1_composite");
 
 void dynamic_fig1(benchmark::State& state) {
-    const nile::dynamic_sampler s{nile::load_text(fig1), nile::image{side, side}};
+    const nile::dynamic_sampler s{nile::load_text(nile::bench::fig1_spec), nile::image{side, side}};
     const auto entries = nile::list_subspaces(s.ast());
     per_sample(state, s, [&](const auto& smp) {
         benchmark::DoNotOptimize(smp.film());
