@@ -12,3 +12,11 @@ add_test(NAME cli.eval_quick_tiny
   COMMAND ${CMAKE_COMMAND} -DNILE=$<TARGET_FILE:nile_cli> -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/scenes/tiny.scene
     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/eval-tiny -P ${CMAKE_CURRENT_SOURCE_DIR}/eval_run.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# `--quick` on every built-in scene, as the README's main command runs it (about 12 s on 2 cores).
+# Labelled smoke: the sanitizer run leaves it out, the tiny scene above covers the same code there.
+add_test(NAME cli.eval_quick_builtin
+  COMMAND ${CMAKE_COMMAND} -DNILE=$<TARGET_FILE:nile_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/eval-quick
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/eval_quick_run.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.eval_quick_builtin PROPERTIES LABELS smoke)
