@@ -1,4 +1,4 @@
-// nile eval: accuracy versus time (issue 6). For each scene × sampler × spp (powers of two) ×
+// nile eval: accuracy versus time. For each scene × sampler × spp (powers of two) ×
 // seed it renders the scene with the simulator (include/nile/eval/), measures the RMSE over the
 // image against a cached high-spp reference with the reference's own variance subtracted, times
 // the sampler alone and the whole render, and writes DIR/results.csv, gnuplot plots (when gnuplot
@@ -74,11 +74,26 @@ struct plan {
 };
 
 plan plan_for(bool quick, bool full) {
-    // The issue's default caps are spp <= 1024 and 8 seeds; the default stays below them (spp <= 256,
-    // 4 seeds) to finish in about 5 minutes on 2 cores. docs/RESULTS.md states the gap.
+    // The default goes to 1024 spp with 4 seeds: about 6 minutes on 2 idle cores, where 8 seeds
+    // would take about 11, past the 10-minute budget of the README's main command
+    // (docs/RESULTS.md). Its references take 8192 spp, so the noise floor stays well below the
+    // error at 1024 spp.
     if (quick) return {"quick", 16, 16, 6, 4, 1024, 4, 4};
     if (full) return {"full", 64, 64, 12, 16, 1u << 16, 4, 16};
-    return {"default", 32, 32, 8, 4, 4096, 4, 16};
+    return {"default", 32, 32, 10, 4, 8192, 4, 16};
+}
+
+/// "32x32 pixels, spp up to 1024, 4 seeds": a plan's sizes as --help states them.
+std::string describe(const plan& p) {
+    std::string out = std::to_string(p.width);
+    out += 'x';
+    out += std::to_string(p.height);
+    out += " pixels, spp up to ";
+    out += std::to_string(std::uint64_t{1} << p.max_log2_spp);
+    out += ", ";
+    out += std::to_string(p.seeds);
+    out += " seeds";
+    return out;
 }
 
 // ---- rendering ----------------------------------------------------------------------------------
@@ -765,8 +780,9 @@ action add_eval_command(CLI::App& app) {
     auto opt = std::make_shared<options>();
     auto* cmd = app.add_subcommand("eval", "Accuracy versus time: render scenes with every sampler and write a report");
     cmd->add_option("--scene", opt->scene, "a built-in scene name or a .scene file (default: every built-in scene)");
-    auto* quick = cmd->add_flag("--quick", opt->quick, "a small run: 16x16 pixels, spp up to 64, 4 seeds (default: 32x32, spp up to 256, 4 seeds)");
-    auto* full = cmd->add_flag("--full", opt->full, "a large run: 64x64 pixels, spp up to 4096, 16 seeds");
+    auto* quick = cmd->add_flag("--quick", opt->quick, "a small run: " + describe(plan_for(true, false)) +
+                                                           " (default: " + describe(plan_for(false, false)) + ")");
+    auto* full = cmd->add_flag("--full", opt->full, "a large run: " + describe(plan_for(false, true)));
     quick->excludes(full);
     cmd->add_option("--out", opt->out, "the output folder (default nile-eval)");
     return [opt] { return run_eval_checked(*opt); };

@@ -1,4 +1,4 @@
-# Typed, dynamic and CLI samplers agree bit for bit on every example spec (issue 4): a gtest
+# Typed, dynamic and CLI samplers agree bit for bit on every example spec: a gtest
 # compiles each examples/specs/*.nile into a typed sampler (from the header tests/CMakeLists.txt
 # generates), loads the same file into a dynamic one, runs `nile sample` on it (the tool's path is
 # compiled in) and compares every printed value with printf("%.9g") of the API's floats.

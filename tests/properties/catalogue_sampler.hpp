@@ -85,7 +85,7 @@ inline const sample_table& catalogue_samples(front f, std::uint64_t spp, std::ui
     return cache.emplace(key, std::move(t)).first->second;
 }
 
-/// The spp values DESIGN §5's tests run at (issue 4): odd and even m, up to 256.
+/// The spp values DESIGN §5's tests run at: odd and even m, up to 256.
 inline constexpr std::array<std::uint64_t, 8> property_spps{1, 2, 4, 8, 16, 32, 64, 256};
 
 } // namespace nile::test

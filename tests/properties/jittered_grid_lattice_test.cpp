@@ -1,4 +1,4 @@
-// JG stays a lattice per pixel through the sampler (DESIGN §4; paper §4.2; issue 4): each pixel's
+// JG stays a lattice per pixel through the sampler (DESIGN §4; paper §4.2): each pixel's
 // samples are its grid of G × G cells (G = 2^⌈m/2⌉) shifted by one offset common to the pixel,
 // because the offset is keyed only by the digits after the order digits, which the pixel's
 // samples share. At odd m the pixel has half as many samples as cells, and Bayer's map at the half
@@ -52,7 +52,7 @@ TEST(JitteredGridLattice, EveryPixelsJgSamplesShareOneOffset) {
         }
 }
 
-// The Fig. 1 sampler's JG, ordered by a StART element, at spp 8 and 32 as the issue asks.
+// The Fig. 1 sampler's JG, ordered by a StART element, at spp 8 and 32.
 TEST(JitteredGridLattice, TheFig1SamplersJgIsALatticeAtOddLog2Spp) {
     using fig1 = nile::sampler<nile::test::examples::fig1>;
     for (std::uint64_t spp : {8u, 16u, 32u}) {

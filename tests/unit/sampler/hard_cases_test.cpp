@@ -1,4 +1,4 @@
-// Hard cases through the samplers (issue 7): the bit budget exactly full with deep nesting and one
+// Hard cases through the samplers: the bit budget exactly full with deep nesting and one
 // digit over, spp 1 and 2^20, odd log2 spp, SZ dimension 255, and 65536 × 65536 images up to the
 // last pass the 64-bit Z-index holds. Each runs through the typed and the dynamic sampler, which
 // must agree bit for bit, and checks what the sampler promises there (DESIGN §2, §5), not only
