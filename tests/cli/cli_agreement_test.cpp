@@ -3,6 +3,7 @@
 #include "nile/baseline/by_name.hpp"
 #include "nile/core/fixed_point.hpp"
 
+#include "support/line_difference.hpp"
 #include "support/run_nile.hpp"
 
 #include <gtest/gtest.h>
@@ -62,25 +63,11 @@ std::string arguments(const request& q, bool with_region) {
     return a;
 }
 
-// Compares line by line so that a failure names the first row that differs.
-void expect_same_csv(const std::string& got, const std::string& want, const std::string& args) {
-    std::size_t g = 0, w = 0, line = 0;
-    while (g < got.size() && w < want.size()) {
-        const std::size_t ge = got.find('\n', g), we = want.find('\n', w);
-        ASSERT_EQ(got.substr(g, ge - g), want.substr(w, we - w)) << "line " << line << " of nile " << args;
-        if (ge == std::string::npos || we == std::string::npos) break;
-        g = ge + 1;
-        w = we + 1;
-        ++line;
-    }
-    EXPECT_EQ(got.size(), want.size()) << "nile " << args;
-}
-
 void expect_agreement(const request& q, bool with_region) {
     const std::string args = arguments(q, with_region);
     const run_result r = run_nile(args);
     ASSERT_EQ(r.status, 0) << "nile " << args;
-    expect_same_csv(r.out, expected_csv(q), args);
+    EXPECT_EQ(nile::test::first_line_difference(r.out, expected_csv(q)), "") << "nile " << args;
 }
 
 TEST(CliAgreement, ZszPrintsExactlyTheApiFloats) {

@@ -7,6 +7,7 @@
 #include "nile/load.hpp"
 #include "nile/sampler/sampler.hpp"
 
+#include "support/line_difference.hpp"
 #include "support/run_nile.hpp"
 
 #include <gtest/gtest.h>
@@ -91,20 +92,6 @@ std::string expected_csv(const Typed& typed, const nile::dynamic_sampler& dynami
     return csv;
 }
 
-// Compares line by line so that a failure names the first row that differs.
-void expect_same_csv(const std::string& got, const std::string& want, const std::string& args) {
-    std::size_t g = 0, w = 0, line = 0;
-    while (g < got.size() && w < want.size()) {
-        const std::size_t ge = got.find('\n', g), we = want.find('\n', w);
-        ASSERT_EQ(got.substr(g, ge - g), want.substr(w, we - w)) << "line " << line << " of nile " << args;
-        if (ge == std::string::npos || we == std::string::npos) break;
-        g = ge + 1;
-        w = we + 1;
-        ++line;
-    }
-    EXPECT_EQ(got.size(), want.size()) << "nile " << args;
-}
-
 template <nile::fixed_string Text>
 void expect_agreement(const char* path) {
     SCOPED_TRACE(path);
@@ -121,7 +108,7 @@ void expect_agreement(const char* path) {
         const std::string args = arguments(path, q);
         const run_result r = run_nile(args);
         ASSERT_EQ(r.status, 0) << "nile " << args;
-        expect_same_csv(r.out, expected_csv(typed, dynamic, q), args);
+        EXPECT_EQ(nile::test::first_line_difference(r.out, expected_csv(typed, dynamic, q)), "") << "nile " << args;
     }
 }
 

@@ -2,24 +2,13 @@
 // bad ones return their error value, so this translation unit compiles when all hold.
 #include "nile/spec/diagnose.hpp"
 
+#include "support/fig1_spec.hpp"
+
 namespace {
 
 using namespace nile::spec;
 
-constexpr spec_ast fig1 = parse<R"nile(sampler fig1 {
-  sequence sz; pixels zorder; spp 16; seed 7;
-  dim 0 = start as a;
-  dim 1 = jg { order = start; } as b;
-  dim 2 = cmj as c;
-  dim 3 = bn(resolution = 16) as d;
-  dim 4 = whitenet(points = 16) as e;
-  dim 5 = start1 as time;
-  dim 6 = triangle as g;
-  dim 7 = disc as h;
-  dims 8, 9 = o2 as bsdf;
-  dims 16..31 = start as bounce;
-  pairs 32..39 = o2 as glossy;
-})nile">();
+constexpr spec_ast fig1 = parse<nile::test::fig1_spec>();
 static_assert(fig1.ok());
 static_assert(fig1.binding_count == 11 && fig1.element_count == 12 && fig1.setting_count == 4);
 static_assert(fig1.elements[2].kind.view() == "start" && fig1.elements[2].role.view() == "order");

@@ -41,6 +41,17 @@ inline bool is_stratified_2d(std::span<const std::array<std::uint32_t, 2>> point
     return true;
 }
 
+/// P1 and P2's rule for the 2^bits samples of a pixel or block of a 2D element (DESIGN §5): one in
+/// every square of level bits/2; odd bits, two in each, in different quadrants of it (so at most
+/// one in each square of level bits/2 + 1).
+inline bool is_level_stratified_2d(std::span<const std::array<std::uint32_t, 2>> points, int bits) {
+    if (!is_stratified_2d(points, bits / 2, bits / 2, bits % 2 ? 2 : 1)) return false;
+    if (bits % 2 == 0) return true;
+    for (std::size_t c : cell_counts(points, bits / 2 + 1, bits / 2 + 1))
+        if (c > 1) return false;
+    return true;
+}
+
 /// A (0,m,2)-net in base 2: 2^m points, one in every elementary interval of area 2^-m.
 inline bool is_dyadic_02_net(std::span<const std::array<std::uint32_t, 2>> points, int m) {
     if (points.size() != (std::size_t{1} << m)) return false;

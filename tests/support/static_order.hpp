@@ -58,4 +58,17 @@ std::string first_static_order_failure(const DigitMap& digits, int max_level = 3
     return "";
 }
 
+/// first_static_order_failure of an element's digits under context(m) for every design spp 2^m,
+/// m in [0, max_m] (the first m binary digits of V are the order digits, so each m is another map):
+/// "" or the first failure, with its m.
+template <class Element, class Context>
+std::string first_static_order_failure_up_to_m(const Element& e, Context context, int max_m) {
+    for (int m = 0; m <= max_m; ++m) {
+        const auto c = context(m);
+        const std::string failure = first_static_order_failure([&](std::uint32_t v) { return e.digits(v, c); });
+        if (!failure.empty()) return "m " + std::to_string(m) + ": " + failure;
+    }
+    return "";
+}
+
 } // namespace nile::test

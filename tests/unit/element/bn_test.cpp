@@ -11,7 +11,6 @@
 
 namespace {
 
-using points2 = std::vector<std::array<std::uint32_t, 2>>;
 using nile::element::bn;
 namespace data = nile::element::data;
 
@@ -56,26 +55,15 @@ TEST(Bn, TileTreeIsTheThueMorseTilingAtEveryLevel) {
 
 // P1 and P2 for spp 1..256 at resolutions 4, 16 and 64.
 TEST(Bn, PixelsAndBlocksHitEverySliceOfTheirLevel) {
+    const nile::test::block_walk blocks{
+        .z_seed = 3, .x0 = 0, .y0 = 4, .dim = 5, .ms = {0, 1, 2, 3, 4, 5, 6, 7, 8}, .image_side = 8, .max_side = 4};
     for (std::uint32_t resolution : {4u, 16u, 64u}) {
         const bn<> e{resolution};
-        for (int m = 0; m <= 8; ++m) {
-            const nile::zindex z{nile::image{8, 8}, std::uint64_t{1} << m, 3};
+        const auto holds = [&e](const std::vector<std::uint32_t>& vs, int m, int bits) {
             const nile::element_context c{m, nile::derive_seed(3, 5)};
-            for (std::uint32_t side : {1u, 2u, 4u}) {
-                const int bits = m + 2 * nile::log2_floor(side);
-                points2 p;
-                for (std::uint32_t v : nile::test::block_v(z, 0, 4, side, 5)) {
-                    const auto f = e.sample(v, c);
-                    p.push_back({f.x, f.y});
-                }
-                EXPECT_TRUE(nile::test::is_stratified_2d(p, bits / 2, bits / 2, bits % 2 ? 2 : 1))
-                    << "resolution " << resolution << " m " << m << " side " << side;
-                if (bits % 2) {
-                    for (std::size_t count : nile::test::cell_counts(p, bits / 2 + 1, bits / 2 + 1))
-                        EXPECT_LE(count, 1u) << "resolution " << resolution << " m " << m << " side " << side;
-                }
-            }
-        }
+            return nile::test::is_level_stratified_2d(nile::test::sample_points(e, vs, c), bits);
+        };
+        EXPECT_EQ(nile::test::first_block_failure(blocks, holds), "") << "resolution " << resolution;
     }
 }
 

@@ -2,6 +2,7 @@
 
 #include "nile/element/jg.hpp"
 
+#include "support/digit_samples.hpp"
 #include "support/element_harness.hpp"
 #include "support/nets.hpp"
 #include "support/static_order.hpp"
@@ -12,8 +13,6 @@
 #include <type_traits>
 
 namespace {
-
-using points2 = std::vector<std::array<std::uint32_t, 2>>;
 
 // Complements every base-4 digit (d -> 3 - d at every node): a bijective tree map that is not a
 // scramble, so the test sees which digits each provider is handed.
@@ -30,17 +29,9 @@ static_assert(nile::digit_map<complement_digits> && complement_digits::order != 
 static_assert(nile::digit_map<nile::element::cmj<>>);
 static_assert(std::is_trivially_copyable_v<nile::element::cmj<>>);
 
-template <class E>
-points2 points(const E& e, const std::vector<std::uint32_t>& vs, const nile::element_context& c) {
-    points2 p;
-    for (std::uint32_t v : vs) {
-        const auto f = e.sample(v, c);
-        p.push_back({f.x, f.y});
-    }
-    return p;
-}
-
 nile::element_context context(int m) { return {m, nile::derive_seed(5, 3)}; }
+
+using nile::test::sample_points;
 
 template <class E>
 class Cmj : public testing::Test {};
@@ -57,7 +48,7 @@ TYPED_TEST(Cmj, EveryPixelIsNRooksAndStratified) {
     for (int m : {0, 1, 2, 3, 4, 5, 6, 8}) {
         const nile::zindex z{nile::image{16, 16}, std::uint64_t{1} << m, 3};
         for (std::uint32_t pixel = 0; pixel < 16; ++pixel) {
-            const auto p = points(TypeParam{}, nile::test::pixel_v(z, pixel % 4 + 4, pixel / 4, 3), context(m));
+            const auto p = sample_points(TypeParam{}, nile::test::pixel_v(z, pixel % 4 + 4, pixel / 4, 3), context(m));
             EXPECT_TRUE(nile::test::is_stratified_2d(p, m, 0)) << "columns, m " << m << " pixel " << pixel;
             EXPECT_TRUE(nile::test::is_stratified_2d(p, 0, m)) << "rows, m " << m << " pixel " << pixel;
             EXPECT_TRUE(nile::test::is_stratified_2d(p, (m + 1) / 2, m / 2)) << "strata, m " << m << " pixel " << pixel;
@@ -72,7 +63,7 @@ TYPED_TEST(Cmj, ABlockOfPixelsFillsTheFineGrid) {
     for (int m : {0, 1, 2, 3, 4, 5, 6, 8}) {
         const nile::zindex z{nile::image{16, 16}, std::uint64_t{1} << m, 3};
         const std::uint32_t side = 1u << (m + 1) / 2;
-        const auto p = points(TypeParam{}, nile::test::block_v(z, 0, 0, side, 3), context(m));
+        const auto p = sample_points(TypeParam{}, nile::test::block_v(z, 0, 0, side, 3), context(m));
         EXPECT_TRUE(nile::test::is_stratified_2d(p, m, m, m % 2 ? 2 : 1)) << "m " << m;
         if (m % 2) {
             for (std::size_t count : nile::test::cell_counts(p, m + 1, m + 1)) EXPECT_LE(count, 1u) << "m " << m;
@@ -83,41 +74,19 @@ TYPED_TEST(Cmj, ABlockOfPixelsFillsTheFineGrid) {
 // P1 and P2: a pixel's samples (and an aligned block's) take every slice of their level once; odd
 // m = 2k+1: two per level-k square, in different quadrants.
 TYPED_TEST(Cmj, PixelsAndBlocksHitEverySliceOfTheirLevel) {
-    for (int m : {0, 1, 2, 3, 4, 5, 6, 8}) {
-        const nile::zindex z{nile::image{16, 16}, std::uint64_t{1} << m, 3};
-        for (std::uint32_t side : {1u, 2u, 4u, 8u}) {
-            const int bits = m + 2 * nile::log2_floor(side);
-            const auto p = points(TypeParam{}, nile::test::block_v(z, 8, 8, side, 3), context(m));
-            EXPECT_TRUE(nile::test::is_stratified_2d(p, bits / 2, bits / 2, bits % 2 ? 2 : 1)) << "m " << m << " side " << side;
-            if (bits % 2) { // the two samples of each square lie in different quadrants
-                for (std::size_t count : nile::test::cell_counts(p, bits / 2 + 1, bits / 2 + 1))
-                    EXPECT_LE(count, 1u) << "m " << m << " side " << side;
-            }
-        }
-    }
+    const auto holds = [](const std::vector<std::uint32_t>& vs, int m, int bits) {
+        return nile::test::is_level_stratified_2d(sample_points(TypeParam{}, vs, context(m)), bits);
+    };
+    EXPECT_EQ(nile::test::first_block_failure({.z_seed = 3, .x0 = 8, .y0 = 8, .dim = 3}, holds), "");
 }
 
 // P5 with the providers, at every spp the bit budget allows.
 TYPED_TEST(Cmj, StaticIntervalOrderAtEveryLevel) {
-    const TypeParam e;
-    for (int m = 0; m <= 16; ++m) {
-        const auto digits = [&](std::uint32_t v) { return e.digits(v, context(m)); };
-        EXPECT_EQ(nile::test::first_static_order_failure(digits), "") << "m " << m;
-    }
+    EXPECT_EQ(nile::test::first_static_order_failure_up_to_m(TypeParam{}, context, 16), "");
 }
 
 TYPED_TEST(Cmj, SamplesLieInTheSlicesOfTheirDigitsAndBelowOne) {
-    const TypeParam e;
-    for (int m : {0, 3, 4, 16}) {
-        for (std::uint32_t v : {0u, 0xffffffffu, 0x9e3779b9u, 0x12345678u}) {
-            const auto cell = nile::deinterleave(e.digits(v, context(m)));
-            const auto s = e.sample(v, context(m));
-            EXPECT_EQ(s.x >> 16, cell.x >> 16) << "m " << m;
-            EXPECT_EQ(s.y >> 16, cell.y >> 16) << "m " << m;
-            EXPECT_LT(nile::to_value(s).x, 1.0f);
-            EXPECT_LT(nile::to_value(s).y, 1.0f);
-        }
-    }
+    EXPECT_EQ(nile::test::first_sample_off_its_digits(TypeParam{}, context, {0, 3, 4, 16}), "");
 }
 
 // The jitter is keyed by the full prefix, order digits included, so each sample of a pixel sits
@@ -127,7 +96,7 @@ TEST(Cmj, SamplesOfAPixelGetTheirOwnJitter) {
         const nile::zindex z{nile::image{16, 16}, std::uint64_t{1} << m, 3};
         const std::uint32_t in_cell = ~0u >> m;
         std::set<std::uint32_t> x_places, y_places;
-        for (const auto& s : points(nile::element::cmj<>{}, nile::test::pixel_v(z, 1, 2, 3), context(m))) {
+        for (const auto& s : sample_points(nile::element::cmj<>{}, nile::test::pixel_v(z, 1, 2, 3), context(m))) {
             x_places.insert(s[0] & in_cell);
             y_places.insert(s[1] & in_cell);
         }
@@ -140,11 +109,11 @@ TEST(Cmj, SamplesOfAPixelGetTheirOwnJitter) {
 TEST(Cmj, ProvidersChangeTheSamples) {
     const nile::zindex z{nile::image{16, 16}, 16, 3};
     const auto vs = nile::test::block_v(z, 0, 0, 2, 3);
-    const auto base = points(nile::element::cmj<>{}, vs, context(4));
+    const auto base = sample_points(nile::element::cmj<>{}, vs, context(4));
     const auto complemented =
-        points(nile::element::cmj<complement_digits, complement_digits, complement_digits>{}, vs, context(4));
-    const auto nested = points(nile::element::cmj<nile::element::start, nile::element::start, nile::element::jg<>>{}, vs,
-                               context(4));
+        sample_points(nile::element::cmj<complement_digits, complement_digits, complement_digits>{}, vs, context(4));
+    const auto nested = sample_points(
+        nile::element::cmj<nile::element::start, nile::element::start, nile::element::jg<>>{}, vs, context(4));
     int differ_complemented = 0, differ_nested = 0;
     for (std::size_t i = 0; i < vs.size(); ++i) {
         differ_complemented += base[i] != complemented[i];

@@ -2,6 +2,7 @@
 
 #include "nile/element/cmj.hpp"
 
+#include "support/digit_samples.hpp"
 #include "support/element_harness.hpp"
 #include "support/nets.hpp"
 #include "support/static_order.hpp"
@@ -31,17 +32,9 @@ static_assert(nile::digit_map<morton_digits> && morton_digits::order != nile::or
 static_assert(nile::digit_map<nile::element::jg<>>);
 static_assert(std::is_trivially_copyable_v<nile::element::jg<>>);
 
-template <class E>
-points2 points(const E& e, const std::vector<std::uint32_t>& vs, const nile::element_context& c) {
-    points2 p;
-    for (std::uint32_t v : vs) {
-        const auto f = e.sample(v, c);
-        p.push_back({f.x, f.y});
-    }
-    return p;
-}
-
 nile::element_context context(int m) { return {m, nile::derive_seed(3, 2)}; }
+
+using nile::test::sample_points;
 
 // A jittered grid: every sample is its cell of the 2^g × 2^g grid (g = ceil(m/2)) plus one common
 // offset, and the cells are distinct; at odd m they are the cells of one colour of the
@@ -73,7 +66,7 @@ TYPED_TEST(Jg, EveryPixelIsAJitteredGridWithOneOffset) {
     for (int m : {0, 1, 2, 3, 4, 5, 6, 8}) {
         const nile::zindex z{nile::image{16, 16}, std::uint64_t{1} << m, 3};
         for (std::uint32_t pixel = 0; pixel < 16; ++pixel) {
-            const auto p = points(TypeParam{}, nile::test::pixel_v(z, pixel % 4, pixel / 4 + 3, 2), context(m));
+            const auto p = sample_points(TypeParam{}, nile::test::pixel_v(z, pixel % 4, pixel / 4 + 3, 2), context(m));
             EXPECT_TRUE(is_jittered_grid(p, m)) << "m " << m << " pixel " << pixel;
         }
     }
@@ -89,7 +82,8 @@ TYPED_TEST(Jg, PixelsGetDifferentLattices) {
         std::set<std::set<std::pair<std::uint32_t, std::uint32_t>>> lattices;
         for (std::uint32_t pixel = 0; pixel < 64; ++pixel) {
             std::set<std::pair<std::uint32_t, std::uint32_t>> places;
-            for (const auto& s : points(TypeParam{}, nile::test::pixel_v(z, pixel % 8, pixel / 8, 2), context(m)))
+            const auto vs = nile::test::pixel_v(z, pixel % 8, pixel / 8, 2);
+            for (const auto& s : sample_points(TypeParam{}, vs, context(m)))
                 places.insert({s[0] & in_stratum, s[1] & in_stratum});
             EXPECT_EQ(places.size(), m % 2 != 0 ? 2u : 1u) << "m " << m;
             lattices.insert(places);
@@ -101,51 +95,29 @@ TYPED_TEST(Jg, PixelsGetDifferentLattices) {
 // P1 and P2: a pixel's samples (and an aligned block's) take every slice of their level once; odd
 // m = 2k+1: two per level-k square, in different quadrants.
 TYPED_TEST(Jg, PixelsAndBlocksHitEverySliceOfTheirLevel) {
-    for (int m : {0, 1, 2, 3, 4, 5, 6, 8}) {
-        const nile::zindex z{nile::image{16, 16}, std::uint64_t{1} << m, 3};
-        for (std::uint32_t side : {1u, 2u, 4u, 8u}) {
-            const int bits = m + 2 * nile::log2_floor(side);
-            const auto p = points(TypeParam{}, nile::test::block_v(z, 8, 0, side, 2), context(m));
-            EXPECT_TRUE(nile::test::is_stratified_2d(p, bits / 2, bits / 2, bits % 2 ? 2 : 1)) << "m " << m << " side " << side;
-            if (bits % 2) { // the two samples of each square lie in different quadrants
-                for (std::size_t count : nile::test::cell_counts(p, bits / 2 + 1, bits / 2 + 1))
-                    EXPECT_LE(count, 1u) << "m " << m << " side " << side;
-            }
-        }
-    }
+    const auto holds = [](const std::vector<std::uint32_t>& vs, int m, int bits) {
+        return nile::test::is_level_stratified_2d(sample_points(TypeParam{}, vs, context(m)), bits);
+    };
+    EXPECT_EQ(nile::test::first_block_failure({.z_seed = 3, .x0 = 8, .y0 = 0, .dim = 2}, holds), "");
 }
 
 // P5 with the providers, at every spp: the strata, the Bayer digit and the offset are each a
 // bijective tree map on their digits.
 TYPED_TEST(Jg, StaticIntervalOrderAtEveryLevel) {
-    const TypeParam e;
-    for (int m = 0; m <= 9; ++m) {
-        const auto digits = [&](std::uint32_t v) { return e.digits(v, context(m)); };
-        EXPECT_EQ(nile::test::first_static_order_failure(digits), "") << "m " << m;
-    }
+    EXPECT_EQ(nile::test::first_static_order_failure_up_to_m(TypeParam{}, context, 9), "");
 }
 
 TYPED_TEST(Jg, SamplesLieInTheSlicesOfTheirDigitsAndBelowOne) {
-    const TypeParam e;
-    for (int m : {0, 3, 4}) {
-        for (std::uint32_t v : {0u, 0xffffffffu, 0x9e3779b9u, 0x12345678u}) {
-            const auto cell = nile::deinterleave(e.digits(v, context(m)));
-            const auto s = e.sample(v, context(m));
-            EXPECT_EQ(s.x >> 16, cell.x >> 16) << "m " << m;
-            EXPECT_EQ(s.y >> 16, cell.y >> 16) << "m " << m;
-            EXPECT_LT(nile::to_value(s).x, 1.0f);
-            EXPECT_LT(nile::to_value(s).y, 1.0f);
-        }
-    }
+    EXPECT_EQ(nile::test::first_sample_off_its_digits(TypeParam{}, context, {0, 3, 4}), "");
 }
 
 // Providers change the samples (and keep the properties above).
 TEST(Jg, ProvidersChangeTheSamples) {
     const nile::zindex z{nile::image{16, 16}, 16, 3};
     const auto vs = nile::test::block_v(z, 0, 0, 2, 2);
-    const auto base = points(nile::element::jg<>{}, vs, context(4));
-    const auto plain = points(nile::element::jg<morton_digits, morton_digits>{}, vs, context(4));
-    const auto nested = points(nile::element::jg<nile::element::start, nile::element::cmj<>>{}, vs, context(4));
+    const auto base = sample_points(nile::element::jg<>{}, vs, context(4));
+    const auto plain = sample_points(nile::element::jg<morton_digits, morton_digits>{}, vs, context(4));
+    const auto nested = sample_points(nile::element::jg<nile::element::start, nile::element::cmj<>>{}, vs, context(4));
     int differ_plain = 0, differ_nested = 0;
     for (std::size_t i = 0; i < vs.size(); ++i) {
         differ_plain += base[i] != plain[i];

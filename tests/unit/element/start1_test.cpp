@@ -20,15 +20,10 @@ std::vector<std::uint32_t> start1_values(const std::vector<std::uint32_t>& vs, c
 
 // P1 and P2: a pixel's spp samples, and an aligned block's, take every interval of their level once.
 TEST(Start1, PixelsAndBlocksHitEveryIntervalOfTheirLevel) {
-    for (int m : {0, 1, 2, 3, 4, 5, 6, 8}) {
-        const nile::zindex z{nile::image{16, 16}, std::uint64_t{1} << m, 11};
-        const nile::element_context c{m, nile::derive_seed(11, 0)};
-        for (std::uint32_t side : {1u, 2u, 4u, 8u}) {
-            const int bits = m + 2 * nile::log2_floor(side);
-            const auto values = start1_values(nile::test::block_v(z, 8, 8, side, 0), c);
-            EXPECT_TRUE(nile::test::is_stratified_1d(values, bits)) << "m " << m << " side " << side;
-        }
-    }
+    const auto holds = [](const std::vector<std::uint32_t>& vs, int m, int bits) {
+        return nile::test::is_stratified_1d(start1_values(vs, {m, nile::derive_seed(11, 0)}), bits);
+    };
+    EXPECT_EQ(nile::test::first_block_failure({.z_seed = 11, .x0 = 8, .y0 = 8, .dim = 0}, holds), "");
 }
 
 /// The first violation of 1D static interval order at levels 1..32, or "": the image of each

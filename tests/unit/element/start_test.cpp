@@ -8,35 +8,16 @@
 
 namespace {
 
-using points2 = std::vector<std::array<std::uint32_t, 2>>;
-
-points2 start_points(const std::vector<std::uint32_t>& vs, const nile::element_context& c) {
-    points2 p;
-    for (std::uint32_t v : vs) {
-        const auto f = nile::element::start{}.sample(v, c);
-        p.push_back({f.x, f.y});
-    }
-    return p;
-}
-
 static_assert(nile::digit_map<nile::element::start>);
 
 // P1 and P2: a pixel's spp samples (and an aligned block's) take every slice of the level with that
 // many slices once; odd m = 2k+1: two per level-k square, in different halves.
 TEST(Start, PixelsAndBlocksHitEverySliceOfTheirLevel) {
-    for (int m : {0, 1, 2, 3, 4, 5, 6, 8}) {
-        const nile::zindex z{nile::image{16, 16}, std::uint64_t{1} << m, 3};
+    const auto holds = [](const std::vector<std::uint32_t>& vs, int m, int bits) {
         const nile::element_context c{m, nile::derive_seed(3, 1)};
-        for (std::uint32_t side : {1u, 2u, 4u, 8u}) {
-            const int bits = m + 2 * nile::log2_floor(side); // binary digits the block's samples span
-            const auto p = start_points(nile::test::block_v(z, 8, 0, side, 1), c);
-            EXPECT_TRUE(nile::test::is_stratified_2d(p, bits / 2, bits / 2, bits % 2 ? 2 : 1)) << "m " << m << " side " << side;
-            if (bits % 2) { // the two samples of each square lie in different child squares
-                for (std::size_t count : nile::test::cell_counts(p, bits / 2 + 1, bits / 2 + 1))
-                    EXPECT_LE(count, 1u) << "m " << m << " side " << side;
-            }
-        }
-    }
+        return nile::test::is_level_stratified_2d(nile::test::sample_points(nile::element::start{}, vs, c), bits);
+    };
+    EXPECT_EQ(nile::test::first_block_failure({.z_seed = 3, .x0 = 8, .y0 = 0, .dim = 1}, holds), "");
 }
 
 // P5: the image of each V-interval of level ℓ lies in one level-ℓ slice, bijectively and nested.

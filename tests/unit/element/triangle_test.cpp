@@ -94,19 +94,10 @@ std::vector<std::array<std::uint32_t, 2>> path_points(const std::vector<std::uin
 // P1 and P2: each sub-triangle of the level with spp (block: 4^i·spp) cells gets one sample; odd
 // m = 2k + 1: two per level-k sub-triangle, in different children.
 TEST(Triangle, PixelsAndBlocksHitEverySubTriangleOfTheirLevel) {
-    for (int m : {0, 1, 2, 3, 4, 5, 6, 8}) {
-        const nile::zindex z{nile::image{16, 16}, std::uint64_t{1} << m, 6};
-        const nile::element_context c{m, nile::derive_seed(6, 6)};
-        for (std::uint32_t side : {1u, 2u, 4u, 8u}) {
-            const int bits = m + 2 * nile::log2_floor(side);
-            const auto p = path_points(nile::test::block_v(z, 0, 8, side, 6), c);
-            EXPECT_TRUE(nile::test::is_stratified_2d(p, bits / 2, bits / 2, bits % 2 ? 2 : 1)) << "m " << m << " side " << side;
-            if (bits % 2) {
-                for (std::size_t count : nile::test::cell_counts(p, bits / 2 + 1, bits / 2 + 1))
-                    EXPECT_LE(count, 1u) << "m " << m << " side " << side;
-            }
-        }
-    }
+    const auto holds = [](const std::vector<std::uint32_t>& vs, int m, int bits) {
+        return nile::test::is_level_stratified_2d(path_points(vs, {m, nile::derive_seed(6, 6)}), bits);
+    };
+    EXPECT_EQ(nile::test::first_block_failure({.z_seed = 6, .x0 = 0, .y0 = 8, .dim = 6}, holds), "");
 }
 
 // P5: through the geometric descent, the tree of V's intervals maps onto the tree of

@@ -90,29 +90,16 @@ TEST(Whitenet, SeedsChooseOtherNets) {
 // P1 and P2 for spp 1..256, with the default net size (spp) and a fixed 16-point net; at spp =
 // points a pixel's samples are one whole net.
 TEST(Whitenet, PixelsAndBlocksHitEverySliceOfTheirLevel) {
+    const nile::test::block_walk blocks{
+        .z_seed = 3, .x0 = 4, .y0 = 0, .dim = 4, .ms = {0, 1, 2, 3, 4, 5, 6, 7, 8}, .image_side = 8, .max_side = 4};
     for (std::uint32_t points : {0u, 16u}) {
         const whitenet<> e{points, 7};
-        for (int m = 0; m <= 8; ++m) {
-            const nile::zindex z{nile::image{8, 8}, std::uint64_t{1} << m, 3};
-            const nile::element_context c{m, nile::derive_seed(3, 4)};
-            for (std::uint32_t side : {1u, 2u, 4u}) {
-                const int bits = m + 2 * nile::log2_floor(side);
-                points2 p;
-                for (std::uint32_t v : nile::test::block_v(z, 4, 0, side, 4)) {
-                    const auto f = e.sample(v, c);
-                    p.push_back({f.x, f.y});
-                }
-                EXPECT_TRUE(nile::test::is_stratified_2d(p, bits / 2, bits / 2, bits % 2 ? 2 : 1))
-                    << "points " << points << " m " << m << " side " << side;
-                if (bits % 2) {
-                    for (std::size_t count : nile::test::cell_counts(p, bits / 2 + 1, bits / 2 + 1))
-                        EXPECT_LE(count, 1u) << "points " << points << " m " << m << " side " << side;
-                }
-                if (side == 1 && m % 2 == 0 && (points == 0 || points == (1u << m))) {
-                    EXPECT_TRUE(nile::test::is_dyadic_02_net(p, m)) << "points " << points << " m " << m;
-                }
-            }
-        }
+        const auto holds = [&e, points](const std::vector<std::uint32_t>& vs, int m, int bits) {
+            const points2 p = nile::test::sample_points(e, vs, {m, nile::derive_seed(3, 4)});
+            const bool whole_net = bits == m && m % 2 == 0 && (points == 0 || points == (1u << m)); // a pixel
+            return nile::test::is_level_stratified_2d(p, bits) && (!whole_net || nile::test::is_dyadic_02_net(p, m));
+        };
+        EXPECT_EQ(nile::test::first_block_failure(blocks, holds), "") << "points " << points;
     }
 }
 

@@ -6,6 +6,7 @@
 #include "nile/core/gf2_matrix.hpp"
 #include "nile/core/hash.hpp"
 #include "support/nets.hpp"
+#include "support/owen_scramblers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,14 +16,7 @@
 
 namespace {
 
-using nile::test::leading_digits;
-
-/// The i-th scrambler of a test, from a well-mixed seed (the fast scramblers' documented input).
-template <class Scrambler>
-Scrambler make_scrambler(std::uint64_t i) {
-    using seed_type = decltype(Scrambler::seed);
-    return Scrambler{static_cast<seed_type>(nile::derive_seed(i, 0))};
-}
+using nile::test::make_scrambler;
 
 std::uint32_t random_word(std::uint64_t i) {
     return static_cast<std::uint32_t>(nile::mix64(i ^ 0x5bd1e995u) >> 32);
@@ -54,46 +48,19 @@ TYPED_TEST(Base2Owen, PerAxisScramblingKeepsEveryElementaryIntervalOfIPNets) {
 }
 
 TYPED_TEST(Base2Owen, LeadingOutputBitsDependOnlyOnLeadingInputBits) {
-    int mismatches = 0;
-    for (std::uint64_t i = 0; i < 20000; ++i) {
-        const auto scramble = make_scrambler<TypeParam>(i % 8);
-        const int bits = static_cast<int>(i % 33);
-        const std::uint32_t v = random_word(2 * i);
-        const std::uint32_t low = bits == 32 ? 0u : ~0u >> bits;
-        const std::uint32_t w = v ^ (random_word(2 * i + 1) & low);
-        if (leading_digits(scramble(v), bits) != leading_digits(scramble(w), bits)) ++mismatches;
-    }
-    EXPECT_EQ(mismatches, 0);
+    EXPECT_EQ(nile::test::leading_digit_mismatches<TypeParam>(1, random_word), 0);
 }
 
 TYPED_TEST(Base2Owen, IsABijectionOnSixteenBitPrefixes) {
     for (std::uint64_t s = 0; s < 4; ++s) {
-        const auto scramble = make_scrambler<TypeParam>(s);
         const std::uint32_t tail = random_word(s) & 0xffffu;
-        std::vector<bool> seen(1u << 16, false);
-        std::size_t distinct = 0;
-        for (std::uint32_t prefix = 0; prefix < (1u << 16); ++prefix) {
-            const std::uint32_t image = scramble((prefix << 16) | tail) >> 16;
-            if (!seen[image]) ++distinct;
-            seen[image] = true;
-        }
-        EXPECT_EQ(distinct, std::size_t{1} << 16) << "seed " << s;
+        EXPECT_EQ(nile::test::distinct_prefix_images(make_scrambler<TypeParam>(s), tail), std::size_t{1} << 16)
+            << "seed " << s;
     }
 }
 
 TYPED_TEST(Base2Owen, DifferentSeedsGiveDifferentScrambles) {
-    using seed_type = decltype(TypeParam::seed);
-    constexpr seed_type top_bit = seed_type{1} << (8 * sizeof(seed_type) - 1);
-    std::vector<seed_type> seeds{0, 1, 2, 3, top_bit, top_bit | 1};
-    for (std::uint64_t i = 0; i < 32; ++i) seeds.push_back(make_scrambler<TypeParam>(i).seed);
-    for (std::size_t a = 0; a < seeds.size(); ++a) {
-        for (std::size_t b = a + 1; b < seeds.size(); ++b) {
-            bool differ = false;
-            for (std::uint64_t i = 0; i < 256 && !differ; ++i)
-                differ = TypeParam{seeds[a]}(random_word(i)) != TypeParam{seeds[b]}(random_word(i));
-            EXPECT_TRUE(differ) << "seeds " << seeds[a] << " and " << seeds[b];
-        }
-    }
+    EXPECT_EQ(nile::test::first_seeds_alike<TypeParam>(random_word), "");
 }
 
 TYPED_TEST(Base2Owen, TheRootAndTheAllZeroPathNodesFlipIndependently) {

@@ -3,6 +3,8 @@
 
 #include "nile/element/catalogue_order.hpp"
 
+#include "support/fig1_spec.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -16,20 +18,7 @@ error first_error(std::string_view text) { return parse(text).err; }
 std::string with(const std::string& body) { return "sampler s {\n" + body + "\n}"; }
 
 TEST(Check, AcceptsTheDesignExample) {
-    EXPECT_TRUE(parse(R"(sampler fig1 {
-  sequence sz; pixels zorder; spp 16; seed 7;
-  dim 0 = start as a;
-  dim 1 = jg { order = start; } as b;
-  dim 2 = cmj as c;
-  dim 3 = bn(resolution = 16) as d;
-  dim 4 = whitenet(points = 16) as e;
-  dim 5 = start1 as time;
-  dim 6 = triangle as g;
-  dim 7 = disc as h;
-  dims 8, 9 = o2 as bsdf;
-  dims 16..31 = start as bounce;
-  pairs 32..39 = o2 as glossy;
-})").ok());
+    EXPECT_TRUE(parse(nile::test::fig1_spec).ok());
 }
 
 struct error_case {
