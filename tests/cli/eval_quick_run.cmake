@@ -1,21 +1,8 @@
 # The CI smoke test of the README's main command: `nile eval --quick --out OUT` on every built-in
 # scene. Checks that results.csv has the header and one row per scene, sampler and spp (8 scenes x
 # 12 samplers x spp 1..64), that every scene has nile-start and independent rows, and report.md.
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${NILE} eval --quick --out ${OUT}
-  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT code EQUAL 0)
-  message(FATAL_ERROR "nile eval --quick exited ${code}\n--- stdout:\n${out}--- stderr:\n${err}")
-endif()
-file(STRINGS ${OUT}/results.csv lines)
-list(LENGTH lines count)
-list(GET lines 0 header)
-if(NOT header MATCHES "^scene,sampler,spp,rmse,rmse_stderr,sampler_ns_per_sample,total_seconds(,|$)")
-  message(FATAL_ERROR "results.csv header: ${header}")
-endif()
-if(NOT count EQUAL 673)
-  message(FATAL_ERROR "results.csv has ${count} lines, expected 1 + 8 scenes x 12 samplers x 7 spp")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/eval_results.cmake)
+nile_run_quick_eval(${OUT} 672) # 8 scenes x 12 samplers x 7 spp
 file(READ ${OUT}/report.md report)
 foreach(scene combined deep defocus glossy interreflection motion pixel_filter soft_shadows)
   foreach(sampler nile-start independent)

@@ -1,23 +1,10 @@
 # Runs `nile eval --quick --scene SCENE --out OUT` and checks DIR/results.csv (header and one row per
 # sampler and spp: 12 samplers x spp 1..64), report.md, and that a second run reuses the cached
 # reference.
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${NILE} eval --quick --scene ${SCENE} --out ${OUT}
-  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT code EQUAL 0)
-  message(FATAL_ERROR "nile eval exited ${code}\n--- stdout:\n${out}--- stderr:\n${err}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/eval_results.cmake)
+nile_run_quick_eval(${OUT} 84 --scene ${SCENE}) # 12 samplers x 7 spp
 if(NOT err MATCHES "reference tiny \\[#+\\] 100%")
   message(FATAL_ERROR "no reference progress bar on stderr:\n${err}")
-endif()
-file(STRINGS ${OUT}/results.csv lines)
-list(LENGTH lines count)
-list(GET lines 0 header)
-if(NOT header MATCHES "^scene,sampler,spp,rmse,rmse_stderr,sampler_ns_per_sample,total_seconds(,|$)")
-  message(FATAL_ERROR "results.csv header: ${header}")
-endif()
-if(NOT count EQUAL 85)
-  message(FATAL_ERROR "results.csv has ${count} lines, expected 1 + 12 samplers x 7 spp")
 endif()
 foreach(sampler nile-start nile-jg nile-cmj nile-bn nile-o2 nile-whitenet independent stratified sobol zsobol paddedsobol zsz)
   foreach(spp 1 2 4 8 16 32 64)
