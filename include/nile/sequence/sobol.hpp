@@ -92,7 +92,9 @@ inline const gf2_matrix64& sobol_matrix(int dim) {
     return sobol_detail::matrices().dims[static_cast<std::size_t>(dim)];
 }
 
-/// V = Sobol'_dim · index as a 32-bit fixed-point fraction.
+/// V = Sobol'_dim · index as a 32-bit fixed-point fraction. The unchecked hot path, as sz_sample:
+/// dim must be in [0, sobol_dimensions) (asserted in debug builds); sobol_matrix is the checked
+/// accessor.
 inline std::uint32_t sobol_sample(std::uint64_t index, int dim) noexcept {
     assert(dim >= 0 && dim < sobol_dimensions);
     const auto d = static_cast<std::size_t>(dim);

@@ -52,6 +52,9 @@ inline const gf2_matrix64& sz_matrix(int dim) {
 }
 
 /// V = SZ_dim · index as a 32-bit fixed-point fraction; equals gf2_apply_index(sz_matrix(dim), index).
+/// The unchecked hot path: dim must be in [0, sz_dimensions) (asserted in debug builds). Its callers
+/// check first: the samplers when their spec is checked, the baselines in value(); sz_matrix is
+/// the checked accessor.
 inline std::uint32_t sz_sample(std::uint64_t index, int dim) noexcept {
     assert(dim >= 0 && dim < sz_dimensions);
     return sz_detail::tables().apply(index, static_cast<std::size_t>(dim));
