@@ -231,6 +231,24 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
                 if (sc.materials[k].name == name) return static_cast<int>(k);
             p.fail(i, "unknown material '" + std::string{name} + "' (define it with a 'material' line first)");
         };
+        // A quad (corner, then two edges) or a triangle (three vertices) from the three points that
+        // start at token `first`; `what` names it in the error when it is degenerate.
+        auto flat_shape = [&](std::string_view kind, std::size_t first, const std::string& what) {
+            shape s;
+            s.kind = kind == "quad" ? shape_kind::quad : shape_kind::triangle;
+            s.a = p.point(first);
+            s.b = p.point(first + 3);
+            s.c = p.point(first + 6);
+            const vec3 n = s.kind == shape_kind::quad ? cross(s.b, s.c) : cross(s.b - s.a, s.c - s.a);
+            if (length(n) == 0) p.fail(first, "a degenerate " + what);
+            return s;
+        };
+        // An effect given twice points back at its first line.
+        auto first_time = [&](int& first_line) {
+            if (first_line)
+                p.fail(0, "duplicate effect '" + std::string{key} + "' (first on line " + std::to_string(first_line) + ")");
+            first_line = line_number;
+        };
 
         if (key == "scene") {
             if (have_scene) p.fail(0, "duplicate 'scene' line");
@@ -316,34 +334,25 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             sc.shapes.push_back(s);
         } else if (key == "quad" || key == "triangle") {
             p.end(11);
-            shape s;
-            s.kind = key == "quad" ? shape_kind::quad : shape_kind::triangle;
-            s.a = p.point(1);
-            s.b = p.point(4);
-            s.c = p.point(7);
-            const vec3 n = s.kind == shape_kind::quad ? cross(s.b, s.c) : cross(s.b - s.a, s.c - s.a);
-            if (length(n) == 0) p.fail(1, "a degenerate " + std::string{key});
+            shape s = flat_shape(key, 1, std::string{key});
             s.material = find_material(10);
             sc.shapes.push_back(s);
         } else if (key == "film") {
-            if (film_line) p.fail(0, "duplicate effect 'film' (first on line " + std::to_string(film_line) + ")");
+            first_time(film_line);
             p.end(2);
             if (p.at(1) == "box") sc.film = film_filter::box;
             else if (p.at(1) == "tent") sc.film = film_filter::tent;
             else p.fail(1, "unknown pixel filter '" + std::string{p.at(1)} + "' (box, tent)");
-            film_line = line_number;
         } else if (key == "lens") {
-            if (lens_line) p.fail(0, "duplicate effect 'lens' (first on line " + std::to_string(lens_line) + ")");
+            first_time(lens_line);
             p.end(3);
             sc.lens = true;
             sc.lens_radius = p.positive(1);
             sc.focus_distance = p.positive(2);
-            lens_line = line_number;
         } else if (key == "motion") {
-            if (motion_line) p.fail(0, "duplicate effect 'motion' (first on line " + std::to_string(motion_line) + ")");
+            first_time(motion_line);
             p.end(1);
             sc.motion = true;
-            motion_line = line_number;
         } else if (key == "bounces") {
             if (have_bounces) p.fail(0, "duplicate effect 'bounces'");
             p.end(2);
@@ -362,13 +371,7 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             const std::string_view kind = p.at(2);
             if (kind != "quad" && kind != "triangle") p.fail(2, "a light is a quad or a triangle, not '" + std::string{kind} + "'");
             p.end(13);
-            shape s;
-            s.kind = kind == "quad" ? shape_kind::quad : shape_kind::triangle;
-            s.a = p.point(3);
-            s.b = p.point(6);
-            s.c = p.point(9);
-            const vec3 n = s.kind == shape_kind::quad ? cross(s.b, s.c) : cross(s.b - s.a, s.c - s.a);
-            if (length(n) == 0) p.fail(3, "a degenerate light " + std::string{kind});
+            shape s = flat_shape(kind, 3, "light " + std::string{kind});
             area_light l;
             l.name = std::string{name};
             l.radiance = p.number(12);
