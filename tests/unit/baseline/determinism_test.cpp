@@ -4,13 +4,14 @@
 #include "nile/baseline/by_name.hpp"
 #include "nile/pixel/zindex.hpp"
 
+#include "support/thread_pool.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace {
@@ -73,18 +74,15 @@ TEST(Determinism, ThreadPoolWithInterleavedTilesMatchesOneThread) {
         const nile::any_baseline shared = make(name);
         const auto expected = single_threaded(shared);
         std::vector<std::uint32_t> got(expected.size(), 0);
-        std::vector<std::thread> pool;
-        for (unsigned t = 0; t < threads; ++t)
-            pool.emplace_back([&, t] {
-                const nile::any_baseline mine = shared; // a copy per thread
-                for (std::size_t i = tiles.size(); i-- > 0;) {
-                    if (i % threads != t) continue;
-                    const tile& tl = tiles[i];
-                    for (std::uint32_t y = tl.y0; y < tl.y1; ++y)
-                        for (std::uint32_t x = tl.x0; x < tl.x1; ++x) fill_pixel(mine, x, y, got, ((x ^ y) & 1) != 0);
-                }
-            });
-        for (auto& th : pool) th.join();
+        nile::test::on_threads(threads, [&](unsigned t) {
+            const nile::any_baseline mine = shared; // a copy per thread
+            for (std::size_t i = tiles.size(); i-- > 0;) {
+                if (i % threads != t) continue;
+                const tile& tl = tiles[i];
+                for (std::uint32_t y = tl.y0; y < tl.y1; ++y)
+                    for (std::uint32_t x = tl.x0; x < tl.x1; ++x) fill_pixel(mine, x, y, got, ((x ^ y) & 1) != 0);
+            }
+        });
         EXPECT_TRUE(got == expected) << name;
     }
 }
@@ -96,13 +94,10 @@ TEST(Determinism, ThreadsSharingOneSamplerMatchOneThread) {
         const nile::any_baseline shared = make(name);
         const auto expected = single_threaded(shared);
         std::vector<std::uint32_t> got(expected.size(), 0);
-        std::vector<std::thread> pool;
-        for (unsigned t = 0; t < threads; ++t)
-            pool.emplace_back([&, t] {
-                for (std::uint32_t y = t; y < side; y += threads)
-                    for (std::uint32_t x = side; x-- > 0;) fill_pixel(shared, x, y, got, true);
-            });
-        for (auto& th : pool) th.join();
+        nile::test::on_threads(threads, [&](unsigned t) {
+            for (std::uint32_t y = t; y < side; y += threads)
+                for (std::uint32_t x = side; x-- > 0;) fill_pixel(shared, x, y, got, true);
+        });
         EXPECT_TRUE(got == expected) << name;
     }
 }
@@ -141,23 +136,20 @@ TEST(Determinism, ZIndexCodesAgreeAcrossThreadsTilesAndPixelKeys) {
                 for (std::uint64_t s = 0; s < count; ++s) expected[at(x, y, s)] = z.index(x, y, s);
 
         std::vector<std::uint64_t> got(expected.size(), 0);
-        std::vector<std::thread> pool;
         constexpr unsigned threads = 8;
-        for (unsigned t = 0; t < threads; ++t)
-            pool.emplace_back([&, t] {
-                const nile::zindex mine{img, z_spp, 23};
-                std::uint32_t tile_id = 0;
-                for (std::uint32_t ty = 0; ty < img.height; ty += 5)
-                    for (std::uint32_t tx = 0; tx < img.width; tx += 9, ++tile_id) {
-                        if (tile_id % threads != t) continue;
-                        for (std::uint32_t y = ty; y < std::min(ty + 5, img.height); ++y)
-                            for (std::uint32_t x = tx; x < std::min(tx + 9, img.width); ++x) {
-                                const auto key = mine.pixel(x, y);
-                                for (std::uint64_t s = count; s-- > 0;) got[at(x, y, s)] = mine.index(key, s);
-                            }
-                    }
-            });
-        for (auto& th : pool) th.join();
+        nile::test::on_threads(threads, [&](unsigned t) {
+            const nile::zindex mine{img, z_spp, 23};
+            std::uint32_t tile_id = 0;
+            for (std::uint32_t ty = 0; ty < img.height; ty += 5)
+                for (std::uint32_t tx = 0; tx < img.width; tx += 9, ++tile_id) {
+                    if (tile_id % threads != t) continue;
+                    for (std::uint32_t y = ty; y < std::min(ty + 5, img.height); ++y)
+                        for (std::uint32_t x = tx; x < std::min(tx + 9, img.width); ++x) {
+                            const auto key = mine.pixel(x, y);
+                            for (std::uint64_t s = count; s-- > 0;) got[at(x, y, s)] = mine.index(key, s);
+                        }
+                }
+        });
         EXPECT_TRUE(got == expected) << "spp " << z_spp;
     }
 }

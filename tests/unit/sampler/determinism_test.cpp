@@ -6,6 +6,7 @@
 
 #include "nile/load.hpp"
 #include "nile/sampler/sampler.hpp"
+#include "support/thread_pool.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
-#include <thread>
 #include <variant>
 #include <vector>
 
@@ -113,19 +113,15 @@ std::vector<std::uint32_t> pooled_pass(const Sampler& sampler,
             write_pixel(own, entries, l, x0 + k % (x1 - x0), y0 + k / (x1 - x0), reversed, out);
         }
     };
-    {
-        std::vector<std::jthread> pool;
-        for (unsigned id = 0; id < threads; ++id)
-            pool.emplace_back([&, id] {
-                const Sampler own = sampler;
-                if (t.dynamic_schedule)
-                    for (std::uint32_t tile; (tile = next.fetch_add(1)) < tiles;)
-                        run_tile(own, tile);
-                else
-                    for (std::uint32_t tile = id; tile < tiles; tile += threads)
-                        run_tile(own, tile);
-            });
-    }
+    nile::test::on_threads(threads, [&](unsigned id) {
+        const Sampler own = sampler;
+        if (t.dynamic_schedule)
+            for (std::uint32_t tile; (tile = next.fetch_add(1)) < tiles;)
+                run_tile(own, tile);
+        else
+            for (std::uint32_t tile = id; tile < tiles; tile += threads)
+                run_tile(own, tile);
+    });
     return out;
 }
 
