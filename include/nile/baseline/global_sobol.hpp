@@ -18,9 +18,10 @@ namespace nile {
 class global_sobol_baseline {
 public:
     global_sobol_baseline(image img, std::uint64_t spp, std::uint64_t seed)
-        : image_{img}, log2_spp_{checked_log2_spp(spp)},
-          log2_resolution_{log2_ceil(img.width > img.height ? img.width : img.height)}, seed_{seed},
-          high_inverse_{pixel_solve_inverse(log2_resolution_)} {}
+        : image_{img}, log2_resolution_{img.log2_padded_side()}, seed_key_{seed_key(seed)},
+          high_inverse_{pixel_solve_inverse(log2_resolution_)} {
+        (void)checked_log2_spp(spp); // the design spp does not change the global sequence, only its check
+    }
 
     int max_dimensions() const noexcept { return sobol_dimensions - 2; }
 
@@ -49,7 +50,7 @@ public:
 
     std::uint32_t value(std::uint32_t x, std::uint32_t y, std::uint64_t s, int d) const {
         check_baseline_dimension(d, max_dimensions());
-        const fast_owen_scrambler scramble{static_cast<std::uint32_t>(derive_seed(seed_, static_cast<std::uint64_t>(d)))};
+        const fast_owen_scrambler scramble{static_cast<std::uint32_t>(dimension_seed(seed_key_, static_cast<std::uint64_t>(d)))};
         return scramble(sobol_sample(index(x, y, s), d + 2));
     }
 
@@ -67,9 +68,8 @@ private:
     }
 
     image image_;
-    int log2_spp_;
     int log2_resolution_;
-    std::uint64_t seed_;
+    std::uint64_t seed_key_; // seed_key(seed): each value's Owen seed is one mix away
     gf2_matrix32 high_inverse_;
 };
 

@@ -15,24 +15,25 @@ namespace nile {
 class zsz_baseline {
 public:
     zsz_baseline(image img, std::uint64_t spp, std::uint64_t seed)
-        : zindex_{img, spp, seed}, seed_{seed} {}
+        : zindex_{img, spp, seed}, seed_key_{seed_key(seed)}, film_seed_{film_seed(seed)} {}
 
     int max_dimensions() const noexcept { return sz_dimensions; }
 
     std::uint32_t value(std::uint32_t x, std::uint32_t y, std::uint64_t s, int d) const {
         check_baseline_dimension(d, max_dimensions());
-        const fast_owen_scrambler scramble{static_cast<std::uint32_t>(derive_seed(seed_, static_cast<std::uint64_t>(d)))};
+        const fast_owen_scrambler scramble{static_cast<std::uint32_t>(dimension_seed(seed_key_, static_cast<std::uint64_t>(d)))};
         return scramble(sz_sample(zindex_.index(x, y, s), d));
     }
 
     film_fixed film(std::uint32_t x, std::uint32_t y, std::uint64_t s) const {
         const std::uint64_t n = zindex_.index(x, y, s);
-        return film_position(s & low_mask(zindex_.log2_spp()), zindex_.log2_spp(), film_jitter_key(film_seed(seed_), n));
+        return film_position(s & low_mask(zindex_.log2_spp()), zindex_.log2_spp(), film_jitter_key(film_seed_, n));
     }
 
 private:
     zindex zindex_;
-    std::uint64_t seed_;
+    std::uint64_t seed_key_;  // seed_key(seed): each value's Owen seed is one mix away
+    std::uint64_t film_seed_; // film_seed(seed)
 };
 
 } // namespace nile

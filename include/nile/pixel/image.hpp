@@ -3,6 +3,8 @@
 // error instead of a wrapped value.
 #pragma once
 
+#include "nile/core/bits.hpp"
+
 #include <concepts>
 #include <cstdint>
 #include <stdexcept>
@@ -19,6 +21,12 @@ struct image {
 
     template <std::integral W, std::integral H>
     constexpr image(W w, H h) : width{checked_side(w, "width")}, height{checked_side(h, "height")} {}
+
+    /// log2 of the padded square side R, the smallest power of two >= max(width, height): the
+    /// resolution of the Morton codes that cover the image.
+    constexpr int log2_padded_side() const noexcept {
+        return log2_ceil(width > height ? width : height);
+    }
 
     /// Throws std::out_of_range unless (x, y) is a pixel of this image.
     constexpr void check_pixel(std::uint32_t x, std::uint32_t y) const {

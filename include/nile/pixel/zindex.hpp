@@ -26,7 +26,7 @@ inline constexpr int max_log2_spp = 20;
 
 /// Checks a design sample count and returns its log2: spp must be a power of two in [1, 2^20].
 inline int checked_log2_spp(std::uint64_t spp) {
-    if (spp == 0 || !is_power_of_two(spp) || spp > (std::uint64_t{1} << max_log2_spp))
+    if (!is_power_of_two(spp) || spp > (std::uint64_t{1} << max_log2_spp)) // 0 is not a power of two
         throw std::invalid_argument("nile: spp " + std::to_string(spp) +
                                     " must be a power of two in [1, 2^20]");
     return log2_floor(spp);
@@ -42,7 +42,7 @@ public:
 
     zindex(nile::image img, std::uint64_t spp, std::uint64_t seed, pixel_order order = pixel_order::zorder)
         : image_{img}, log2_spp_{checked_log2_spp(spp)},
-          log2_resolution_{log2_ceil(img.width > img.height ? img.width : img.height)},
+          log2_resolution_{img.log2_padded_side()},
           seed_{seed}, pass0_key_{pass_key(0)}, order_{order} {}
 
     const nile::image& frame() const noexcept { return image_; }
