@@ -101,8 +101,7 @@ public:
         const int levels = walk_levels(c);
         const fixed2 fine = jitter_.sample(v, provider_context(c, provider_role::jitter));
         const fixed2 cell = deinterleave(bn_tile_walk(root(c), v, levels));
-        const std::uint32_t below = ~0u >> levels;
-        return {cell.x | (fine.x & below), cell.y | (fine.y & below)};
+        return with_bits_below(cell, fine, levels);
     }
 
 private:

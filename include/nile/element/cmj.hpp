@@ -45,8 +45,7 @@ struct cmj {
         const std::uint32_t w = coded(v, c);
         const fixed2 cell = deinterleave(leading_bits(w ^ code_offset(w, c.log2_spp), 2 * c.log2_spp));
         const fixed2 jitter = jitter_provider.sample(w, provider_context(c, provider_role::jitter));
-        const std::uint32_t below = ~0u >> c.log2_spp;
-        return {cell.x | (jitter.x & below), cell.y | (jitter.y & below)};
+        return with_bits_below(cell, jitter, c.log2_spp);
     }
 
 private:

@@ -22,6 +22,13 @@ constexpr std::uint32_t interleave(fixed2 p) noexcept {
     return outer_shuffle((p.x & 0xffff0000u) | (p.y >> 16));
 }
 
+/// A cell's `bits` leading bits per axis with a finer sample's bits below them: how the hosts put
+/// their jitter provider's sample inside the cell they chose (0 <= bits <= 31).
+constexpr fixed2 with_bits_below(fixed2 cell, fixed2 fine, int bits) noexcept {
+    const std::uint32_t below = ~0u >> bits;
+    return {cell.x | (fine.x & below), cell.y | (fine.y & below)};
+}
+
 /// The first `bits` binary digits of V (0 <= bits <= 32), as a fraction (the rest cleared).
 constexpr std::uint32_t leading_bits(std::uint32_t v, int bits) noexcept {
     return bits == 0 ? 0u : v & (~0u << (32 - bits)); // a shift by 32 would be undefined

@@ -19,6 +19,21 @@
 
 namespace nile::element {
 
+namespace detail {
+
+/// The O2 matrix of one axis: base-4 digit k adds the level-k shifts of 1/2 and of `second`, that
+/// axis's coordinate of the second generator b.
+constexpr gf2_matrix32 o2_level_shifts(std::uint32_t second) noexcept {
+    gf2_matrix32 m;
+    for (std::size_t k = 0; k < 16; ++k) {
+        m.columns[2 * k] = 0x80000000u >> k;
+        m.columns[2 * k + 1] = second >> k;
+    }
+    return m;
+}
+
+} // namespace detail
+
 struct o2 {
     static constexpr int digit_base = 4;
     static constexpr order_proof order = order_proof::linear;
@@ -26,22 +41,8 @@ struct o2 {
     /// Over V's binary digits: column j = digit j (0 = the first), word bit 31 = the first output
     /// digit. Base-4 digit k of V adds the level-k shifts of ξ's generators a = (1/2, 1/2) (its
     /// first bit) and b = (2ξ·a_x, (1 + 2ξ)·a_y) (its second), 2ξ = 0x68808000 as a GF(2) multiplier.
-    static constexpr gf2_matrix32 matrix_x = [] {
-        gf2_matrix32 m;
-        for (std::size_t k = 0; k < 16; ++k) {
-            m.columns[2 * k] = 0x80000000u >> k;
-            m.columns[2 * k + 1] = 0x68808000u >> k;
-        }
-        return m;
-    }();
-    static constexpr gf2_matrix32 matrix_y = [] {
-        gf2_matrix32 m;
-        for (std::size_t k = 0; k < 16; ++k) {
-            m.columns[2 * k] = 0x80000000u >> k;
-            m.columns[2 * k + 1] = 0xe8808000u >> k;
-        }
-        return m;
-    }();
+    static constexpr gf2_matrix32 matrix_x = detail::o2_level_shifts(0x68808000u);
+    static constexpr gf2_matrix32 matrix_y = detail::o2_level_shifts(0xe8808000u);
 
     /// The spec's `seed` parameter; the scramble is keyed by it and the element's derived seed.
     std::uint64_t seed = 0;
@@ -53,20 +54,25 @@ struct o2 {
     }
 
     constexpr fixed2 sample(std::uint32_t v, const element_context& c) const noexcept {
+        return scrambled(v, scramble_key(c));
+    }
+
+    /// The 3D One-Three sample of an aligned pair: v1, the pair's second V, is the third axis.
+    constexpr fixed3 sample(std::uint32_t v0, std::uint32_t v1, const element_context& c) const noexcept {
         const std::uint64_t key = scramble_key(c);
+        const fixed2 p = scrambled(v0, key);
+        const auto z_key = static_cast<std::uint32_t>(hash_combine(key, 3));
+        return {p.x, p.y, fast_owen_scrambler{z_key}(v1)};
+    }
+
+private:
+    /// (C_x·V, C_y·V), each axis fast-Owen scrambled under one half of `key`.
+    static constexpr fixed2 scrambled(std::uint32_t v, std::uint64_t key) noexcept {
         const fixed2 r = reversed(v);
         return {reverse_bits(fast_owen_reversed(r.x, static_cast<std::uint32_t>(key))),
                 reverse_bits(fast_owen_reversed(r.y, static_cast<std::uint32_t>(key >> 32)))};
     }
 
-    /// The 3D One-Three sample of an aligned pair: v1, the pair's second V, is the third axis.
-    constexpr fixed3 sample(std::uint32_t v0, std::uint32_t v1, const element_context& c) const noexcept {
-        const fixed2 p = sample(v0, c);
-        const auto z_key = static_cast<std::uint32_t>(hash_combine(scramble_key(c), 3));
-        return {p.x, p.y, fast_owen_scrambler{z_key}(v1)};
-    }
-
-private:
     /// (C_x·V, C_y·V) bit-reversed, the domain the fast Owen hash works in: four byte-table loads.
     static constexpr fixed2 reversed(std::uint32_t v) noexcept {
         std::uint64_t xy = 0;

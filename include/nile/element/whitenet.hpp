@@ -84,8 +84,7 @@ public:
         const int m = log2_points(c);
         const fixed2 fine = jitter_.sample(v, provider_context(c, provider_role::jitter));
         const fixed2 net = net_point(v, m, c);
-        const std::uint32_t below = ~0u >> m;
-        return {net.x | (fine.x & below), net.y | (fine.y & below)};
+        return with_bits_below(net, fine, m);
     }
 
 private:

@@ -48,19 +48,15 @@ template <spec::fixed_string Name, class Element>
 inline constexpr bool is_bind<bind<Name, Element>> = true;
 
 /// The spec rules of a typed sampler: the catalogue plus its bound user elements. Static order is
-/// checked on the element types themselves (so the error names the type), not here.
+/// checked on the element types themselves (so the error names the type), not by this hook.
 template <class... Binds>
-struct sampler_rules {
+struct sampler_rules : spec::static_order_unchecked {
     static_assert((is_bind<Binds> && ...), "nile::sampler<spec, ...>: extra arguments must be nile::bind<\"name\", Element>");
 
     static constexpr const spec::element_info* find_element([[maybe_unused]] std::string_view n) noexcept {
         const spec::element_info* found = nullptr;
         (void)((n == Binds::info.name && (found = &Binds::info, true)) || ...);
         return found;
-    }
-
-    static constexpr spec::error check(const spec::spec_ast&, std::size_t, const spec::check_context&) noexcept {
-        return {};
     }
 };
 
