@@ -114,7 +114,7 @@ public:
             const subspace_location at = sampler_->locate(name);
             if (is_array(sampler_->ast().bindings[at.binding]))
                 throw std::invalid_argument("nile: subspace '" + std::string{name} + "' is an array: pass an index");
-            return sampler_->evaluate(at, at.first, n_);
+            return sampler_->evaluate(at.binding, at.first, n_);
         }
 
         /// Element `index` of an array subspace; throws std::out_of_range past its end.
@@ -125,14 +125,13 @@ public:
             if (index >= at.count)
                 throw std::out_of_range("nile: index " + std::to_string(index) + " of the " +
                                         std::to_string(at.count) + "-element subspace array '" + std::string{name} + "'");
-            return sampler_->evaluate(at, index, n_);
+            return sampler_->evaluate(at.binding, index, n_);
         }
 
         /// The subspace a list_subspaces entry names.
         any_value get(const subspace_entry& entry) const {
             check_entry(sampler_->ast(), sampler_->bank_->digests.data(), entry);
-            const spec::binding& b = sampler_->ast().bindings[entry.binding];
-            return sampler_->evaluate({entry.binding, 0, element_count(b), entry.pair}, entry.index, n_);
+            return sampler_->evaluate(entry.binding, entry.index, n_);
         }
 
         std::uint64_t index() const noexcept { return n_; }
@@ -167,8 +166,8 @@ private:
         return at;
     }
 
-    any_value evaluate(const subspace_location& at, std::size_t i, std::uint64_t n) const {
-        return bank_->evaluators[static_cast<std::size_t>(at.binding)](core_, ast().bindings[at.binding], i, n);
+    any_value evaluate(int binding, std::size_t i, std::uint64_t n) const {
+        return bank_->evaluators[static_cast<std::size_t>(binding)](core_, ast().bindings[binding], i, n);
     }
 
     // One evaluator per binding, built once: the element object with its providers, called through

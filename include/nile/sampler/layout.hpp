@@ -38,7 +38,6 @@ struct subspace_location {
     int binding = -1;
     std::size_t first = 0;
     std::size_t count = 1;
-    bool pair = false;
     constexpr bool found() const noexcept { return binding >= 0; }
 };
 
@@ -54,25 +53,27 @@ constexpr std::size_t element_count(const spec::binding& b) noexcept {
     return 0;
 }
 
+/// SZ dimensions from one element of binding b to the next: 2 for `pairs`, else 1.
+constexpr std::uint64_t dimension_step(const spec::binding& b) noexcept {
+    return b.target == spec::target_kind::pairs_range ? 2 : 1;
+}
+
 /// The first SZ dimension of element i of binding b (a pair element reads it and the next one).
 constexpr std::uint64_t element_dimension(const spec::binding& b, std::size_t i) noexcept {
-    const std::uint64_t step = b.target == spec::target_kind::pairs_range ? 2 : 1;
-    return b.first.value + step * i;
+    return b.first.value + dimension_step(b) * i;
 }
 
 /// The subspace called `name` (an `as` name, or the default `d<dim>`).
 constexpr subspace_location find_subspace(const spec::spec_ast& ast, std::string_view name) noexcept {
     for (std::size_t i = 0; i < ast.binding_count; ++i) {
         const spec::binding& b = ast.bindings[i];
-        const bool pair = spec::detail::is_pair_target(b.target);
         if (b.named) {
-            if (b.subspace.view() == name) return {static_cast<int>(i), 0, element_count(b), pair};
+            if (b.subspace.view() == name) return {static_cast<int>(i), 0, element_count(b)};
             continue;
         }
         if (!spec::detail::is_default_name_of(name, b)) continue;
         const std::uint64_t d = spec::to_integer(name.substr(1)).value;
-        const std::uint64_t step = b.target == spec::target_kind::pairs_range ? 2 : 1;
-        return {static_cast<int>(i), static_cast<std::size_t>((d - b.first.value) / step), 1, pair};
+        return {static_cast<int>(i), static_cast<std::size_t>((d - b.first.value) / dimension_step(b)), 1};
     }
     return {};
 }
