@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -108,14 +109,16 @@ public:
         if (eval::is_nile_config(name)) spec_ = std::make_unique<dynamic_spec>(load_text(eval::nile_spec_text(sc, name, spp), name + ".nile"));
     }
 
-    /// The per-pixel estimates of seed `seed`, rendered on all threads.
-    image_buffer render(std::uint64_t seed) const {
+    /// The per-pixel estimates of seed `seed`, rendered on all threads; `on_pixel`, when given,
+    /// runs after each pixel (on the thread that rendered it).
+    image_buffer render(std::uint64_t seed, const std::function<void()>& on_pixel = {}) const {
         image_buffer out(static_cast<std::size_t>(img_.width) * img_.height);
+        const eval::camera cam{*sc_, img_.width, img_.height};
         for_each_source(seed, [&](std::uint32_t x, std::uint32_t y, const auto& make_source) {
-            const eval::camera cam{*sc_, img_.width, img_.height};
             double sum = 0;
             for (std::uint64_t s = 0; s < spp_; ++s) sum += eval::radiance(*sc_, cam, x, y, make_source(s));
             out[static_cast<std::size_t>(y) * img_.width + x] = sum / static_cast<double>(spp_);
+            if (on_pixel) on_pixel();
         }, true);
         return out;
     }
@@ -270,28 +273,12 @@ reference make_reference(const scene& sc, const plan& p, const fs::path& cache_d
     const int seeds = p.reference_seeds;
     std::vector<image_buffer> per_seed;
     progress_bar bar{"reference " + sc.name, static_cast<std::uint64_t>(seeds) * n};
-    // Rendered in strips of rows so the bar moves; each strip is a parallel render of the strip.
-    for (int r = 0; r < seeds; ++r) {
-        const std::uint64_t seed = 0x5eed0000u + static_cast<std::uint64_t>(r);
-        const dynamic_spec spec = load_text(eval::nile_spec_text(sc, "nile-start", p.reference_spp), "reference.nile");
-        const dynamic_sampler sampler{spec, img, seed, samples_per_pixel{p.reference_spp}};
-        const auto entries = eval::entries_for(sc, spec.ast());
-        const eval::camera cam{sc, p.width, p.height};
-        image_buffer out(n);
-#pragma omp parallel for schedule(dynamic, 1)
-        for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
-            const auto x = static_cast<std::uint32_t>(static_cast<std::uint64_t>(i) % p.width);
-            const auto y = static_cast<std::uint32_t>(static_cast<std::uint64_t>(i) / p.width);
-            const auto px = sampler.pixel(x, y);
-            double sum = 0;
-            for (std::uint64_t s = 0; s < p.reference_spp; ++s)
-                sum += eval::radiance(sc, cam, x, y, eval::dynamic_source{px.sample(s), &entries});
-            out[static_cast<std::size_t>(i)] = sum / static_cast<double>(p.reference_spp);
+    const prepared_sampler reference_sampler{sc, "nile-start", p.reference_spp, img};
+    for (int r = 0; r < seeds; ++r)
+        per_seed.push_back(reference_sampler.render(0x5eed0000u + static_cast<std::uint64_t>(r), [&bar] {
             bar.add(1);
             if (main_thread()) bar.draw();
-        }
-        per_seed.push_back(std::move(out));
-    }
+        }));
     bar.finish();
     ref.mean.assign(n, 0);
     ref.variance.assign(n, 0);
@@ -404,12 +391,14 @@ double gl2_squared(const std::vector<std::vector<double>>& pts, std::size_t s) {
 std::vector<double> pixel_discrepancy(const std::string& name, std::uint64_t spp, int pairs, int pixels, int seeds) {
     std::vector<double> out(static_cast<std::size_t>(pairs + 1), 0.0);
     const image img{16, 16};
+    std::unique_ptr<dynamic_spec> spec;
+    if (eval::is_nile_config(name))
+        spec = std::make_unique<dynamic_spec>(load_text(
+            "sampler disc {\n  dims 0.." + std::to_string(pairs - 1) + " = " + name.substr(5) + " as d;\n}\n", name + ".nile"));
     for (int seed = 0; seed < seeds; ++seed) {
         std::vector<std::vector<std::vector<double>>> sets(static_cast<std::size_t>(pixels));
-        if (eval::is_nile_config(name)) {
-            const std::string text = "sampler disc {\n  dims 0.." + std::to_string(pairs - 1) + " = " + name.substr(5) + " as d;\n}\n";
-            const dynamic_spec spec = load_text(text, name + ".nile");
-            const dynamic_sampler sampler{spec, img, static_cast<std::uint64_t>(seed), samples_per_pixel{spp}};
+        if (spec) {
+            const dynamic_sampler sampler{*spec, img, static_cast<std::uint64_t>(seed), samples_per_pixel{spp}};
             for (int p = 0; p < pixels; ++p) {
                 const auto px = sampler.pixel(static_cast<std::uint32_t>(p % 16), static_cast<std::uint32_t>(p / 16));
                 for (std::uint64_t s = 0; s < spp; ++s) {

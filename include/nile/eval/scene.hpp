@@ -70,6 +70,12 @@ struct shape {
     int light = -1;        // the light this shape is, or -1
 };
 
+/// The cross product of a quad's edges or a triangle's two sides from a: the flat shape's normal,
+/// as long as the quad's area or twice the triangle's.
+constexpr vec3 face_normal(const shape& s) noexcept {
+    return s.kind == shape_kind::quad ? cross(s.b, s.c) : cross(s.b - s.a, s.c - s.a);
+}
+
 /// What the simulator expects a subspace's value to be; a sampler whose element gives another
 /// domain maps a unit-square value onto it (eval/warp.hpp).
 enum class domain { unit1, square, disc, triangle };
@@ -239,8 +245,7 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             s.a = p.point(first);
             s.b = p.point(first + 3);
             s.c = p.point(first + 6);
-            const vec3 n = s.kind == shape_kind::quad ? cross(s.b, s.c) : cross(s.b - s.a, s.c - s.a);
-            if (length(n) == 0) p.fail(first, "a degenerate " + what);
+            if (length(face_normal(s)) == 0) p.fail(first, "a degenerate " + what);
             return s;
         };
         // An effect given twice points back at its first line.

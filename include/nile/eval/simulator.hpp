@@ -186,10 +186,10 @@ inline vec3 light_point(const shape& s, point2 u) noexcept {
     return u.x * s.a + u.y * s.b + (1 - u.x - u.y) * s.c;
 }
 inline double light_area(const shape& s) noexcept {
-    return s.kind == shape_kind::quad ? length(cross(s.b, s.c)) : 0.5 * length(cross(s.b - s.a, s.c - s.a));
+    return s.kind == shape_kind::quad ? length(face_normal(s)) : 0.5 * length(face_normal(s));
 }
 inline vec3 light_normal(const shape& s) noexcept {
-    return s.kind == shape_kind::quad ? normalize(cross(s.b, s.c)) : normalize(cross(s.b - s.a, s.c - s.a));
+    return normalize(face_normal(s));
 }
 
 /// Whether nothing blocks the segment from p to q except shape `except`.
