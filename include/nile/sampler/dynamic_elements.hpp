@@ -26,7 +26,7 @@ auto visit_dynamic_element(const spec::spec_ast& ast, std::uint16_t node, F&& f)
     -> std::invoke_result_t<F, element::start>;
 
 /// The provider of `parent` for `role`: the one the spec nests there, or the default.
-inline dynamic_provider dynamic_provider_for(const spec::spec_ast& ast, std::uint16_t parent, std::string_view role) {
+inline dynamic_provider dynamic_provider_for(const spec::spec_ast& ast, std::uint16_t parent, spec::role role) {
     const std::uint16_t node = detail::provider_node(ast, parent, role);
     if (node == ast.element_count) return dynamic_provider::of(detail::default_provider{});
     return visit_dynamic_element(ast, node, [](const auto& provider) -> dynamic_provider {
@@ -42,25 +42,26 @@ template <class F>
 auto visit_dynamic_element(const spec::spec_ast& ast, std::uint16_t node, F&& f)
     -> std::invoke_result_t<F, element::start> {
     const std::string_view kind = ast.elements[node].kind.view();
-    const auto provider = [&](std::string_view role) { return dynamic_provider_for(ast, node, role); };
-    const auto parameter = [&](std::string_view key, std::uint64_t fallback) {
-        return detail::element_parameter(ast, node, key, fallback);
-    };
+    using spec::role;
+    const auto provider = [&](role r) { return dynamic_provider_for(ast, node, r); };
+    const auto parameter = [&](std::string_view key) { return spec::detail::integer_parameter(ast, node, key); };
     if (kind == "raw") return f(element::raw{});
     if (kind == "start1") return f(element::start1{});
     if (kind == "start") return f(element::start{});
-    if (kind == "jg") return f(element::jg<dynamic_provider, dynamic_provider>{provider("order"), provider("jitter")});
+    if (kind == "jg")
+        return f(element::jg<dynamic_provider, dynamic_provider>{provider(role::order), provider(role::jitter)});
     if (kind == "cmj")
         return f(element::cmj<dynamic_provider, dynamic_provider, dynamic_provider>{
-            provider("order"), provider("sequence"), provider("jitter")});
+            provider(role::order), provider(role::sequence), provider(role::jitter)});
     if (kind == "bn")
-        return f(element::bn<dynamic_provider>{static_cast<std::uint32_t>(parameter("resolution", 16)), provider("jitter")});
+        return f(element::bn<dynamic_provider>{static_cast<std::uint32_t>(parameter("resolution")),
+                                               provider(role::jitter)});
     if (kind == "whitenet")
-        return f(element::whitenet<dynamic_provider>{static_cast<std::uint32_t>(parameter("points", 0)),
-                                                      parameter("seed", 0), provider("jitter")});
+        return f(element::whitenet<dynamic_provider>{static_cast<std::uint32_t>(parameter("points")),
+                                                      parameter("seed"), provider(role::jitter)});
     if (kind == "triangle") return f(element::triangle{});
     if (kind == "disc") return f(element::disc{});
-    if (kind == "o2") return f(element::o2{parameter("seed", 0)});
+    if (kind == "o2") return f(element::o2{parameter("seed")});
     if (kind == "sobol2") return f(element::sobol2{});
     throw std::invalid_argument("nile: element '" + std::string{kind} + "' has no implementation in this build");
 }

@@ -22,6 +22,7 @@
 #include "nile/element/triangle.hpp"
 #include "nile/element/whitenet.hpp"
 #include "nile/spec/ast.hpp"
+#include "nile/spec/check.hpp"
 #include "nile/spec/registry.hpp"
 
 #include <boost/hana/find_if.hpp>
@@ -42,19 +43,11 @@ inline constexpr bool unsupported_element = false;
 using default_provider = element::start;
 
 /// The provider of `parent` for `role`, or ast.element_count when the spec names none.
-constexpr std::uint16_t provider_node(const spec::spec_ast& ast, std::uint16_t parent, std::string_view role) noexcept {
+constexpr std::uint16_t provider_node(const spec::spec_ast& ast, std::uint16_t parent, spec::role role) noexcept {
+    const std::string_view name = spec::role_names[static_cast<int>(role)];
     for (std::uint16_t i = static_cast<std::uint16_t>(parent + 1); i < ast.element_count; ++i)
-        if (ast.elements[i].parent == parent && ast.elements[i].role.view() == role) return i;
+        if (ast.elements[i].parent == parent && ast.elements[i].role.view() == name) return i;
     return ast.element_count;
-}
-
-/// Parameter `key` of element `node`, or the registry's default (`fallback` for "follows spp").
-constexpr std::uint64_t element_parameter(const spec::spec_ast& ast, std::uint16_t node, std::string_view key,
-                                          std::uint64_t fallback) noexcept {
-    const spec::element& e = ast.elements[node];
-    for (std::uint16_t i = e.first_param; i < e.first_param + e.param_count; ++i)
-        if (ast.params[i].key.view() == key) return ast.params[i].val.integer.value;
-    return fallback;
 }
 
 template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
@@ -62,7 +55,7 @@ constexpr auto make_element();
 
 template <const spec::spec_ast& Ast, std::uint16_t Node, spec::role Role, class... Binds>
 constexpr auto make_provider() {
-    constexpr std::uint16_t child = provider_node(Ast, Node, spec::role_names[static_cast<int>(Role)]);
+    constexpr std::uint16_t child = provider_node(Ast, Node, Role);
     if constexpr (child == Ast.element_count)
         return default_provider{};
     else
@@ -81,6 +74,7 @@ constexpr auto find_bind() {
 template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
 constexpr auto make_element() {
     using spec::role;
+    using spec::detail::integer_parameter;
     constexpr std::string_view kind = Ast.elements[Node].kind.view();
     constexpr auto bound = find_bind<Ast, Node, Binds...>();
     if constexpr (boost::hana::is_just(bound)) {
@@ -104,18 +98,18 @@ constexpr auto make_element() {
         return element::cmj<decltype(order), decltype(sequence), decltype(jitter)>{order, sequence, jitter};
     } else if constexpr (kind == "bn") {
         constexpr auto jitter = make_provider<Ast, Node, role::jitter, Binds...>();
-        return element::bn<decltype(jitter)>{static_cast<std::uint32_t>(element_parameter(Ast, Node, "resolution", 16)),
+        return element::bn<decltype(jitter)>{static_cast<std::uint32_t>(integer_parameter(Ast, Node, "resolution")),
                                              jitter};
     } else if constexpr (kind == "whitenet") {
         constexpr auto jitter = make_provider<Ast, Node, role::jitter, Binds...>();
-        return element::whitenet<decltype(jitter)>{static_cast<std::uint32_t>(element_parameter(Ast, Node, "points", 0)),
-                                                   element_parameter(Ast, Node, "seed", 0), jitter};
+        return element::whitenet<decltype(jitter)>{static_cast<std::uint32_t>(integer_parameter(Ast, Node, "points")),
+                                                   integer_parameter(Ast, Node, "seed"), jitter};
     } else if constexpr (kind == "triangle") {
         return element::triangle{};
     } else if constexpr (kind == "disc") {
         return element::disc{};
     } else if constexpr (kind == "o2") {
-        return element::o2{element_parameter(Ast, Node, "seed", 0)};
+        return element::o2{integer_parameter(Ast, Node, "seed")};
     } else if constexpr (kind == "sobol2") {
         return element::sobol2{};
     } else {

@@ -72,6 +72,24 @@ namespace detail {
     return nullptr;
 }
 
+/// The value the spec gives parameter `key` of element node `index`, or null when it gives none.
+[[nodiscard]] constexpr const value* given_parameter(const spec_ast& ast, std::size_t index,
+                                                    std::string_view key) noexcept {
+    const element& node = ast.elements[index];
+    for (std::size_t i = node.first_param; i < node.first_param + node.param_count; ++i)
+        if (ast.params[i].key.view() == key)
+            return &ast.params[i].val;
+    return nullptr;
+}
+
+/// Integer parameter `key` of catalogue element node `index`: the spec's value, else the registry's
+/// default (0 where the default follows spp, which the elements read as "the design spp").
+[[nodiscard]] constexpr std::uint64_t integer_parameter(const spec_ast& ast, std::size_t index,
+                                                      std::string_view key) noexcept {
+    if (const value* v = given_parameter(ast, index, key)) return v->integer.value;
+    return find_param(*find_by_name(elements, ast.elements[index].kind.view()), key)->fallback;
+}
+
 /// An element's order digits in its own base: m bits, or ceil(m/2) base-4 digits (a half digit
 /// at odd m still occupies a digit).
 [[nodiscard]] constexpr unsigned order_digits(const element_info& e, const check_context& ctx) noexcept {
@@ -86,11 +104,8 @@ namespace detail {
     case design_rule::log4_of_param: break;
     }
     const parameter_info& p = e.params[e.design_param];
-    std::uint64_t resolution = p.defaults_to_spp ? ctx.spp : p.fallback;
-    const element& node = ast.elements[index];
-    for (std::size_t i = node.first_param; i < node.first_param + node.param_count; ++i)
-        if (ast.params[i].key.view() == p.name)
-            resolution = ast.params[i].val.integer.value;
+    const value* given = given_parameter(ast, index, p.name);
+    const std::uint64_t resolution = given ? given->integer.value : p.defaults_to_spp ? ctx.spp : p.fallback;
     return (static_cast<unsigned>(std::countr_zero(resolution)) + 1) / 2;
 }
 
