@@ -43,9 +43,16 @@ void append(std::string& row, const any_value& v) {
 }
 
 std::uint64_t checked_spp(std::uint64_t spp) {
-    if (spp == 0 || !is_power_of_two(spp) || spp > (1u << max_log2_spp))
+    if (!is_design_spp(spp))
         throw usage_error("--spp " + std::to_string(spp) + " must be a power of two in [1, 2^20]");
     return spp;
+}
+
+/// spp · passes, the samples of each pixel; a usage error when the product overflows.
+std::uint64_t checked_samples(std::uint64_t spp, std::uint64_t passes) {
+    if (passes > std::numeric_limits<std::uint64_t>::max() / spp)
+        throw usage_error("--passes " + std::to_string(passes) + " is too large");
+    return spp * passes;
 }
 
 /// Rows for every sample of the region; `row_values(x, y, s, row)` appends a row's values.
@@ -68,7 +75,7 @@ struct options {
     std::uint32_t width = 0, height = 0;
     std::uint64_t spp = 16, seed = 0, passes = 1;
     std::vector<std::uint32_t> region;
-    const CLI::Option *spp_given = nullptr, *seed_given = nullptr, *dims_given = nullptr;
+    const CLI::Option *spp_given = nullptr, *seed_given = nullptr;
 };
 
 int sample_spec(const options& opt) {
@@ -77,10 +84,8 @@ int sample_spec(const options& opt) {
     const sampler_settings defaults = settings_of(spec.ast());
     const std::uint64_t spp = opt.spp_given->count() ? checked_spp(opt.spp) : defaults.spp;
     const dynamic_sampler sampler{spec, img, opt.seed_given->count() ? opt.seed : defaults.seed, samples_per_pixel{spp}};
-    if (opt.passes > std::numeric_limits<std::uint64_t>::max() / spp)
-        throw usage_error("--passes " + std::to_string(opt.passes) + " is too large");
+    const std::uint64_t samples = checked_samples(spp, opt.passes);
     const region r = parse_region(opt.region, img);
-    const std::uint64_t samples = spp * opt.passes;
     const auto subspaces = list_subspaces(spec.ast());
 
     // The last sample first: a pass count beyond the 64-bit index fails before any output. Its
@@ -106,15 +111,13 @@ int sample_spec(const options& opt) {
 int sample_baseline(const options& opt) {
     const image img{opt.width, opt.height};
     const std::uint64_t spp = checked_spp(opt.spp);
-    if (opt.passes > std::numeric_limits<std::uint64_t>::max() / spp)
-        throw usage_error("--passes " + std::to_string(opt.passes) + " is too large");
+    const std::uint64_t samples = checked_samples(spp, opt.passes);
     const auto sampler = make_baseline(opt.baseline, img, spp, opt.seed);
     const int available = std::visit([](const auto& b) { return b.max_dimensions(); }, sampler);
     if (opt.dims > available)
         throw usage_error("--dims " + std::to_string(opt.dims) + ": baseline " + opt.baseline + " has " +
                           std::to_string(available) + " dimensions");
     const region r = parse_region(opt.region, img);
-    const std::uint64_t samples = spp * opt.passes;
 
     std::string header = "px,py,s,film.x,film.y";
     for (int d = 0; d < opt.dims; ++d) header += ",d" + std::to_string(d);
@@ -140,9 +143,9 @@ action add_sample_command(CLI::App& app) {
     auto* baseline = cmd->add_option("--baseline", opt->baseline, "independent, stratified, sobol, zsobol, paddedsobol or zsz")
                          ->check(CLI::IsMember(std::vector<std::string>(baseline_names.begin(), baseline_names.end())));
     file->excludes(baseline);
-    opt->dims_given = cmd->add_option("--dims", opt->dims, "baselines: dimensions per sample (columns d0..d<D-1>)")
-                          ->check(CLI::NonNegativeNumber)
-                          ->needs(baseline);
+    cmd->add_option("--dims", opt->dims, "baselines: dimensions per sample (columns d0..d<D-1>)")
+        ->check(CLI::NonNegativeNumber)
+        ->needs(baseline);
     cmd->add_option("--width", opt->width, "image width")
         ->required()
         ->transform(unsigned_decimal())

@@ -24,9 +24,14 @@ enum class pixel_order {
 
 inline constexpr int max_log2_spp = 20;
 
-/// Checks a design sample count and returns its log2: spp must be a power of two in [1, 2^20].
+/// Whether spp is a design sample count: a power of two in [1, 2^20].
+constexpr bool is_design_spp(std::uint64_t spp) noexcept {
+    return is_power_of_two(spp) && spp <= (std::uint64_t{1} << max_log2_spp); // 0 is not a power of two
+}
+
+/// Checks a design sample count and returns its log2.
 inline int checked_log2_spp(std::uint64_t spp) {
-    if (!is_power_of_two(spp) || spp > (std::uint64_t{1} << max_log2_spp)) // 0 is not a power of two
+    if (!is_design_spp(spp))
         throw std::invalid_argument("nile: spp " + std::to_string(spp) +
                                     " must be a power of two in [1, 2^20]");
     return log2_floor(spp);
