@@ -4,7 +4,8 @@
 // whose message reads `FILE:LINE:COL: error: MESSAGE` at the offending token.
 #pragma once
 
-#include <cctype>
+#include "nile/spec/lexical.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -187,9 +188,9 @@ private:
 };
 
 inline bool is_identifier(std::string_view s) {
-    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+    if (s.empty() || !spec::is_ident_start(s[0])) return false;
     for (char ch : s)
-        if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_')) return false;
+        if (!spec::is_ident_char(ch)) return false;
     return true;
 }
 
