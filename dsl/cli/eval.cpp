@@ -754,15 +754,6 @@ int run_eval(const options& opt) {
     return exit_ok;
 }
 
-int run_eval_checked(const options& opt) {
-    try {
-        return run_eval(opt);
-    } catch (const eval::scene_error& e) {
-        std::cerr << e.what() << '\n'; // FILE:LINE:COL: error: MESSAGE
-        return exit_input_error;
-    }
-}
-
 } // namespace
 
 action add_eval_command(CLI::App& app) {
@@ -774,7 +765,7 @@ action add_eval_command(CLI::App& app) {
     auto* full = cmd->add_flag("--full", opt->full, "a large run: " + describe(plan_for(false, true)));
     quick->excludes(full);
     cmd->add_option("--out", opt->out, "the output folder (default nile-eval)");
-    return [opt] { return run_eval_checked(*opt); };
+    return [opt] { return run_eval(*opt); };
 }
 
 } // namespace nile::cli

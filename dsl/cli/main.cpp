@@ -1,6 +1,7 @@
 // nile: check, sample and inspect NILE samplers from the command line (DESIGN §8).
 #include "commands.hpp"
 
+#include "nile/eval/scene.hpp"
 #include "nile/runtime/spec_error.hpp"
 
 #include <exception>
@@ -62,6 +63,9 @@ int main(int argc, char** argv) {
             return usage_failure(app, e.what());
         } catch (const nile::spec_error& e) {
             std::cerr << e.what(); // already FILE:LINE:COL: error: MESSAGE, the line and a caret
+            return nile::cli::exit_input_error;
+        } catch (const nile::eval::scene_error& e) {
+            std::cerr << e.what() << '\n'; // FILE:LINE:COL: error: MESSAGE
             return nile::cli::exit_input_error;
         } catch (const std::exception& e) {
             std::cerr << "nile: error: " << e.what() << '\n';
