@@ -98,18 +98,20 @@ constexpr auto make_element() {
         return element::cmj<decltype(order), decltype(sequence), decltype(jitter)>{order, sequence, jitter};
     } else if constexpr (kind == "bn") {
         constexpr auto jitter = make_provider<Ast, Node, role::jitter, Binds...>();
-        return element::bn<decltype(jitter)>{static_cast<std::uint32_t>(integer_parameter(Ast, Node, "resolution")),
-                                             jitter};
+        constexpr auto resolution = static_cast<std::uint32_t>(integer_parameter(Ast, Node, "resolution"));
+        return element::bn<decltype(jitter)>{resolution, jitter};
     } else if constexpr (kind == "whitenet") {
         constexpr auto jitter = make_provider<Ast, Node, role::jitter, Binds...>();
-        return element::whitenet<decltype(jitter)>{static_cast<std::uint32_t>(integer_parameter(Ast, Node, "points")),
-                                                   integer_parameter(Ast, Node, "seed"), jitter};
+        constexpr auto points = static_cast<std::uint32_t>(integer_parameter(Ast, Node, "points"));
+        constexpr std::uint64_t seed = integer_parameter(Ast, Node, "seed");
+        return element::whitenet<decltype(jitter)>{points, seed, jitter};
     } else if constexpr (kind == "triangle") {
         return element::triangle{};
     } else if constexpr (kind == "disc") {
         return element::disc{};
     } else if constexpr (kind == "o2") {
-        return element::o2{integer_parameter(Ast, Node, "seed")};
+        constexpr std::uint64_t seed = integer_parameter(Ast, Node, "seed");
+        return element::o2{seed};
     } else if constexpr (kind == "sobol2") {
         return element::sobol2{};
     } else {
