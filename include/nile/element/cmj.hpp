@@ -64,11 +64,12 @@ private:
     }
 
     /// (π(j), π(i)) at the code's place, digits [m, 2m) of the output: x's bits after the
-    /// ⌈m/2⌉ bits of i, y's bits after the ⌊m/2⌋ bits of j.
+    /// ⌈m/2⌉ bits of i, y's bits after the ⌊m/2⌋ bits of j. That is the order digits' m bits
+    /// reversed as one string: x_0 y_0 x_1 y_1 ... reversed reads ... y_1 x_1 y_0 x_0, each axis's
+    /// bits reversed and moved to the other axis, and at odd m the lone x bit lands on the first y
+    /// position of the code, as the axes' alternation requires.
     static constexpr std::uint32_t code_offset(std::uint32_t w, int m) noexcept {
-        if (m == 0) return 0;
-        const fixed2 stratum = deinterleave(leading_bits(w, m));
-        return interleave({reverse_bits(stratum.y) << (32 - m), reverse_bits(stratum.x) << (32 - m)});
+        return m == 0 ? 0u : reverse_bits(leading_bits(w, m)) << (32 - 2 * m);
     }
 };
 

@@ -1,5 +1,6 @@
-// Byte-table evaluation of 64-column GF(2) generator matrices: V = C · n as 8 table loads and 7
-// XORs. The fast path of sz_sample and sobol_sample (bench/sequence_bench.cpp has the numbers).
+// Byte-table evaluation of 64-column GF(2) generator matrices: V = C · n as one table load and one
+// XOR per byte of n up to its last non-zero one. The fast path of sz_sample and sobol_sample
+// (bench/sequence_bench.cpp has the numbers).
 #pragma once
 
 #include "nile/core/gf2_matrix.hpp"
@@ -32,11 +33,13 @@ public:
         }
     }
 
-    /// gf2_apply_index(matrix(dim), index); dim < Dims.
+    /// gf2_apply_index(matrix(dim), index); dim < Dims. Zero bytes add nothing, so the loop stops
+    /// at the index's last non-zero byte: a 1920 x 1080 image at 16 spp has 4-byte indices, and
+    /// the trip count is the same for all samples of a pixel, so the branch predicts.
     std::uint32_t apply(std::uint64_t index, std::size_t dim) const noexcept {
         const auto& t = tables_[dim];
         std::uint32_t v = 0;
-        for (std::size_t k = 0; k < 8; ++k) v ^= t[k][(index >> (8 * k)) & 0xffu];
+        for (std::size_t k = 0; index != 0; ++k, index >>= 8) v ^= t[k][index & 0xffu];
         return v;
     }
 
