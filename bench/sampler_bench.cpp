@@ -1,7 +1,7 @@
 // Cost of samplers: one subspace sample per element, typed against dynamic (the sample handle's
 // Z-index included, amortised over a pixel whose key is computed once), and a full composite
-// sample of the Fig. 1 sampler (film plus eight elements). 64 x 64 pixels at 16 spp, visited
-// pixel by pixel as a renderer does.
+// sample of the Fig. 1 sampler (film plus eight elements). 64 x 64 pixels at 16 spp (and the
+// composite at 1920 x 1080 too), visited pixel by pixel as a renderer does.
 #include "fig1_spec.hpp"
 #include "nile/load.hpp"
 #include "nile/sampler/sampler.hpp"
@@ -18,11 +18,12 @@ constexpr std::uint32_t side = 64;
 
 template <class Sampler, class Get>
 void per_sample(benchmark::State& state, const Sampler& s, Get get) {
+    const std::uint64_t width = s.frame().width, pixels = width * s.frame().height;
     std::uint64_t pixel = 0;
     for (auto _ : state) {
-        const auto px = s.pixel(static_cast<std::uint32_t>(pixel % side), static_cast<std::uint32_t>((pixel / side) % side));
+        const auto px = s.pixel(static_cast<std::uint32_t>(pixel % width), static_cast<std::uint32_t>(pixel / width));
         for (std::uint64_t i = 0; i < 16; ++i) get(px.sample(i));
-        ++pixel;
+        pixel = pixel + 1 == pixels ? 0 : pixel + 1;
     }
     state.SetItemsProcessed(state.iterations() * 16);
 }
@@ -61,8 +62,10 @@ void typed_index_only(benchmark::State& state) {
 }
 BENCHMARK(typed_index_only)->Name("typed/index_only");
 
+// The sequence's cost grows with the index's bytes (sequence/byte_tables.hpp), so the composite
+// runs at two image sizes: 64 x 64 (2-byte indices) and 1920 x 1080 (4-byte indices).
 void typed_fig1(benchmark::State& state) {
-    const nile::sampler<nile::bench::fig1_spec> s{nile::image{side, side}};
+    const nile::sampler<nile::bench::fig1_spec> s{nile::image{state.range(0), state.range(1)}};
     per_sample(state, s, [](const auto& smp) {
         benchmark::DoNotOptimize(smp.film());
         benchmark::DoNotOptimize(smp.template get<"a">());
@@ -75,16 +78,16 @@ void typed_fig1(benchmark::State& state) {
         benchmark::DoNotOptimize(smp.template get<"h">());
     });
 }
-BENCHMARK(typed_fig1)->Name("typed/fig1_composite");
+BENCHMARK(typed_fig1)->Name("typed/fig1_composite")->Args({side, side})->Args({1920, 1080});
 
 void dynamic_fig1(benchmark::State& state) {
-    const nile::dynamic_sampler s{nile::load_text(nile::bench::fig1_spec), nile::image{side, side}};
+    const nile::dynamic_sampler s{nile::load_text(nile::bench::fig1_spec), nile::image{state.range(0), state.range(1)}};
     const auto entries = nile::list_subspaces(s.ast());
     per_sample(state, s, [&](const auto& smp) {
         benchmark::DoNotOptimize(smp.film());
         for (const auto& e : entries) benchmark::DoNotOptimize(smp.get(e));
     });
 }
-BENCHMARK(dynamic_fig1)->Name("dynamic/fig1_composite");
+BENCHMARK(dynamic_fig1)->Name("dynamic/fig1_composite")->Args({side, side})->Args({1920, 1080});
 
 } // namespace
