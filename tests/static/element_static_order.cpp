@@ -12,7 +12,7 @@ static_assert(first_order_violation<nile::element::raw>() == 0);
 static_assert(first_order_violation<nile::element::o2>() == 0);
 static_assert(first_order_violation<nile::element::start>() == 0);
 static_assert(first_order_violation<nile::element::sobol2>() == 1);
-static_assert(nile::detail::first_failing_binary_level(nile::detail::output_rows<nile::element::sobol2>()) == 2);
+static_assert(nile::detail::first_failing_binary_level(nile::detail::output_digits<nile::element::sobol2>()) == 2);
 static_assert(nile::require_static_order<nile::element::raw, 0>);
 static_assert(nile::require_static_order<nile::element::o2, 8>);
 

@@ -9,11 +9,9 @@
 #include "nile/core/gf2_matrix.hpp"
 #include "nile/element/element.hpp"
 
-#include <array>
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
-#include <utility>
 
 namespace nile {
 
@@ -29,51 +27,28 @@ concept linear_element =
 
 namespace detail {
 
-/// Row r of a matrix as a word whose bit j is column j (V's digit j).
-constexpr std::uint32_t digit_row(const gf2_matrix32& m, int r) noexcept {
-    std::uint32_t w = 0;
-    for (int j = 0; j < 32; ++j) w |= static_cast<std::uint32_t>(m.at(r, j)) << j;
-    return w;
-}
-
-/// The element's output digit string, one row per digit (a 2D element's 16 digits per axis).
+/// The element's output digit string as one matrix over V's digits: row i = output digit i (a 2D
+/// element's axes interleaved, x first), column j = V's digit j.
 template <linear_element E>
-constexpr std::array<std::uint32_t, 32> output_rows() noexcept {
-    std::array<std::uint32_t, 32> rows{};
-    for (int i = 0; i < 32; ++i) {
-        if constexpr (E::digit_base == 2)
-            rows[static_cast<std::size_t>(i)] = digit_row(E::matrix, i);
-        else
-            rows[static_cast<std::size_t>(i)] = digit_row(i % 2 == 0 ? E::matrix_x : E::matrix_y, i / 2);
+constexpr gf2_matrix32 output_digits() noexcept {
+    if constexpr (E::digit_base == 2) {
+        return E::matrix;
+    } else {
+        gf2_matrix32 out;
+        for (int i = 0; i < 32; ++i)
+            for (int j = 0; j < 32; ++j) out.set(i, j, (i % 2 == 0 ? E::matrix_x : E::matrix_y).at(i / 2, j));
+        return out;
     }
-    return rows;
 }
 
-/// Rank of the first `n` rows restricted to their first `n` columns.
-constexpr int leading_rank(std::array<std::uint32_t, 32> rows, int n) noexcept {
-    int rank = 0;
-    for (int c = 0; c < n; ++c) {
-        for (int r = rank; r < n; ++r) {
-            auto& row = rows[static_cast<std::size_t>(r)];
-            if (!(row >> c & 1u)) continue;
-            std::swap(row, rows[static_cast<std::size_t>(rank)]);
-            for (int o = 0; o < n; ++o)
-                if (o != rank && (rows[static_cast<std::size_t>(o)] >> c & 1u))
-                    rows[static_cast<std::size_t>(o)] ^= rows[static_cast<std::size_t>(rank)];
-            ++rank;
-            break;
-        }
-    }
-    return rank;
-}
-
-/// The first binary level ℓ (1..32) at which the digit rows break static order, 0 if none.
-constexpr int first_failing_binary_level(const std::array<std::uint32_t, 32>& rows) noexcept {
+/// The first binary level ℓ (1..32) at which the output digits break static order, 0 if none:
+/// a digit before ℓ reads a V digit from ℓ on (not finite-row), or the leading ℓ × ℓ block is
+/// singular (not a bijection onto the slices).
+constexpr int first_failing_binary_level(const gf2_matrix32& digits) noexcept {
     for (int level = 1; level <= 32; ++level) {
-        const std::uint32_t later_digits = level == 32 ? 0u : ~((1u << level) - 1u);
-        for (int i = 0; i < level; ++i)
-            if (rows[static_cast<std::size_t>(i)] & later_digits) return level;
-        if (leading_rank(rows, level) != level) return level;
+        for (int j = level; j < 32; ++j)
+            if (leading_bits(digits.columns[static_cast<std::size_t>(j)], level) != 0) return level;
+        if (gf2_rank(digits, level, level) != level) return level;
     }
     return 0;
 }
@@ -93,7 +68,7 @@ constexpr int first_order_violation() noexcept {
         return E::first_order_violation();
     } else {
         static_assert(linear_element<E>, "nile: a linear (or violating) element exposes its GF(2) matrices");
-        const int bits = detail::first_failing_binary_level(detail::output_rows<E>());
+        const int bits = detail::first_failing_binary_level(detail::output_digits<E>());
         return E::digit_base == 2 ? bits : (bits + 1) / 2;
     }
 }
