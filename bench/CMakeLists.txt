@@ -1,5 +1,9 @@
-# Google Benchmark programs, one per layer (bench/<layer>_bench.cpp). Switches itself off when
-# Google Benchmark is not installed.
+# Google Benchmark programs, one per layer (bench/<layer>_bench.cpp), and the plain program whose
+# instructions scripts/count-instructions counts. The former switch themselves off when Google
+# Benchmark is not installed.
+add_executable(nile_fig1_parts instruction_count/fig1_parts.cpp)
+target_link_libraries(nile_fig1_parts PRIVATE nile::nile nile_warnings)
+
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "nile: Google Benchmark not found, bench/ is skipped")

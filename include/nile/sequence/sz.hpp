@@ -28,12 +28,13 @@ inline const matrix_table& matrices() noexcept {
     return table;
 }
 
-// Evaluation by byte tables. Measured on a 2-core AMD EPYC VM at 2.1 GHz (bench/sequence_bench.cpp:
-// 256 consecutive indices of one pixel, 8 dimensions; CPU time per value): byte tables 2.0 ns for
-// 32- and 64-bit indices; the diagonal-factoring shift-mask program 7.4 ns for the low 32 bits
-// alone (12 steps per dimension); the branch-free 64-column loop 28 ns. Caching each dimension's
-// high part per pixel would bring a value to 0.1 ns, but 2.0 ns already meets the budget of 4 ns,
-// so no such API. The price is 2 MiB for all 256 dimensions, built at first use (about 5 ms).
+// Evaluation by byte tables. Measured on a 2-core AMD EPYC VM (bench/sequence_bench.cpp: 256
+// consecutive indices of one pixel, 8 dimensions; time per value, docs/BENCHMARKS.md): byte tables
+// 1.6 ns for 32-bit and 2.8 ns for 64-bit indices; the diagonal-factoring shift-mask program
+// 6.8 ns for the low 32 bits alone (12 steps per dimension); the branch-free 64-column loop 37 ns.
+// Caching each dimension's high part per pixel would bring a value to 0.1 ns, but the tables
+// already meet the budget of 4 ns, so no such API yet. The price is 2 MiB for all 256 dimensions,
+// built at first use (about 5 ms).
 inline const gf2_byte_tables<sz_dimensions>& tables() noexcept {
     static const gf2_byte_tables<sz_dimensions> table{
         [](std::size_t d) -> const gf2_matrix64& { return matrices().dims[d]; }};  // built in place

@@ -1,0 +1,67 @@
+// The Fig. 1 composite of bench/sampler_bench.cpp as a plain program, for counting instructions
+// (scripts/count-instructions): `fig1_parts PART PIXELS` renders PIXELS pixels of 16 samples of a
+// 64 x 64 image and takes, per sample, only PART: `handle` (the sample handle alone), `film`, one
+// subspace name, or `all` (the film and all eight subspaces, as the benchmark does). Counting two
+// pixel counts and subtracting cancels the start-up (spec tables, sequence tables).
+#include "../fig1_spec.hpp"
+#include "nile/sampler/sampler.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string_view>
+
+namespace {
+
+using fig1 = nile::sampler<nile::bench::fig1_spec>;
+
+/// Keeps a value alive as benchmark::DoNotOptimize does, without the benchmark library.
+template <class T>
+void keep(const T& value) {
+    asm volatile("" : : "g"(&value) : "memory");
+}
+
+template <class Take>
+void render(const fig1& s, long pixels, Take take) {
+    for (long p = 0; p < pixels; ++p) {
+        const auto px = s.pixel(static_cast<std::uint32_t>(p % 64), static_cast<std::uint32_t>((p / 64) % 64));
+        for (std::uint64_t i = 0; i < 16; ++i) take(px.sample(i));
+    }
+}
+
+// Each part is its own lambda, so that render is instantiated and inlined per part.
+template <nile::fixed_string Name>
+void subspace(const fig1::sample_handle& smp) {
+    keep(smp.get<Name>());
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: fig1_parts handle|film|a|b|c|d|e|time|g|h|all PIXELS\n");
+        return 2;
+    }
+    const std::string_view part = argv[1];
+    const long pixels = std::atol(argv[2]);
+    const fig1 s{nile::image{64, 64}};
+    if (part == "handle") render(s, pixels, [](const auto& smp) { keep(smp); });
+    else if (part == "film") render(s, pixels, [](const auto& smp) { keep(smp.film()); });
+    else if (part == "a") render(s, pixels, [](const auto& smp) { subspace<"a">(smp); });
+    else if (part == "b") render(s, pixels, [](const auto& smp) { subspace<"b">(smp); });
+    else if (part == "c") render(s, pixels, [](const auto& smp) { subspace<"c">(smp); });
+    else if (part == "d") render(s, pixels, [](const auto& smp) { subspace<"d">(smp); });
+    else if (part == "e") render(s, pixels, [](const auto& smp) { subspace<"e">(smp); });
+    else if (part == "time") render(s, pixels, [](const auto& smp) { subspace<"time">(smp); });
+    else if (part == "g") render(s, pixels, [](const auto& smp) { subspace<"g">(smp); });
+    else if (part == "h") render(s, pixels, [](const auto& smp) { subspace<"h">(smp); });
+    else if (part == "all")
+        render(s, pixels, [](const auto& smp) {
+            keep(smp.film());
+            subspace<"a">(smp), subspace<"b">(smp), subspace<"c">(smp), subspace<"d">(smp);
+            subspace<"e">(smp), subspace<"time">(smp), subspace<"g">(smp), subspace<"h">(smp);
+        });
+    else {
+        std::fprintf(stderr, "fig1_parts: unknown part '%s'\n", argv[1]);
+        return 2;
+    }
+}
