@@ -31,9 +31,20 @@ struct parse_state {
     spec::lexeme second{};
     spec::location binding_at{};
 
-    spec::lexeme lexeme_of(const boost::iterator_range<iterator>& r) const {
+    // Tokens arrive in text order, so each location continues from the last one: one pass over
+    // the text in all rather than one from its start per token. An earlier offset (should a rule
+    // be retried) counts again from the start.
+    std::size_t counted = 0;
+    spec::location counted_at = spec::first_location;
+
+    spec::lexeme lexeme_of(const boost::iterator_range<iterator>& r) {
         const auto offset = static_cast<std::size_t>(r.begin() - text.begin());
-        return {text.substr(offset, r.size()), spec::locate(text, offset)};
+        if (offset < counted) {
+            counted = 0;
+            counted_at = spec::first_location;
+        }
+        for (; counted < offset; ++counted) spec::advance(counted_at, text[counted]);
+        return {text.substr(offset, r.size()), counted_at};
     }
 };
 
