@@ -9,6 +9,7 @@
 #include "nile/core/hash.hpp"
 #include "nile/pixel/image.hpp"
 #include "nile/scramble/agl2.hpp"
+#include "nile/scramble/prefix_hash.hpp"
 
 #include <cstdint>
 #include <stdexcept>
@@ -95,12 +96,12 @@ private:
     std::uint64_t pass_key(std::uint64_t pass) const noexcept { return hash_words({seed_, pass}); }
 
     // Scrambles the digits of the pass-local code z in bits [from_bit, to_bit), where the bounds
-    // are 0, m or 2r + m, and returns them in place: the digit at `shift` (shift ≡ m mod 2) is permuted by an AGL(2,2) map chosen by the hash of
-    // its node, the unscrambled digits above it. A node id carries a sentinel bit above its prefix,
-    // so nodes of different levels never share a key; the pass is hashed in, so every pass gets its
-    // own scramble of its own block. With odd m the lowest bit is a lone binary digit (as in pbrt-v4's
-    // ZSobol), flipped by a hash of everything above it; its sentinel position (B - 1) is one no
-    // base-4 node uses.
+    // are 0, m or 2r + m, and returns them in place: the digit at `shift` (shift ≡ m mod 2) is
+    // permuted by an AGL(2,2) map chosen by the hash of its node, the unscrambled digits above it
+    // (node_key: a sentinel bit above the prefix, so nodes of different levels never share a key);
+    // the pass is hashed in, so every pass gets its own scramble of its own block. With odd m the
+    // lowest bit is a lone binary digit (as in pbrt-v4's ZSobol), flipped by a hash of everything
+    // above it; its sentinel position (B - 1) is one no base-4 node uses.
     std::uint64_t scramble_digits(std::uint64_t z, std::uint64_t key, int from_bit,
                                   int to_bit) const noexcept {
         if (order_ == pixel_order::morton) return z & low_mask(to_bit) & ~low_mask(from_bit);
@@ -108,14 +109,13 @@ private:
         const int lone = log2_spp_ & 1;
         std::uint64_t out = 0;
         for (int shift = to_bit - 2; shift >= lone && shift >= from_bit; shift -= 2) {
-            const std::uint64_t prefix = z >> (shift + 2);
-            const std::uint64_t node = (std::uint64_t{1} << (bits - shift - 2)) | prefix;
+            const std::uint64_t node = node_key(z >> (shift + 2), bits - shift - 2);
             const auto choice = agl2_choice(static_cast<std::uint32_t>(mix64(node ^ key) >> 32));
             const auto digit = static_cast<std::uint32_t>((z >> shift) & 3u);
             out |= std::uint64_t{agl2_apply(choice, digit)} << shift;
         }
         if (lone && from_bit == 0) {
-            const std::uint64_t node = (std::uint64_t{1} << (bits - 1)) | (z >> 1);
+            const std::uint64_t node = node_key(z >> 1, bits - 1);
             out |= (z ^ (mix64(node ^ key) >> 63)) & 1u;
         }
         return out;

@@ -1,5 +1,5 @@
 // Hashes of the nodes of a value's digit tree, keyed by the full digit prefix, for the exact Owen
-// scramblers (base 2 and base 4). A sentinel bit above the prefix encodes the depth, so no two nodes
+// scramblers (base 2 and base 4) and the Z-index. A sentinel bit above the prefix encodes the depth, so no two nodes
 // share a key: the pitfall of prefix-only keys in public code (notes/elements.md §1.4).
 #pragma once
 
@@ -9,11 +9,18 @@
 
 namespace nile {
 
-/// The key of the depth-`bits` node that holds v, for bits in [0, 32]: a 1 followed by v's first
-/// `bits` binary digits. Nodes of one depth differ in their prefix, nodes of different depths in
-/// the sentinel's position, so distinct nodes have distinct keys.
+/// The key of a tree node at depth `depth` (in binary digits, [0, 63]) whose prefix, right-aligned,
+/// is `prefix` (< 2^depth): a 1 followed by the prefix's digits. Nodes of one depth differ in their
+/// prefix, nodes of different depths in the sentinel's position, so distinct nodes have distinct
+/// keys. The exact scramblers key a value's digits by it, the Z-index its pixel and sample digits.
+constexpr std::uint64_t node_key(std::uint64_t prefix, int depth) noexcept {
+    return (std::uint64_t{1} << depth) | prefix;
+}
+
+/// The key of the depth-`bits` node that holds v, for bits in [0, 32]: node_key of v's first
+/// `bits` binary digits.
 constexpr std::uint64_t prefix_node_key(std::uint32_t v, int bits) noexcept {
-    return (std::uint64_t{1} << bits) | (std::uint64_t{v} >> (32 - bits));
+    return node_key(std::uint64_t{v} >> (32 - bits), bits);
 }
 
 /// The per-value part of a node hash, computed once per scrambled value. The seed is mixed before
