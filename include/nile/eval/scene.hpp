@@ -170,6 +170,11 @@ public:
         if (!(v > 0)) fail(i, "expected a positive number, found '" + std::string{at(i)} + "'");
         return v;
     }
+    double radiance(std::size_t i) const {
+        const double v = number(i);
+        if (v < 0) fail(i, "radiance must not be negative");
+        return v;
+    }
     double unit(std::size_t i) const {
         const double v = number(i);
         if (v < 0 || v > 1) fail(i, "expected a number in [0, 1], found '" + std::string{at(i)} + "'");
@@ -273,8 +278,7 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             have_camera = true;
         } else if (key == "sky") {
             p.end(2);
-            sc.sky = p.number(1);
-            if (sc.sky < 0) p.fail(1, "radiance must not be negative");
+            sc.sky = p.radiance(1);
         } else if (key == "material") {
             const std::string_view name = p.at(1);
             if (!detail::is_identifier(name)) p.fail(1, "a material name is an identifier");
@@ -295,15 +299,12 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             } else if (kind == "emit") {
                 p.end(4);
                 m.kind = material_kind::emit;
-                m.radiance = p.number(3);
-                if (m.radiance < 0) p.fail(3, "radiance must not be negative");
+                m.radiance = p.radiance(3);
             } else if (kind == "emitchecker") {
                 p.end(6);
                 m.kind = material_kind::emit_checker;
-                m.radiance = p.number(3);
-                m.radiance2 = p.number(4);
-                if (m.radiance < 0) p.fail(3, "radiance must not be negative");
-                if (m.radiance2 < 0) p.fail(4, "radiance must not be negative");
+                m.radiance = p.radiance(3);
+                m.radiance2 = p.radiance(4);
                 m.size = p.positive(5);
             } else if (kind == "checker") {
                 p.end(6);
@@ -380,8 +381,7 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             shape s = flat_shape(kind, 3, "light " + std::string{kind});
             area_light l;
             l.name = std::string{name};
-            l.radiance = p.number(12);
-            if (l.radiance < 0) p.fail(12, "radiance must not be negative");
+            l.radiance = p.radiance(12);
             material m;
             m.name = "<light " + l.name + ">";
             m.kind = material_kind::emit;

@@ -107,6 +107,15 @@ TEST(SceneErrors, LightNamesMustNotShadowOtherSubspaces) {
     EXPECT_EQ(error_of(std::string{camera_line} + "light a quad 0 2 0 0 0 0 0 0 1 4\n").substr(0, 19), "t.scene:2:14: error");
 }
 
+TEST(SceneErrors, RadianceMustNotBeNegative) {
+    const std::string message = "error: radiance must not be negative";
+    EXPECT_EQ(error_of(std::string{camera_line} + "sky -1\n"), "t.scene:2:5: " + message);
+    EXPECT_EQ(error_of(std::string{camera_line} + "material m emit -0.5\n"), "t.scene:2:17: " + message);
+    EXPECT_EQ(error_of(std::string{camera_line} + "material m emitchecker 1 -2 0.5\n"), "t.scene:2:26: " + message);
+    EXPECT_EQ(error_of(std::string{camera_line} + "light a quad 0 2 0 1 0 0 0 0 1 -4\n"), "t.scene:2:32: " + message);
+    EXPECT_EQ(error_of(std::string{camera_line} + "sky 0\nmaterial m emitchecker 0 0 0.5\n"), "");
+}
+
 TEST(SceneErrors, MissingCamera) {
     EXPECT_EQ(error_of("motion\n").substr(0, 19), "t.scene:1:1: error:");
 }
