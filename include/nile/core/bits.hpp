@@ -44,19 +44,8 @@ constexpr std::uint32_t compact_bits(std::uint64_t v) noexcept {
     return static_cast<std::uint32_t>(v);
 }
 
-/// The outer unshuffle of a 32-bit word: its even bits, in order, to the low half and its odd bits
-/// to the high half (four delta swaps, Hacker's Delight §7-2), cheaper than two compact_bits.
-constexpr std::uint32_t outer_unshuffle(std::uint32_t v) noexcept {
-    constexpr std::uint32_t masks[4] = {0x22222222u, 0x0c0c0c0cu, 0x00f000f0u, 0x0000ff00u};
-    for (int step = 0; step < 4; ++step) {
-        const int shift = 1 << step;
-        const std::uint32_t t = (v ^ (v >> shift)) & masks[step];
-        v ^= t ^ (t << shift);
-    }
-    return v;
-}
-
-/// The inverse of outer_unshuffle: the low half to the even bits, the high half to the odd bits.
+/// The outer shuffle of a 32-bit word: its low half, in order, to the even bits and its high half
+/// to the odd bits (four delta swaps, Hacker's Delight §7-2), cheaper than two spread_bits.
 constexpr std::uint32_t outer_shuffle(std::uint32_t v) noexcept {
     constexpr std::uint32_t masks[4] = {0x22222222u, 0x0c0c0c0cu, 0x00f000f0u, 0x0000ff00u};
     for (int step = 3; step >= 0; --step) {

@@ -7,14 +7,57 @@
 #include "nile/core/bits.hpp"
 #include "nile/element/value.hpp"
 
+#include <array>
 #include <cstdint>
 
 namespace nile {
 
+namespace detail {
+
+/// The split of one byte of a digit string (four digits) into axes, by table: entry b holds the
+/// x bits of b's digits, first digit first, in bits 31..28 and their y bits in bits 15..12. A
+/// byte of a bit-reversed string holds digit k's x bit at bit 2k and its y bit at 2k + 1; a byte
+/// of a plain one holds them at 7 − 2k and 6 − 2k.
+constexpr std::array<std::uint32_t, 256> digit_byte_split_table(bool reversed) noexcept {
+    std::array<std::uint32_t, 256> table{};
+    for (std::uint32_t b = 0; b < 256; ++b) {
+        for (int k = 0; k < 4; ++k) {
+            const int x_bit = reversed ? 2 * k : 7 - 2 * k, y_bit = reversed ? 2 * k + 1 : 6 - 2 * k;
+            table[b] |= ((b >> x_bit) & 1u) << (31 - k) | ((b >> y_bit) & 1u) << (15 - k);
+        }
+    }
+    return table;
+}
+
+inline constexpr std::array<std::uint32_t, 256> plain_digit_bytes = digit_byte_split_table(false);
+inline constexpr std::array<std::uint32_t, 256> reversed_digit_bytes = digit_byte_split_table(true);
+
+/// The x and y halves of a digit string from its four bytes, first digits' byte first: each
+/// byte's four digits land four bits below the previous byte's.
+constexpr fixed2 split_digit_bytes(const std::array<std::uint32_t, 256>& table, std::uint32_t b0,
+                                   std::uint32_t b1, std::uint32_t b2, std::uint32_t b3) noexcept {
+    const std::uint32_t halves = table[b0] | table[b1] >> 4 | table[b2] >> 8 | table[b3] >> 12;
+    return {halves & 0xffff0000u, halves << 16};
+}
+
+} // namespace detail
+
+// Splitting a digit string into axes is a fixed bit permutation. Four table loads (two 1 KiB
+// tables, L1-resident) do it with a short dependency chain, where the shift network of an outer
+// unshuffle (and a bit reversal for the reversed string) is four to seven steps long: the Fig. 1
+// composite took 224 -> 185 ns when its elements switched (docs/BENCHMARKS.md).
+
 /// Splits an interleaved 2D digit string into its x and y halves, 16 digits each, as fractions.
 constexpr fixed2 deinterleave(std::uint32_t digits) noexcept {
-    const std::uint32_t halves = outer_unshuffle(digits); // x (odd bits) on top, y below
-    return {halves & 0xffff0000u, halves << 16};
+    return detail::split_digit_bytes(detail::plain_digit_bytes, digits >> 24, (digits >> 16) & 0xffu,
+                                     (digits >> 8) & 0xffu, digits & 0xffu);
+}
+
+/// The same for a bit-reversed digit string (digit k = bits 2k x, 2k + 1 y), as fast_owen4_half
+/// leaves it: the same result as deinterleave(reverse_bits(r)).
+constexpr fixed2 deinterleave_reversed(std::uint32_t r) noexcept {
+    return detail::split_digit_bytes(detail::reversed_digit_bytes, r & 0xffu, (r >> 8) & 0xffu,
+                                     (r >> 16) & 0xffu, r >> 24);
 }
 
 /// The inverse of deinterleave on the 16 leading bits of each axis.

@@ -16,13 +16,6 @@
 
 namespace nile::element {
 
-/// The x and y halves (16 digits each, as fractions) of a bit-reversed digit string: one outer
-/// unshuffle and one reversal, cheaper than reversing the string and deinterleaving it.
-constexpr fixed2 split_reversed_digits(std::uint32_t r) noexcept {
-    const std::uint32_t halves = reverse_bits(outer_unshuffle(r)); // x digits on top, y digits below
-    return {halves & 0xffff0000u, halves << 16};
-}
-
 struct start {
     static constexpr int digit_base = 4;
     static constexpr order_proof order = order_proof::by_construction;
@@ -35,7 +28,7 @@ struct start {
     /// whole of V (jitter keyed by the full prefix), so the float keeps 24 random bits and the
     /// slices of every level are untouched.
     constexpr fixed2 sample(std::uint32_t v, const element_context& c) const noexcept {
-        const fixed2 cell = split_reversed_digits(fast_owen4_half_scrambler{c.seed}.reversed(reverse_bits(v)));
+        const fixed2 cell = deinterleave_reversed(fast_owen4_half_scrambler{c.seed}.reversed(reverse_bits(v)));
         const std::uint64_t below = mix64(c.seed ^ v);
         return {cell.x | static_cast<std::uint32_t>(below & 0xffffu),
                 cell.y | static_cast<std::uint32_t>((below >> 16) & 0xffffu)};

@@ -20,18 +20,12 @@ TEST(Bits, ReverseSendsEveryBitToItsMirror) {
     static_assert(nile::reverse_bits(std::uint32_t{0x12345678}) == 0x1e6a2c48u, "usable in constant expressions");
 }
 
-// The shuffles only move bits (linear over GF(2)), so the image of every single bit proves them:
-// even bit 2k to bit k, odd bit 2k + 1 to bit 16 + k, and back.
-TEST(Bits, OuterUnshuffleSplitsEvenAndOddBitsAndShuffleInvertsIt) {
+// The shuffle only moves bits (linear over GF(2)), so the image of every single bit proves it:
+// bit k to the even bit 2k, bit 16 + k to the odd bit 2k + 1.
+TEST(Bits, OuterShuffleSendsTheLowHalfToEvenBitsAndTheHighHalfToOddBits) {
     for (int k = 0; k < 16; ++k) {
-        EXPECT_EQ(nile::outer_unshuffle(std::uint32_t{1} << (2 * k)), std::uint32_t{1} << k) << k;
-        EXPECT_EQ(nile::outer_unshuffle(std::uint32_t{1} << (2 * k + 1)), std::uint32_t{1} << (16 + k)) << k;
         EXPECT_EQ(nile::outer_shuffle(std::uint32_t{1} << k), std::uint32_t{1} << (2 * k)) << k;
         EXPECT_EQ(nile::outer_shuffle(std::uint32_t{1} << (16 + k)), std::uint32_t{1} << (2 * k + 1)) << k;
-    }
-    for (std::uint32_t v : {0xdeadbeefu, 0x12345678u}) {
-        EXPECT_EQ(nile::outer_unshuffle(v), (nile::compact_bits(v >> 1) << 16) | nile::compact_bits(v));
-        EXPECT_EQ(nile::outer_shuffle(nile::outer_unshuffle(v)), v);
     }
 }
 

@@ -59,6 +59,21 @@ TEST(Element, InterleavingPutsTheXBitFirstInEachDigit) {
     for (std::uint32_t v : {0u, 0xffffffffu, 0xdeadbeefu, 0x12345678u}) EXPECT_EQ(nile::interleave(nile::deinterleave(v)), v);
 }
 
+// Both splits only move bits (the byte tables' entries for one byte's bits are disjoint, so OR is
+// XOR and the maps are linear), so the images of single bits prove them: digit k's x bit to x's
+// bit 31 - k, its y bit to y's.
+TEST(Element, DeinterleavingSendsEachDigitsBitsToItsAxis) {
+    for (int k = 0; k < 16; ++k) {
+        const nile::fixed2 x{std::uint32_t{1} << (31 - k), 0}, y{0, std::uint32_t{1} << (31 - k)};
+        EXPECT_EQ(nile::deinterleave(std::uint32_t{1} << (31 - 2 * k)), x) << k;
+        EXPECT_EQ(nile::deinterleave(std::uint32_t{1} << (30 - 2 * k)), y) << k;
+        EXPECT_EQ(nile::deinterleave_reversed(std::uint32_t{1} << (2 * k)), x) << k;
+        EXPECT_EQ(nile::deinterleave_reversed(std::uint32_t{1} << (2 * k + 1)), y) << k;
+    }
+    static_assert(nile::deinterleave_reversed(0x12345678u) == nile::deinterleave(nile::reverse_bits(0x12345678u)),
+                  "usable in constant expressions");
+}
+
 TEST(Element, ProviderSeedsFollowTheRolePath) {
     const auto order = nile::provider_context(context, nile::provider_role::order);
     const auto jitter = nile::provider_context(context, nile::provider_role::jitter);
