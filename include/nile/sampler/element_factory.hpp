@@ -71,6 +71,8 @@ constexpr auto find_bind() {
     });
 }
 
+// Parameters go through constexpr locals: a get builds its element in place, so a lookup by name
+// left to run time would run in every get (it once cost the Fig. 1 composite about 20 %).
 template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
 constexpr auto make_element() {
     using spec::role;
