@@ -28,7 +28,6 @@ void render(const fig1& s, long pixels, Take take) {
     }
 }
 
-// Each part is its own lambda, so that render is instantiated and inlined per part.
 template <nile::fixed_string Name>
 void subspace(const fig1::sample_handle& smp) {
     keep(smp.get<Name>());
@@ -44,6 +43,7 @@ int main(int argc, char** argv) {
     const std::string_view part = argv[1];
     const long pixels = std::atol(argv[2]);
     const fig1 s{nile::image{64, 64}};
+    // Each part is its own lambda, so that render is instantiated and inlined per part.
     if (part == "handle") render(s, pixels, [](const auto& smp) { keep(smp); });
     else if (part == "film") render(s, pixels, [](const auto& smp) { keep(smp.film()); });
     else if (part == "a") render(s, pixels, [](const auto& smp) { subspace<"a">(smp); });

@@ -45,7 +45,7 @@ constexpr fixed2 split_digit_bytes(const std::array<std::uint32_t, 256>& table, 
 // Splitting a digit string into axes is a fixed bit permutation. Four table loads (two 1 KiB
 // tables, L1-resident) do it with a short dependency chain, where the shift network of an outer
 // unshuffle (and a bit reversal for the reversed string) is four to seven steps long: the Fig. 1
-// composite went from 232 to 184 ns when its elements switched (docs/BENCHMARKS.md).
+// composite went from 224 to 185 ns when its elements switched (docs/BENCHMARKS.md).
 
 /// Splits an interleaved 2D digit string into its x and y halves, 16 digits each, as fractions.
 constexpr fixed2 deinterleave(std::uint32_t digits) noexcept {

@@ -1,6 +1,7 @@
 // Hashes of the nodes of a value's digit tree, keyed by the full digit prefix, for the exact Owen
-// scramblers (base 2 and base 4) and the Z-index. A sentinel bit above the prefix encodes the depth, so no two nodes
-// share a key: the pitfall of prefix-only keys in public code (notes/elements.md §1.4).
+// scramblers (base 2 and base 4) and the Z-index. A sentinel bit above the prefix encodes the
+// depth, so no two nodes share a key: the pitfall of prefix-only keys in public code
+// (notes/elements.md §1.4).
 #pragma once
 
 #include "nile/core/hash.hpp"

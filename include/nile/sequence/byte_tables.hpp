@@ -35,7 +35,8 @@ public:
 
     /// gf2_apply_index(matrix(dim), index); dim < Dims. Zero bytes add nothing, so the loop stops
     /// at the index's last non-zero byte: a 1920 x 1080 image at 16 spp has 4-byte indices, and
-    /// the trip count is the same for all samples of a pixel, so the branch predicts.
+    /// the samples of nearly every pixel share the trip count (their index bytes above the lowest
+    /// are the pixel's), so the branch predicts.
     std::uint32_t apply(std::uint64_t index, std::size_t dim) const noexcept {
         const auto& t = tables_[dim];
         std::uint32_t v = 0;

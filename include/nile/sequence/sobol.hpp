@@ -72,8 +72,8 @@ inline const matrix_table& matrices() noexcept {
 
 // Evaluation: byte tables (as SZ's, 8 KiB per dimension) for the first 256 dimensions, the ones
 // samplers draw from; beyond them a loop over the set index bits, which needs no memory beyond the
-// matrices. Measured like SZ's (sz.hpp), per value: byte tables 1.6 ns (32-bit indices) / 2.8 ns
-// (64-bit); set-bit loop 6.9 / 17 ns; branch-free 64-column loop 29 ns.
+// matrices. bench/sequence_bench.cpp measures both beside a branch-free 64-column loop
+// (docs/BENCHMARKS.md).
 inline constexpr std::size_t tabled_dimensions = 256;
 
 inline const gf2_byte_tables<tabled_dimensions>& tables() noexcept {

@@ -28,13 +28,11 @@ inline const matrix_table& matrices() noexcept {
     return table;
 }
 
-// Evaluation by byte tables. Measured on a 2-core AMD EPYC VM (bench/sequence_bench.cpp: 256
-// consecutive indices of one pixel, 8 dimensions; time per value, docs/BENCHMARKS.md): byte tables
-// 1.6 ns for 32-bit and 2.8 ns for 64-bit indices; the diagonal-factoring shift-mask program
-// 6.8 ns for the low 32 bits alone (12 steps per dimension); the branch-free 64-column loop 37 ns.
-// Caching each dimension's high part per pixel would bring a value to 0.1 ns, but the tables
-// already meet the budget of 4 ns, so no such API yet. The price is 2 MiB for all 256 dimensions,
-// built at first use (about 5 ms).
+// Evaluation by byte tables, chosen over a diagonal-factoring shift-mask program and a branch-free
+// 64-column loop, which bench/sequence_bench.cpp measures beside them (docs/BENCHMARKS.md has the
+// figures: the tables are several times faster and meet the budget of 4 ns per value). Caching
+// each dimension's high part per pixel would be faster still, so far without an API for it. The
+// price is 2 MiB for all 256 dimensions, built at first use (about 5 ms).
 inline const gf2_byte_tables<sz_dimensions>& tables() noexcept {
     static const gf2_byte_tables<sz_dimensions> table{
         [](std::size_t d) -> const gf2_matrix64& { return matrices().dims[d]; }};  // built in place
