@@ -28,15 +28,15 @@ concept linear_element =
 namespace detail {
 
 /// The element's output digit string as one matrix over V's digits: row i = output digit i (a 2D
-/// element's axes interleaved, x first), column j = V's digit j.
+/// element's axes interleaved, x first, as digits.hpp's interleave writes a point), column j =
+/// V's digit j.
 template <linear_element E>
 constexpr gf2_matrix32 output_digits() noexcept {
     if constexpr (E::digit_base == 2) {
         return E::matrix;
     } else {
         gf2_matrix32 out;
-        for (int i = 0; i < 32; ++i)
-            for (int j = 0; j < 32; ++j) out.set(i, j, (i % 2 == 0 ? E::matrix_x : E::matrix_y).at(i / 2, j));
+        for (std::size_t j = 0; j < 32; ++j) out.columns[j] = interleave({E::matrix_x.columns[j], E::matrix_y.columns[j]});
         return out;
     }
 }
