@@ -186,7 +186,7 @@ inline vec3 light_point(const shape& s, point2 u) noexcept {
     return u.x * s.a + u.y * s.b + (1 - u.x - u.y) * s.c;
 }
 inline double light_area(const shape& s) noexcept {
-    return s.kind == shape_kind::quad ? length(face_normal(s)) : 0.5 * length(face_normal(s));
+    return (s.kind == shape_kind::quad ? 1.0 : 0.5) * length(face_normal(s));
 }
 inline vec3 light_normal(const shape& s) noexcept {
     return normalize(face_normal(s));
