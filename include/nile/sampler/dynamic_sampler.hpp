@@ -167,12 +167,18 @@ private:
     }
 
     any_value evaluate(int binding, std::size_t i, std::uint64_t n) const {
-        return bank_->evaluators[static_cast<std::size_t>(binding)](core_, ast().bindings[binding], i, n);
+        any_value out;
+        bank_->evaluators[static_cast<std::size_t>(binding)](core_, ast().bindings[binding], i, n, out);
+        return out;
     }
 
     // One evaluator per binding, built once: the element object with its providers, called through
-    // the same sampler_core::evaluate as in the typed sampler; and each binding's digest.
-    using evaluator = std::function<any_value(const sampler_core&, const spec::binding&, std::size_t, std::uint64_t)>;
+    // the same sampler_core::evaluate as in the typed sampler; and each binding's digest. The
+    // evaluator writes its value into the caller's any_value rather than returning it: a
+    // std::variant returned in registers is built with narrow stores and reloaded whole, a
+    // store-forwarding stall that cost the dynamic `raw` get about 8 ns (docs/BENCHMARKS.md).
+    using evaluator = std::function<void(const sampler_core&, const spec::binding&, std::size_t,
+                                         std::uint64_t, any_value&)>;
     struct binding_bank {
         std::vector<evaluator> evaluators;
         std::vector<std::uint64_t> digests;
@@ -188,14 +194,16 @@ private:
                 using element_type = std::decay_t<decltype(element)>;
                 if constexpr (pair_element<element_type>) {
                     if (pair)
-                        return [element](const sampler_core& core, const spec::binding& b2, std::size_t k, std::uint64_t n) {
-                            return any_value{core.evaluate<true>(element, b2, k, n)};
+                        return [element](const sampler_core& core, const spec::binding& b2, std::size_t k,
+                                         std::uint64_t n, any_value& out) {
+                            out = core.evaluate<true>(element, b2, k, n);
                         };
                 }
                 if constexpr (dim_element<element_type>) {
                     if (!pair)
-                        return [element](const sampler_core& core, const spec::binding& b2, std::size_t k, std::uint64_t n) {
-                            return any_value{core.evaluate<false>(element, b2, k, n)};
+                        return [element](const sampler_core& core, const spec::binding& b2, std::size_t k,
+                                         std::uint64_t n, any_value& out) {
+                            out = core.evaluate<false>(element, b2, k, n);
                         };
                 }
                 throw std::logic_error("nile: element bound with the wrong arity (the spec checks prevent this)");
