@@ -49,7 +49,7 @@ nile_add_test_folder(nile_property_tests ${CMAKE_CURRENT_SOURCE_DIR}/properties)
 file(GLOB static_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/static/*.cpp)
 if(static_sources)
   add_library(nile_static_tests OBJECT ${static_sources})
-  target_include_directories(nile_static_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(nile_static_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
   target_link_libraries(nile_static_tests PRIVATE nile::nile nile_warnings)
 endif()
 

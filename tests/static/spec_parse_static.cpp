@@ -2,13 +2,13 @@
 // bad ones return their error value, so this translation unit compiles when all hold.
 #include "nile/spec/diagnose.hpp"
 
-#include "support/fig1_spec.hpp"
+#include "example_specs.hpp" // generated from examples/specs/*.nile
 
 namespace {
 
 using namespace nile::spec;
 
-constexpr spec_ast fig1 = parse<nile::test::fig1_spec>();
+constexpr spec_ast fig1 = parse<nile::test::examples::fig1>();
 static_assert(fig1.ok());
 static_assert(fig1.binding_count == 11 && fig1.element_count == 12 && fig1.setting_count == 4);
 static_assert(fig1.elements[2].kind.view() == "start" && fig1.elements[2].role.view() == "order");

@@ -3,7 +3,7 @@
 
 #include "nile/element/catalogue_order.hpp"
 
-#include "support/fig1_spec.hpp"
+#include "example_specs.hpp" // generated from examples/specs/*.nile
 
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@ error first_error(std::string_view text) { return parse(text).err; }
 std::string with(const std::string& body) { return "sampler s {\n" + body + "\n}"; }
 
 TEST(Check, AcceptsTheDesignExample) {
-    EXPECT_TRUE(parse(nile::test::fig1_spec).ok());
+    EXPECT_TRUE(parse(nile::test::examples::fig1).ok());
 }
 
 struct error_case {
