@@ -1,4 +1,5 @@
 #include "nile/element/bn.hpp"
+#include "nile/element/whitenet.hpp"
 
 #include "support/element_harness.hpp"
 #include "support/nets.hpp"
@@ -77,6 +78,16 @@ TEST(Bn, StaticIntervalOrderAtEveryLevel) {
         const auto digits = [&](std::uint32_t v) { return e.digits(v, c); };
         EXPECT_EQ(nile::test::first_static_order_failure(digits, 14, 14), "") << "seed " << seed;
     }
+}
+
+// The same at every spp (the walk's depth follows the order digits, a half digit at odd m), at a
+// larger resolution, and with a provider that is not StART (as the catalogue sampler nests one).
+TEST(Bn, StaticIntervalOrderAtEverySppAndWithANestedJitter) {
+    const auto context = [](int m) { return nile::element_context{m, nile::derive_seed(4, 2)}; };
+    EXPECT_EQ(nile::test::first_static_order_failure_up_to_m(bn<>{16}, context, 9), "") << "resolution 16";
+    EXPECT_EQ(nile::test::first_static_order_failure_up_to_m(bn<>{64}, context, 9), "") << "resolution 64";
+    const bn<nile::element::whitenet<>> nested{64, nile::element::whitenet<>{}};
+    EXPECT_EQ(nile::test::first_static_order_failure_up_to_m(nested, context, 8), "") << "whitenet jitter";
 }
 
 // The walk covers the order and design digits and no more; the jitter takes over after them.

@@ -107,10 +107,19 @@ TEST(Disc, PixelsAndBlocksHitEverySquareCellOfTheirLevel) {
     }
 }
 
-// P5 on the square cells whose images the disc's slices are.
+// P5 on the square cells whose images the disc's slices are: every V the check reads must give the
+// disc point that is the concentric image of that square point, so the check is of the disc's own
+// map and fails if the disc stops being the image of an ordered square.
 TEST(Disc, StaticIntervalOrderAtEveryLevel) {
     const nile::element_context c{4, nile::derive_seed(8, 7)};
-    EXPECT_EQ(nile::test::first_static_order_failure([&](std::uint32_t v) { return nile::interleave(nile::element::start{}.sample(v, c)); }), "");
+    std::uint64_t not_the_image = 0;
+    const auto square_digits = [&](std::uint32_t v) {
+        const nile::fixed2 square = nile::element::start{}.sample(v, c);
+        if (nile::element::disc{}.sample(v, c) != nile::element::concentric_disc(square)) ++not_the_image;
+        return nile::interleave(square);
+    };
+    EXPECT_EQ(nile::test::first_static_order_failure(square_digits), "");
+    EXPECT_EQ(not_the_image, 0u);
 }
 
 // DESIGN §7: integer arithmetic and exact conversions only, so constant evaluation and the

@@ -1,3 +1,4 @@
+#include "nile/element/cmj.hpp"
 #include "nile/element/whitenet.hpp"
 
 #include "support/element_harness.hpp"
@@ -115,6 +116,17 @@ TEST(Whitenet, StaticIntervalOrderAtEveryLevel) {
         const auto digits = [&](std::uint32_t v) { return e.digits(v, c); };
         EXPECT_EQ(nile::test::first_static_order_failure(digits, levels, levels), "") << "points " << points;
     }
+}
+
+// The same at every spp, with the net's size following the spp (points = 0, as the catalogue
+// sampler binds it) or fixed at the largest size tried elsewhere, and with a jitter provider that
+// is not StART.
+TEST(Whitenet, StaticIntervalOrderAtEverySppAndWithANestedJitter) {
+    const auto context = [](int m) { return nile::element_context{m, nile::derive_seed(6, 4)}; };
+    EXPECT_EQ(nile::test::first_static_order_failure_up_to_m(whitenet<>{0, 5}, context, 9), "") << "points = spp";
+    EXPECT_EQ(nile::test::first_static_order_failure_up_to_m(whitenet<>{256, 5}, context, 8), "") << "points 256";
+    const whitenet<nile::element::cmj<>> nested{0, 5};
+    EXPECT_EQ(nile::test::first_static_order_failure_up_to_m(nested, context, 8), "") << "cmj jitter";
 }
 
 TEST(Whitenet, SampleAgreesWithDigitsAndStaysBelowOne) {
