@@ -7,8 +7,10 @@
 #include <charconv>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace nile::cli {
 
@@ -24,18 +26,31 @@ struct usage_error : std::runtime_error {
 
 using action = std::function<int()>;
 
+/// The library's messages begin with "nile: ", as the tool's own do: the tool prints them without it.
+inline std::string_view without_tool_prefix(std::string_view message) {
+    constexpr std::string_view prefix = "nile: ";
+    return message.substr(0, prefix.size()) == prefix ? message.substr(prefix.size()) : message;
+}
+
+/// The unsigned integer `text` spells in decimal digits alone (no sign, no space, no 0x; a leading
+/// zero is not octal), or nothing when it spells none in [0, 2^64 - 1].
+inline std::optional<std::uint64_t> decimal_integer(std::string_view text) {
+    std::uint64_t value = 0;
+    const char* end = text.data() + text.size();
+    const auto [at, ec] = std::from_chars(text.data(), end, value);
+    if (text.empty() || ec != std::errc{} || at != end) return std::nullopt;
+    return value;
+}
+
 /// A transform for options that take an unsigned integer, read in decimal: CLI11 alone would wrap
 /// "-1", saturate values past 2^64 - 1 and read "010" as octal, silently giving another number.
 /// It rewrites the text in canonical decimal, which CLI11 then converts unchanged.
 inline CLI::Validator unsigned_decimal() {
     return CLI::Validator(
         [](std::string& text) -> std::string {
-            std::uint64_t value = 0;
-            const char* end = text.data() + text.size();
-            const auto [at, ec] = std::from_chars(text.data(), end, value);
-            if (text.empty() || ec != std::errc{} || at != end)
-                return "'" + text + "' is not an integer in [0, 2^64 - 1]";
-            text = std::to_string(value);
+            const std::optional<std::uint64_t> value = decimal_integer(text);
+            if (!value) return "'" + text + "' is not an integer in [0, 2^64 - 1]";
+            text = std::to_string(*value);
             return {};
         },
         "UINT");

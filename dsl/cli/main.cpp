@@ -12,8 +12,8 @@
 namespace {
 
 // CLI11's help() shows the selected subcommand's usage when one was given.
-int usage_failure(const CLI::App& app, const std::string& message) {
-    std::cerr << "nile: error: " << message << "\n\n" << app.help();
+int usage_failure(const CLI::App& app, std::string_view message) {
+    std::cerr << "nile: error: " << nile::cli::without_tool_prefix(message) << "\n\n" << app.help();
     return nile::cli::exit_usage;
 }
 
@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
             std::cerr << e.what() << '\n'; // FILE:LINE:COL: error: MESSAGE
             return nile::cli::exit_input_error;
         } catch (const std::exception& e) {
-            std::cerr << "nile: error: " << e.what() << '\n';
+            std::cerr << "nile: error: " << nile::cli::without_tool_prefix(e.what()) << '\n';
             return nile::cli::exit_input_error;
         }
     }

@@ -6,12 +6,17 @@
 #include "nile/baseline/by_name.hpp"
 #include "nile/core/fixed_point.hpp"
 #include "nile/load.hpp"
+#include "nile/spec/check.hpp"
+#include "nile/spec/errors.hpp"
 
+#include <array>
 #include <cstdio>
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace nile::cli {
@@ -22,9 +27,23 @@ struct region {
     std::uint32_t x0, y0, x1, y1;
 };
 
-region parse_region(const std::vector<std::uint32_t>& r, const image& img) {
-    if (r.empty()) return {0, 0, img.width, img.height};
-    if (r.size() != 4 || r[0] >= r[2] || r[1] >= r[3] || r[2] > img.width || r[3] > img.height)
+/// The whole image without --region; else its four comma-separated decimal bounds, each field
+/// one integer (an empty field, a sign, a 0x or a fifth field is an error, not skipped or read
+/// another way).
+region parse_region(const std::optional<std::string>& text, const image& img) {
+    if (!text) return {0, 0, img.width, img.height};
+    std::array<std::uint32_t, 4> r{};
+    std::size_t begin = 0;
+    for (std::size_t k = 0; k < r.size(); ++k) {
+        const std::size_t end = k + 1 < r.size() ? text->find(',', begin) : text->size();
+        const std::optional<std::uint64_t> bound =
+            end == std::string::npos ? std::nullopt : decimal_integer(std::string_view{*text}.substr(begin, end - begin));
+        if (!bound || *bound > std::numeric_limits<std::uint32_t>::max())
+            throw usage_error("--region '" + *text + "' must be four decimal integers X0,Y0,X1,Y1");
+        r[k] = static_cast<std::uint32_t>(*bound);
+        begin = end + 1;
+    }
+    if (r[0] >= r[2] || r[1] >= r[3] || r[2] > img.width || r[3] > img.height)
         throw usage_error("--region X0,Y0,X1,Y1 needs X0 < X1 <= width and Y0 < Y1 <= height");
     return {r[0], r[1], r[2], r[3]};
 }
@@ -71,26 +90,49 @@ void print_rows(const region& r, std::uint64_t samples, Values&& row_values) {
 
 struct options {
     std::string file, baseline;
-    int dims = 2;
+    int dims = 0;
     std::uint32_t width = 0, height = 0;
-    std::uint64_t spp = 16, seed = 0, passes = 1;
-    std::vector<std::uint32_t> region;
-    const CLI::Option *spp_given = nullptr, *seed_given = nullptr;
+    std::uint64_t spp = 0, seed = 0, passes = 1;
+    std::optional<std::string> region;
+    const CLI::Option *spp_given = nullptr, *seed_given = nullptr, *dims_given = nullptr;
 };
 
+/// last() for the region's first pixel and its last sample, called before any output: a pass count
+/// whose samples run past the index is a bad --passes, reported as one, not a failure midway.
+template <class Last>
+auto before_any_row(std::uint64_t passes, Last last) {
+    try {
+        return last();
+    } catch (const std::out_of_range& e) {
+        throw usage_error("--passes " + std::to_string(passes) + ": " + std::string{without_tool_prefix(e.what())});
+    }
+}
+
+/// A --spp other than the spec's must fit the spec's bit budget: an error at the spec's position.
+void check_spp_fits(const options& opt, const spec::spec_ast& ast, std::uint64_t spp) {
+    if (spp == settings_of(ast).spp) return;
+    if (const spec::error e = spec::check(ast, spp))
+        throw usage_error("--spp " + std::to_string(spp) + " does not fit " + opt.file + ":" +
+                          std::to_string(e.at.line) + ":" + std::to_string(e.at.column) + ": " +
+                          std::string{spec::message(e.code)});
+}
+
 int sample_spec(const options& opt) {
-    const dynamic_spec spec = load(opt.file);
+    // The command line first, so that a bad value is reported whatever the file holds.
     const image img{opt.width, opt.height};
+    const region r = parse_region(opt.region, img);
+    if (opt.spp_given->count()) (void)checked_spp(opt.spp);
+
+    const dynamic_spec spec = load(opt.file);
     const sampler_settings defaults = settings_of(spec.ast());
-    const std::uint64_t spp = opt.spp_given->count() ? checked_spp(opt.spp) : defaults.spp;
+    const std::uint64_t spp = opt.spp_given->count() ? opt.spp : defaults.spp;
+    check_spp_fits(opt, spec.ast(), spp);
     const dynamic_sampler sampler{spec, img, opt.seed_given->count() ? opt.seed : defaults.seed, samples_per_pixel{spp}};
     const std::uint64_t samples = checked_samples(spp, opt.passes);
-    const region r = parse_region(opt.region, img);
     const auto subspaces = list_subspaces(spec.ast());
 
-    // The last sample first: a pass count beyond the 64-bit index fails before any output. Its
-    // values also tell each subspace's arity for the header.
-    const auto last = sampler.pixel(r.x0, r.y0).sample(samples - 1);
+    // The last sample's values also tell each subspace's arity for the header.
+    const auto last = before_any_row(opt.passes, [&] { return sampler.pixel(r.x0, r.y0).sample(samples - 1); });
     std::string header = "px,py,s,film.x,film.y";
     for (const auto& entry : subspaces) {
         static constexpr const char* axes[] = {".x", ".y", ".z"};
@@ -109,6 +151,8 @@ int sample_spec(const options& opt) {
 }
 
 int sample_baseline(const options& opt) {
+    if (!opt.dims_given->count() || !opt.spp_given->count())
+        throw usage_error("--baseline " + opt.baseline + " needs --dims D and --spp N");
     const image img{opt.width, opt.height};
     const std::uint64_t spp = checked_spp(opt.spp);
     const std::uint64_t samples = checked_samples(spp, opt.passes);
@@ -122,7 +166,7 @@ int sample_baseline(const options& opt) {
     std::string header = "px,py,s,film.x,film.y";
     for (int d = 0; d < opt.dims; ++d) header += ",d" + std::to_string(d);
     std::visit([&](const auto& b) {
-        (void)b.film(r.x0, r.y0, samples - 1); // a pass count beyond the index fails before output
+        (void)before_any_row(opt.passes, [&] { return b.film(r.x0, r.y0, samples - 1); });
         std::puts(header.c_str());
         print_rows(r, samples, [&](std::uint32_t x, std::uint32_t y, std::uint64_t s, std::string& row) {
             const film_fixed f = b.film(x, y, s);
@@ -143,9 +187,9 @@ action add_sample_command(CLI::App& app) {
     auto* baseline = cmd->add_option("--baseline", opt->baseline, "independent, stratified, sobol, zsobol, paddedsobol or zsz")
                          ->check(CLI::IsMember(std::vector<std::string>(baseline_names.begin(), baseline_names.end())));
     file->excludes(baseline);
-    cmd->add_option("--dims", opt->dims, "baselines: dimensions per sample (columns d0..d<D-1>)")
-        ->check(CLI::NonNegativeNumber)
-        ->needs(baseline);
+    opt->dims_given = cmd->add_option("--dims", opt->dims, "baselines: dimensions per sample (columns d0..d<D-1>)")
+                          ->transform(unsigned_decimal())
+                          ->needs(baseline);
     cmd->add_option("--width", opt->width, "image width")
         ->required()
         ->transform(unsigned_decimal())
@@ -154,13 +198,16 @@ action add_sample_command(CLI::App& app) {
         ->required()
         ->transform(unsigned_decimal())
         ->check(CLI::Range(1u, max_image_side));
-    opt->spp_given = cmd->add_option("--spp", opt->spp, "samples per pixel, a power of two <= 2^20 (replaces the spec's)")
+    opt->spp_given = cmd->add_option("--spp", opt->spp,
+                                     "samples per pixel, a power of two <= 2^20 (replaces the spec's; "
+                                     "baselines need it)")
                          ->transform(unsigned_decimal());
     opt->seed_given = cmd->add_option("--seed", opt->seed, "seed (replaces the spec's)")->transform(unsigned_decimal());
     cmd->add_option("--passes", opt->passes, "passes of spp samples per pixel")
-        ->transform(unsigned_decimal())->check(CLI::PositiveNumber)
+        ->transform(unsigned_decimal())
+        ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()))
         ->capture_default_str();
-    cmd->add_option("--region", opt->region, "only pixels X0 <= px < X1, Y0 <= py < Y1")->delimiter(',')->expected(4);
+    cmd->add_option("--region", opt->region, "X0,Y0,X1,Y1: only pixels X0 <= px < X1, Y0 <= py < Y1");
 
     return [opt, file, baseline] {
         if (!file->count() && !baseline->count()) throw usage_error("give a spec FILE or --baseline NAME");

@@ -49,10 +49,17 @@ spec::spec_ast parse_spec_or_throw(std::string_view text, const std::string& fil
 }
 
 std::string read_spec_text(const std::filesystem::path& path) {
+    const auto unreadable = [&path] {
+        return spec_error(path.string(), {}, path.string() + ": error: cannot read the file\n");
+    };
     std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw spec_error(path.string(), {}, path.string() + ": error: cannot read the file\n");
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (!in) throw unreadable();
+    // A directory opens, then fails on the first read (libstdc++ throws from the stream buffer).
+    try {
+        return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    } catch (const std::ios_base::failure&) {
+        throw unreadable();
+    }
 }
 
 spec::spec_ast read_spec_file(const std::filesystem::path& path) {

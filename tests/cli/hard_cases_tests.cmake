@@ -7,11 +7,11 @@ nile_cli_test(hard.sample_one_pixel_one_sample EXIT 0 LINES 2
 nile_cli_test(hard.sample_no_dimensions EXIT 0 LINES 3 STDOUT "^px,py,s,film.x,film.y\n0,0,0,[0-9.e-]+,[0-9.e-]+\n0,0,1,"
   ARGS sample --baseline zsz --dims 0 --width 1 --height 1 --spp 2)
 nile_cli_test(hard.sample_last_pixel_of_a_row_image EXIT 0 LINES 3 STDOUT "\n65534,0,0,[^\n]*\n65535,0,0,[^\n]*\n$"
-  ARGS sample --baseline zsz --width 65536 --height 1 --spp 1 --region 65534,0,65536,1)
+  ARGS sample --baseline zsz --dims 2 --width 65536 --height 1 --spp 1 --region 65534,0,65536,1)
 nile_cli_test(hard.sample_last_pixel_of_a_column_image EXIT 0 LINES 3 STDOUT "\n0,65535,0,[^\n]*\n0,65535,1,[^\n]*\n$"
-  ARGS sample --baseline sobol --width 1 --height 65536 --spp 2 --region 0,65535,1,65536)
+  ARGS sample --baseline sobol --dims 2 --width 1 --height 65536 --spp 2 --region 0,65535,1,65536)
 nile_cli_test(hard.sample_non_power_of_two_image EXIT 0 LINES 73 STDOUT "\n6,4,6,[^\n]*\n6,4,7,[^\n]*\n$"
-  ARGS sample --baseline paddedsobol --width 7 --height 5 --spp 2 --passes 4 --region 4,2,7,5)
+  ARGS sample --baseline paddedsobol --dims 2 --width 7 --height 5 --spp 2 --passes 4 --region 4,2,7,5)
 string(REPEAT " [0-9a-f]+" 64 any64)
 nile_cli_test(hard.matrices_all_sobol_dimensions_64_columns EXIT 0 LINES 3667 STDOUT "\n3666:${any64}\n$"
   ARGS matrices --sequence sobol --dims 3667 --index-bits 64)
