@@ -4,7 +4,7 @@ include(GoogleTest)
 # Tests mirror headers: tests/unit/<layer>/<idea>_test.cpp for include/nile/<layer>/<idea>.hpp,
 # and tests/properties/<claim>_test.cpp for the paper's claims. Each folder is one executable, so a
 # layer's tests build and run on their own; new files are picked up at the next configure.
-set(nile_runtime_test_folders nile_runtime_tests nile_sampler_tests)
+set(nile_runtime_test_folders nile_runtime_tests nile_sampler_tests nile_property_tests)
 
 # The example specs as C++ string literals (and their paths), so that tests can compile each one
 # into a typed sampler and load the same file into a dynamic one.

@@ -9,6 +9,7 @@
 
 #include "support/line_difference.hpp"
 #include "support/run_nile.hpp"
+#include "support/value_bits.hpp"
 
 #include <gtest/gtest.h>
 
@@ -77,13 +78,14 @@ std::string expected_csv(const Typed& typed, const nile::dynamic_sampler& dynami
             for (std::uint64_t s = 0; s < samples; ++s) {
                 const auto smp = px.sample(s);
                 const auto dsmp = dpx.sample(s);
-                EXPECT_EQ(smp.film(), dsmp.film()) << x << ", " << y << ", " << s;
+                EXPECT_EQ(nile::test::value_bits(smp.film()), nile::test::value_bits(dsmp.film())) << x << ", " << y << ", " << s;
                 csv += std::to_string(x) + ',' + std::to_string(y) + ',' + std::to_string(s);
                 append(csv, smp.film().x);
                 append(csv, smp.film().y);
                 for (const auto& entry : subspaces) {
                     const nile::any_value v = smp.get(entry);
-                    EXPECT_EQ(v, dsmp.get(entry)) << entry.label << " at " << x << ", " << y << ", " << s;
+                    EXPECT_EQ(nile::test::value_bits(v), nile::test::value_bits(dsmp.get(entry)))
+                        << entry.label << " at " << x << ", " << y << ", " << s;
                     append(csv, v);
                 }
                 csv += '\n';

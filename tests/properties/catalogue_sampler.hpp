@@ -1,9 +1,11 @@
 // The sampler the DESIGN §5 property tests run on: every catalogue element but sobol2 (which
 // violates static order on purpose), with default providers and with deep nesting, in SZ pairs
 // so that P3 sees a pair of different elements in each, all inside the first 16-dimension band.
-// Its samples are collected once per configuration, through the typed and the dynamic sampler.
+// Its samples are collected once per configuration, through the typed sampler (the spec parsed
+// while compiling) and the dynamic one (the same text parsed at run time by nile::load_text).
 #pragma once
 
+#include "nile/load.hpp"
 #include "nile/sampler/sampler.hpp"
 
 #include "support/sampler_samples.hpp"
@@ -17,7 +19,7 @@
 
 namespace nile::test {
 
-using catalogue_sampler = nile::sampler<R"nile(sampler catalogue {
+inline constexpr char catalogue_spec[] = R"nile(sampler catalogue {
   spp 16;
   seed 5;
   dim 0 = start as start;
@@ -35,7 +37,9 @@ using catalogue_sampler = nile::sampler<R"nile(sampler catalogue {
   dim 13 = cmj { order = jg; sequence = whitenet; jitter = bn; } as cmj_nested;
   dim 14 = bn(resolution = 64) { jitter = whitenet; } as bn_nested;
   dim 15 = whitenet(seed = 9) { jitter = cmj { order = bn; }; } as whitenet_nested;
-})nile">;
+})nile";
+
+using catalogue_sampler = nile::sampler<catalogue_spec>;
 
 /// A subspace made by one element (`dim` binding), its SZ dimension and how its slices are read.
 struct element_subspace {
@@ -79,8 +83,7 @@ inline const sample_table& catalogue_samples(front f, std::uint64_t spp, std::ui
     sample_table t =
         f == front::typed
             ? collect_samples(catalogue_sampler{img, 5, nile::samples_per_pixel{spp}}, subspaces, first)
-            : collect_samples(nile::dynamic_sampler{nile::dynamic_spec{catalogue_sampler::ast}, img, 5,
-                                                    nile::samples_per_pixel{spp}},
+            : collect_samples(nile::dynamic_sampler{nile::load_text(catalogue_spec), img, 5, nile::samples_per_pixel{spp}},
                               subspaces, first);
     return cache.emplace(key, std::move(t)).first->second;
 }

@@ -5,6 +5,7 @@
 // the block's samples show all 16 × 16 combinations of major intervals for each pair of elements.
 #include "example_specs.hpp"
 
+#include "nile/load.hpp"
 #include "nile/sampler/sampler.hpp"
 
 #include "support/sampler_samples.hpp"
@@ -41,7 +42,7 @@ std::array<sample_table, 2> fig1_samples() {
     const nile::image img{4, 4};
     const auto subspaces = nile::list_subspaces(fig1::ast);
     return {nile::test::collect_samples(fig1{img}, subspaces),
-            nile::test::collect_samples(nile::dynamic_sampler{nile::dynamic_spec{fig1::ast}, img}, subspaces)};
+            nile::test::collect_samples(nile::dynamic_sampler{nile::load_text(nile::test::examples::fig1), img}, subspaces)};
 }
 
 std::vector<std::size_t> all_rows(const sample_table& t) {

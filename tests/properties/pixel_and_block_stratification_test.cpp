@@ -6,6 +6,8 @@
 // non-power-of-two image, and in the second pass), through the typed and the dynamic sampler.
 #include "catalogue_sampler.hpp"
 
+#include "support/value_bits.hpp"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -63,8 +65,9 @@ TEST(PixelAndBlockStratification, TypedAndDynamicSamplersGiveTheSameSamples) {
     for (std::uint64_t spp : nile::test::property_spps) {
         const sample_table &a = catalogue_samples(front::typed, spp), &b = catalogue_samples(front::dynamic, spp);
         ASSERT_EQ(a.index, b.index) << "spp " << spp;
-        ASSERT_EQ(a.film, b.film) << "spp " << spp;
-        for (std::size_t i = 0; i < a.subspaces.size(); ++i) ASSERT_EQ(a.values[i], b.values[i]) << a.subspaces[i].label;
+        ASSERT_EQ(nile::test::value_bits(a.film), nile::test::value_bits(b.film)) << "spp " << spp;
+        for (std::size_t i = 0; i < a.subspaces.size(); ++i)
+            ASSERT_EQ(nile::test::value_bits(a.values[i]), nile::test::value_bits(b.values[i])) << a.subspaces[i].label;
     }
 }
 

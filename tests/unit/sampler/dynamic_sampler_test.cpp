@@ -1,9 +1,12 @@
 #include "nile/load.hpp"
 #include "nile/sampler/sampler.hpp"
 
+#include "support/value_bits.hpp"
 #include <gtest/gtest.h>
 
 namespace {
+
+using nile::test::value_bits;
 
 constexpr char demo_text[] = R"nile(sampler demo {
   spp 16; seed 3;
@@ -23,10 +26,11 @@ TEST(DynamicSampler, EqualsTheTypedSamplerBitForBit) {
                 const auto a = typed.pixel(x, y).sample(s);
                 const auto b = dynamic.pixel(x, y).sample(s);
                 ASSERT_EQ(a.index(), b.index());
-                ASSERT_EQ(a.film(), b.film());
-                ASSERT_EQ(nile::any_value{a.get<"light">()}, b.get("light"));
-                ASSERT_EQ(nile::any_value{a.get<"d1">()}, b.get("d1"));
-                for (std::size_t i = 0; i < 4; ++i) ASSERT_EQ(nile::any_value{a.get<"bounce">(i)}, b.get("bounce", i));
+                ASSERT_EQ(value_bits(a.film()), value_bits(b.film()));
+                ASSERT_EQ(value_bits(nile::any_value{a.get<"light">()}), value_bits(b.get("light")));
+                ASSERT_EQ(value_bits(nile::any_value{a.get<"d1">()}), value_bits(b.get("d1")));
+                for (std::size_t i = 0; i < 4; ++i)
+                    ASSERT_EQ(value_bits(nile::any_value{a.get<"bounce">(i)}), value_bits(b.get("bounce", i)));
             }
 }
 
@@ -58,6 +62,15 @@ TEST(DynamicSampler, LoadReportsSpecErrorsWithTheirPosition) {
         EXPECT_NE(std::string{e.what()}.find("bad.nile:2:11: error:"), std::string::npos) << e.what();
     }
     EXPECT_THROW((void)nile::load("no/such/file.nile"), nile::spec_error);
+}
+
+// The agreement tests compare value_bits, so it must tell apart what float == does not.
+TEST(ValueBits, TellSignedZerosAndAlternativesApart) {
+    EXPECT_EQ(nile::value1{0.0f}, nile::value1{-0.0f});
+    EXPECT_NE(value_bits(nile::value1{0.0f}), value_bits(nile::value1{-0.0f}));
+    EXPECT_NE(value_bits(nile::any_value{nile::value2{0.5f, 0.0f}}), value_bits(nile::any_value{nile::value2{0.5f, -0.0f}}));
+    EXPECT_NE(value_bits(nile::any_value{nile::value1{0.5f}}), value_bits(nile::any_value{nile::value2{0.5f, 0.0f}}));
+    EXPECT_EQ(value_bits(std::vector<nile::value2>{{0.25f, 0.5f}}), value_bits(nile::value2{0.25f, 0.5f}));
 }
 
 } // namespace

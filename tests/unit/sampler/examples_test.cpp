@@ -5,6 +5,7 @@
 #include "nile/load.hpp"
 #include "nile/sampler/sampler.hpp"
 
+#include "support/value_bits.hpp"
 #include <gtest/gtest.h>
 
 namespace {
@@ -24,8 +25,9 @@ void expect_typed_equals_dynamic(const char* path) {
             for (std::uint64_t s = 0; s < 2 * typed.spp(); s += 5) {
                 const auto a = typed.pixel(x, y).sample(s);
                 const auto b = dynamic.pixel(x, y).sample(s);
-                ASSERT_EQ(a.film(), b.film());
-                for (const auto& entry : subspaces) ASSERT_EQ(a.get(entry), b.get(entry)) << entry.label;
+                ASSERT_EQ(nile::test::value_bits(a.film()), nile::test::value_bits(b.film()));
+                for (const auto& entry : subspaces)
+                    ASSERT_EQ(nile::test::value_bits(a.get(entry)), nile::test::value_bits(b.get(entry))) << entry.label;
             }
 }
 

@@ -7,6 +7,7 @@
 #include "nile/sampler/sampler.hpp"
 
 #include "support/nets.hpp"
+#include "support/value_bits.hpp"
 
 #include <gtest/gtest.h>
 
@@ -54,9 +55,10 @@ void expect_typed_equals_dynamic(const Typed& typed, const nile::dynamic_sampler
         const auto a = tp.sample(s);
         const auto b = dp.sample(s);
         ASSERT_EQ(a.index(), b.index()) << x << "," << y << " sample " << s;
-        ASSERT_EQ(a.film(), b.film()) << x << "," << y << " sample " << s;
+        ASSERT_EQ(nile::test::value_bits(a.film()), nile::test::value_bits(b.film())) << x << "," << y << " sample " << s;
         for (const auto& e : entries)
-            ASSERT_EQ(a.get(e), b.get(e)) << e.label << " at " << x << "," << y << " sample " << s;
+            ASSERT_EQ(nile::test::value_bits(a.get(e)), nile::test::value_bits(b.get(e)))
+                << e.label << " at " << x << "," << y << " sample " << s;
     }
 }
 
