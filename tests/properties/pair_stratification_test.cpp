@@ -56,7 +56,7 @@ TEST(PairStratification, ElementsOfAnSzPairCoverEveryCombinationOfTheirSlices) {
 }
 
 // SZ's aligned 16-tuples are a base-16 (0, 16)-sequence (DESIGN §3): any two of dimensions 0–15,
-// paired or not, on blocks of 16^M samples (M = 2, 3), with A taking M_a base-16 digits (4·M_a
+// paired or not, on blocks of 16^M samples (M = 2, 3, 4), with A taking M_a base-16 digits (4·M_a
 // binary digits) and B the other M − M_a.
 TEST(PairStratification, AnyTwoElementsOfABandCoverEveryCombinationAtWholeBase16Digits) {
     for (front f : {front::typed, front::dynamic})
@@ -65,7 +65,7 @@ TEST(PairStratification, AnyTwoElementsOfABandCoverEveryCombinationAtWholeBase16
             const int m = std::countr_zero(spp);
             for (std::uint32_t side = 1; side <= 16; side *= 2) {
                 const int bits = m + 2 * std::countr_zero(side);
-                if (bits % 4 != 0 || bits < 8 || bits > 12) continue;
+                if (bits % 4 != 0 || bits < 8) continue;
                 for (std::size_t i = 0; i < catalogue_elements.size(); ++i)
                     for (std::size_t j = i + 1; j < catalogue_elements.size(); ++j)
                         for (int bits_a = 4; bits_a < bits; bits_a += 4) {
