@@ -3,6 +3,10 @@
 // spec checks reject sobol2 through the catalogue hook at its name token.
 #include "nile/element/catalogue_order.hpp"
 #include "nile/spec/diagnose.hpp"
+#include "nile/spec/registry.hpp"
+
+#include <iterator>
+#include <string_view>
 
 namespace {
 
@@ -20,6 +24,25 @@ static_assert(nile::require_static_order<nile::element::o2, 8>);
 static_assert(nile::catalogue_order::first_violation("sobol2") == 1);
 static_assert(nile::catalogue_order::first_violation("o2") == 0);
 static_assert(nile::catalogue_order::first_violation("raw") == 0);
+
+// Every element of the spec registry has an entry, so none escapes the check by being absent
+// (first_violation reads a name it does not list as in order: a user's bind, checked by the
+// sampler), and every one of them but sobol2 is accepted. For the elements in order by
+// construction the entry is a trait; their P5 tests (tests/unit/element/) are the run-time proof.
+constexpr bool listed_in_catalogue_order(std::string_view name) {
+    for (const auto& e : nile::catalogue_order::entries)
+        if (e.name == name) return true;
+    return false;
+}
+constexpr bool every_registry_element_has_its_verdict() {
+    for (const auto& info : nile::spec::elements)
+        if (!listed_in_catalogue_order(info.name) ||
+            (nile::catalogue_order::first_violation(info.name) == 0) != (info.name != "sobol2"))
+            return false;
+    return true;
+}
+static_assert(every_registry_element_has_its_verdict());
+static_assert(std::size(nile::spec::elements) == std::size(nile::catalogue_order::entries));
 
 using nile::spec::errc;
 using nile::spec::error;
