@@ -53,7 +53,7 @@ inline CLI::Validator unsigned_decimal() {
             text = std::to_string(*value);
             return {};
         },
-        "UINT");
+        ""); // no description: the option's type name (UINT) already says it in the help
 }
 
 action add_matrices_command(CLI::App& app);

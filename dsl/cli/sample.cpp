@@ -189,6 +189,7 @@ action add_sample_command(CLI::App& app) {
     file->excludes(baseline);
     opt->dims_given = cmd->add_option("--dims", opt->dims, "baselines: dimensions per sample (columns d0..d<D-1>)")
                           ->transform(unsigned_decimal())
+                          ->type_name("UINT")
                           ->needs(baseline);
     cmd->add_option("--width", opt->width, "image width")
         ->required()
@@ -207,7 +208,7 @@ action add_sample_command(CLI::App& app) {
         ->transform(unsigned_decimal())
         ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()))
         ->capture_default_str();
-    cmd->add_option("--region", opt->region, "X0,Y0,X1,Y1: only pixels X0 <= px < X1, Y0 <= py < Y1");
+    cmd->add_option("--region", opt->region, "only pixels X0 <= px < X1, Y0 <= py < Y1")->type_name("X0,Y0,X1,Y1");
 
     return [opt, file, baseline] {
         if (!file->count() && !baseline->count()) throw usage_error("give a spec FILE or --baseline NAME");
