@@ -1,4 +1,11 @@
 cmake_minimum_required(VERSION 3.25)
+
+# A build in the source tree would scatter CMake's files among the sources.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "nile: build outside the source tree, e.g. cmake --preset default (into build/), "
+                      "and remove the CMakeCache.txt and CMakeFiles/ this attempt left here")
+endif()
+
 project(nile VERSION 0.1.0 DESCRIPTION "NILE samplers: nested low-dimensional elements driven by SZ" LANGUAGES CXX)
 
 option(NILE_BUILD_CLI "Build the nile command-line tool" ON)
