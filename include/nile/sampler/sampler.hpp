@@ -47,7 +47,8 @@ public:
 
     explicit typed_sampler(image img) : typed_sampler(img, defaults.seed) {}
     typed_sampler(image img, std::uint64_t seed) : typed_sampler(img, seed, samples_per_pixel{defaults.spp}) {}
-    typed_sampler(image img, std::uint64_t seed, samples_per_pixel spp) : core_{ast, img, seed, spp.value} {}
+    typed_sampler(image img, std::uint64_t seed, samples_per_pixel spp)
+        : core_{ast, img, seed, spp.value, detail::sampler_rules<Binds...>{}} {}
 
     std::uint32_t spp() const noexcept { return core_.indexer().spp(); }
     std::uint64_t seed() const noexcept { return core_.seed(); }

@@ -27,9 +27,11 @@ struct samples_per_pixel {
 class sampler_core {
 public:
     /// Throws std::invalid_argument when spp is not a valid design spp or, differing from the
-    /// spec's own, breaks the spec's bit budget.
-    sampler_core(const spec::spec_ast& ast, image img, std::uint64_t seed, std::uint64_t spp)
-        : zindex_{img, rechecked_spp(ast, spp), seed, settings_of(ast).pixels},
+    /// spec's own, breaks the spec's bit budget under `Rules` (the typed sampler's rules know its
+    /// bound user elements).
+    template <class Rules = spec::static_order_unchecked>
+    sampler_core(const spec::spec_ast& ast, image img, std::uint64_t seed, std::uint64_t spp, Rules = {})
+        : zindex_{img, rechecked_spp<Rules>(ast, spp), seed, settings_of(ast).pixels},
           seed_key_{seed_key(seed)}, film_seed_{film_seed(seed)}, sequence_{settings_of(ast).sequence} {}
 
     const zindex& indexer() const noexcept { return zindex_; }
@@ -53,10 +55,11 @@ public:
     }
 
 private:
+    template <class Rules>
     static std::uint64_t rechecked_spp(const spec::spec_ast& ast, std::uint64_t spp) {
         (void)checked_log2_spp(spp);
         if (spp != settings_of(ast).spp) {
-            if (const spec::error e = spec::check(ast, spp))
+            if (const spec::error e = spec::check<Rules>(ast, spp))
                 throw std::invalid_argument("nile: spp " + std::to_string(spp) + " does not fit this spec: " +
                                             std::string{spec::message(e.code)} + " (line " +
                                             std::to_string(e.at.line) + ", column " +

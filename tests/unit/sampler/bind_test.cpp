@@ -46,6 +46,21 @@ TEST(Bind, AUserElementStratifiesPixelsAndServesAsAProvider) {
         }
 }
 
+// DESIGN §7: the spec's spp is a default that a constructor can override, binds or not (the bit
+// budget is re-checked under the rules that know the bound names).
+TEST(Bind, ASamplerWithABindTakesAnotherSpp) {
+    const with_user_element s{nile::image{4, 4}, 1, nile::samples_per_pixel{64}};
+    EXPECT_EQ(s.spp(), 64u);
+    const auto smp = s.pixel(1, 2).sample(40);
+    const nile::element_context context{6, nile::derive_seed(1, 0)};
+    EXPECT_EQ(smp.get<"lens">(), nile::to_value(quadrant_walk{}.sample(nile::sz_sample(smp.index(), 0), context)));
+    // CMJ's order and code digits fill V at spp 2^16 and overflow it at 2^17.
+    using with_cmj = nile::sampler<"sampler c { spp 16; dim 0 = mine as lens; dim 1 = cmj as light; }",
+                                   nile::bind<"mine", quadrant_walk>>;
+    EXPECT_NO_THROW((with_cmj{nile::image{4, 4}, 1, nile::samples_per_pixel{1 << 16}}));
+    EXPECT_THROW((with_cmj{nile::image{4, 4}, 1, nile::samples_per_pixel{1 << 17}}), std::invalid_argument);
+}
+
 static_assert(nile::bind<"mine", quadrant_walk>::info.binding == nile::spec::binds::dim);
 static_assert(nile::bind<"mine", quadrant_walk>::info.base == 4);
 static_assert(nile::bind<"mine", quadrant_walk>::info.static_order);
