@@ -128,7 +128,12 @@ public:
         std::uint64_t n_;
     };
 
-    pixel_handle pixel(std::uint32_t x, std::uint32_t y) const { return {*this, core_.indexer().pixel(x, y)}; }
+    /// Pixel (x, y) of any integer types; std::out_of_range outside the image.
+    template <image_integer X, image_integer Y>
+    pixel_handle pixel(X x, Y y) const {
+        const pixel_position p = frame().checked_pixel(x, y);
+        return {*this, core_.indexer().pixel(p.x, p.y)};
+    }
 
 private:
     template <int Binding>

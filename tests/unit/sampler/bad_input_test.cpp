@@ -94,6 +94,23 @@ TEST(SamplerBadInput, PixelsOutsideTheImageAndSamplesPastTheIndexAreOutOfRange) 
     EXPECT_THROW((demo{nile::image{0, 2}}), std::invalid_argument);
 }
 
+// Pixel coordinates come in any integer type and are never wrapped: a 64-bit x past 2^32 or a
+// negative one is outside the image, and the message shows it as given.
+TEST(SamplerBadInput, PixelCoordinatesAreRangeCheckedNotWrapped) {
+    const demo t{nile::image{3, 2}};
+    const nile::dynamic_sampler d{nile::load_text(demo_text), nile::image{3, 2}};
+    const std::uint64_t wraps_to_one = (std::uint64_t{1} << 32) + 1;
+    EXPECT_NE(message_of<std::out_of_range>([&] { (void)t.pixel(wraps_to_one, 0); }).find("pixel (4294967297, 0)"),
+              std::string::npos);
+    EXPECT_NE(message_of<std::out_of_range>([&] { (void)d.pixel(wraps_to_one, 0); }).find("pixel (4294967297, 0)"),
+              std::string::npos);
+    EXPECT_NE(message_of<std::out_of_range>([&] { (void)t.pixel(0, -1); }).find("pixel (0, -1)"), std::string::npos);
+    EXPECT_NE(message_of<std::out_of_range>([&] { (void)d.pixel(-1, 0); }).find("pixel (-1, 0)"), std::string::npos);
+    // Other integer types name the same pixel.
+    EXPECT_EQ(t.pixel(std::size_t{2}, std::int64_t{1}).sample(3).index(), t.pixel(2u, 1u).sample(3).index());
+    EXPECT_EQ(d.pixel(short{2}, 1L).sample(3).index(), d.pixel(2u, 1u).sample(3).index());
+}
+
 TEST(SamplerBadInput, ForeignSubspaceEntriesAreRejected) {
     const demo typed{nile::image{2, 2}};
     const nile::dynamic_sampler dynamic{nile::load_text(demo_text), nile::image{2, 2}};
