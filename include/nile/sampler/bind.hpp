@@ -6,21 +6,44 @@
 #include "nile/element/element.hpp"
 #include "nile/spec/check.hpp"
 #include "nile/spec/fixed_string.hpp"
+#include "nile/spec/lexical.hpp"
 #include "nile/spec/registry.hpp"
 
 #include <concepts>
+#include <cstddef>
+#include <iterator>
 #include <string_view>
 #include <type_traits>
 
 namespace nile {
 
+namespace detail {
+
+/// A name a spec can use for a user's element: an identifier that no catalogue element has.
+constexpr bool is_identifier(std::string_view name) noexcept {
+    if (name.empty() || !spec::is_ident_start(name.front())) return false;
+    for (const char c : name)
+        if (!spec::is_ident_char(c)) return false;
+    return true;
+}
+
+} // namespace detail
+
 template <spec::fixed_string Name, class Element>
 struct bind {
+    static_assert(detail::is_identifier(Name.view()),
+                  "nile::bind: the name must be an identifier (letters, digits, _; not starting with a "
+                  "digit), as a spec writes element names");
+    static_assert(spec::find_by_name(spec::elements, Name.view()) == nullptr,
+                  "nile::bind: the name is a catalogue element's: choose another name for your element");
     static_assert(std::is_default_constructible_v<Element>,
                   "nile::bind: the element must be default-constructible (elements are small values)");
     static_assert(dim_element<Element> || pair_element<Element>,
                   "nile::bind: the type is not an element: give it digit_base, order and sample(V, context) "
                   "(or sample(V0, V1, context) for a pair element); see nile/element/element.hpp");
+    static_assert(!dim_element<Element> || Element::digit_base == 2 || Element::digit_base == 4,
+                  "nile::bind: digit_base must be 2 (a 1D element: sample gives fixed1 or value1) or 4 (a 2D "
+                  "one: V's bits read in pairs)");
 
     using element_type = Element;
     static constexpr spec::fixed_string name = Name;
@@ -47,11 +70,27 @@ inline constexpr bool is_bind = false;
 template <spec::fixed_string Name, class Element>
 inline constexpr bool is_bind<bind<Name, Element>> = true;
 
+/// Whether no two of the binds share a name (the first entry only keeps the array non-empty).
+template <class... Binds>
+constexpr bool distinct_bind_names() noexcept {
+    if constexpr (!(is_bind<Binds> && ...)) {
+        return true; // not all binds: sampler_rules says so
+    } else {
+        const std::string_view names[] = {std::string_view{}, Binds::info.name...};
+        for (std::size_t i = 1; i < std::size(names); ++i)
+            for (std::size_t k = 1; k < i; ++k)
+                if (names[i] == names[k]) return false;
+        return true;
+    }
+}
+
 /// The spec rules of a typed sampler: the catalogue plus its bound user elements. Static order is
 /// checked on the element types themselves (so the error names the type), not by this hook.
 template <class... Binds>
 struct sampler_rules : spec::static_order_unchecked {
     static_assert((is_bind<Binds> && ...), "nile::sampler<spec, ...>: extra arguments must be nile::bind<\"name\", Element>");
+    static_assert(distinct_bind_names<Binds...>(),
+                  "nile::sampler<spec, ...>: two binds have the same name: give each user element its own");
 
     static constexpr const spec::element_info* find_element([[maybe_unused]] std::string_view n) noexcept {
         const spec::element_info* found = nullptr;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "nile/core/hash.hpp"
+#include "nile/element/catalogue_order.hpp"
 #include "nile/sampler/dynamic_elements.hpp"
 #include "nile/sampler/layout.hpp"
 #include "nile/sampler/sampler_core.hpp"
@@ -25,9 +26,15 @@ namespace nile {
 /// A checked spec held for dynamic samplers (cheap to copy).
 class dynamic_spec {
 public:
-    /// Throws std::invalid_argument when the AST carries an error.
+    /// Throws std::invalid_argument when the AST carries an error or fails the spec checks with
+    /// static interval order: an AST from parse<> without the catalogue hook, or one edited by
+    /// hand, is checked here, not trusted.
     explicit dynamic_spec(const spec::spec_ast& ast) : ast_{std::make_shared<const spec::spec_ast>(ast)} {
         if (!ast.ok()) throw std::invalid_argument("nile: a dynamic sampler needs a valid spec");
+        if (const spec::error e = spec::check<catalogue_order>(ast))
+            throw std::invalid_argument("nile: a dynamic sampler needs a valid spec: " + std::string{spec::message(e.code)} +
+                                        " (line " + std::to_string(e.at.line) + ", column " +
+                                        std::to_string(e.at.column) + ")");
     }
     const spec::spec_ast& ast() const noexcept { return *ast_; }
 

@@ -149,12 +149,18 @@ private:
 namespace detail {
 
 /// Instantiates require_static_order for each binding's element type at its first dimension, so a
-/// violation is a compile error naming the type, the dimension and the level.
+/// violation is a compile error naming the type, the dimension and the level. A spec with an error
+/// has been reported already (checked_spec): its element types are not built, which would only
+/// bury that one message under errors about elements that do not exist.
 template <const spec::spec_ast& Ast, class... Binds, std::size_t... Binding>
 consteval bool elements_have_static_order(std::index_sequence<Binding...>) {
-    return (require_static_order<decltype(make_element<Ast, Ast.bindings[Binding].root, Binds...>()),
-                                 static_cast<int>(Ast.bindings[Binding].first.value)> &&
-            ...);
+    if constexpr (!Ast.ok()) {
+        return true;
+    } else {
+        return (require_static_order<decltype(make_element<Ast, Ast.bindings[Binding].root, Binds...>()),
+                                     static_cast<int>(Ast.bindings[Binding].first.value)> &&
+                ...);
+    }
 }
 
 // Deriving from checked_spec instantiates its static assertion, so a bad spec is reported where

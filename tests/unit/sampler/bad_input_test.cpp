@@ -138,6 +138,16 @@ TEST(SamplerBadInput, ADynamicSpecNeedsAValidAst) {
     const nile::spec::spec_ast bad = nile::runtime::parse_spec("sampler s { dim 0 = strat; }");
     ASSERT_FALSE(bad.ok());
     EXPECT_THROW((void)nile::dynamic_spec{bad}, std::invalid_argument);
+    // An AST whose parse skipped the static-order hook, or that was edited after its checks, is
+    // checked again rather than trusted.
+    const nile::spec::spec_ast unchecked = nile::spec::parse<"sampler d { dim 0 = sobol2 as x; }">();
+    ASSERT_TRUE(unchecked.ok());
+    EXPECT_NE(message_of<std::invalid_argument>([&] { (void)nile::dynamic_spec{unchecked}; }).find("static interval order"),
+              std::string::npos);
+    nile::spec::spec_ast edited = nile::runtime::parse_spec("sampler s { dim 0 = start; }");
+    ASSERT_TRUE(edited.ok());
+    edited.bindings[0].first.value = 100000;
+    EXPECT_THROW((void)nile::dynamic_spec{edited}, std::invalid_argument);
 }
 
 } // namespace

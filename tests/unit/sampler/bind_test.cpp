@@ -61,6 +61,11 @@ TEST(Bind, ASamplerWithABindTakesAnotherSpp) {
     EXPECT_THROW((with_cmj{nile::image{4, 4}, 1, nile::samples_per_pixel{1 << 17}}), std::invalid_argument);
 }
 
+// A bind's name must be one a spec can write (checked by a static assertion in nile::bind).
+static_assert(nile::detail::is_identifier("mine") && nile::detail::is_identifier("_my_2d"));
+static_assert(!nile::detail::is_identifier("") && !nile::detail::is_identifier("not an ident") &&
+              !nile::detail::is_identifier("2d") && !nile::detail::is_identifier("my-element"));
+
 static_assert(nile::bind<"mine", quadrant_walk>::info.binding == nile::spec::binds::dim);
 static_assert(nile::bind<"mine", quadrant_walk>::info.base == 4);
 static_assert(nile::bind<"mine", quadrant_walk>::info.static_order);
