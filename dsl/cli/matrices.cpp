@@ -21,8 +21,12 @@ action add_matrices_command(CLI::App& app) {
     cmd->add_option("--sequence", opt->sequence, "sz or sobol")
         ->required()
         ->check(CLI::IsMember({"sz", "sobol"}));
-    cmd->add_option("--dims", opt->dims, "number of dimensions to print")->required()->check(CLI::NonNegativeNumber);
+    cmd->add_option("--dims", opt->dims, "number of dimensions to print")
+        ->required()
+        ->transform(unsigned_decimal())
+        ->type_name("UINT");
     cmd->add_option("--index-bits", opt->index_bits, "32 or 64 columns per dimension")
+        ->transform(unsigned_decimal())
         ->check(CLI::IsMember({32, 64}));
 
     return [opt] {

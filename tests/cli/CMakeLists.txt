@@ -21,3 +21,8 @@ file(GLOB cli_test_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_tests.c
 foreach(file IN LISTS cli_test_files)
   include(${file})
 endforeach()
+
+# A generated header that must compile: building it is the test.
+nile_add_sampler(nile_named_spec SPEC specs/nile.nile)
+add_library(nile_generated_header_test OBJECT generated_header.cpp)
+target_link_libraries(nile_generated_header_test PRIVATE nile_named_spec nile_warnings)

@@ -92,6 +92,14 @@ nile_cli_test(bad.matrices_missing_sequence EXIT 2 STDOUT "^$" STDERR "--sequenc
 nile_cli_test(bad.matrices_sequence_is_case_sensitive EXIT 2 STDOUT "^$" STDERR "SZ" ARGS matrices --sequence SZ --dims 2)
 nile_cli_test(bad.matrices_index_bits_not_a_number EXIT 2 STDOUT "^$" STDERR "--index-bits"
   ARGS matrices --sequence sz --dims 2 --index-bits abc)
+# nile matrices reads its integers in decimal too.
+nile_cli_test(matrices_dims_leading_zero_is_decimal EXIT 0 LINES 10 ARGS matrices --sequence sz --dims 010)
+nile_cli_test(bad.matrices_dims_hex EXIT 2 STDOUT "^$" STDERR "--dims: '0x3' is not an integer"
+  ARGS matrices --sequence sz --dims 0x3)
+nile_cli_test(bad.matrices_dims_plus_sign EXIT 2 STDOUT "^$" STDERR "--dims: '\\+3' is not an integer"
+  ARGS matrices --sequence sz --dims +3)
+nile_cli_test(bad.matrices_index_bits_hex EXIT 2 STDOUT "^$" STDERR "--index-bits: '0x40' is not an integer"
+  ARGS matrices --sequence sz --dims 1 --index-bits 0x40)
 # General
 nile_cli_test(bad.option_without_command EXIT 2 STDOUT "^$" STDERR "Usage" ARGS --bogus)
 # Integers are decimal: a leading zero is not octal, a 0x prefix is not hexadecimal.

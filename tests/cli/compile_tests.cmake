@@ -3,10 +3,10 @@
 
 # The file's text goes in unchanged from its first byte, so diagnostics keep the file's lines.
 nile_cli_test(compile.header EXIT 0
-  STDOUT "#include <nile/nile.hpp>\n.*namespace nile_specs {.*inline constexpr nile::fixed_string fig1_text = R\"nile\\(# The eight-element sampler.*\n}\n\\)nile\";\n.*using fig1 = nile::sampler<fig1_text>;\n.*template <class\\.\\.\\. Binds>\nusing fig1_with = nile::sampler<fig1_text, Binds\\.\\.\\.>;\n"
+  STDOUT "#include <nile/nile.hpp>\n.*namespace nile_specs {.*inline constexpr ::nile::fixed_string fig1_text = R\"nile\\(# The eight-element sampler.*\n}\n\\)nile\";\n.*using fig1 = ::nile::sampler<fig1_text>;\n.*template <class\\.\\.\\. Binds>\nusing fig1_with = ::nile::sampler<fig1_text, Binds\\.\\.\\.>;\n"
   ARGS compile examples/specs/fig1.nile -o /dev/stdout)
 nile_cli_test(compile.name_option EXIT 0
-  STDOUT "using deep = nile::sampler<deep_text>;"
+  STDOUT "using deep = ::nile::sampler<deep_text>;"
   ARGS compile examples/specs/deep_nesting.nile --name deep -o /dev/stdout)
 nile_cli_test(compile.raw_delimiter EXIT 0
   STDOUT "raw_delimiter_text = R\"nile0\\(# This comment holds \\)nile\".*\\)nile0\";\n"
