@@ -28,7 +28,9 @@
 #include <numbers>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #ifdef _OPENMP
@@ -494,8 +496,15 @@ int run_eval(const options& opt) {
     const plan p = plan_for(opt.quick, opt.full);
     const std::vector<scene> scenes = select_scenes(opt);
     const fs::path dir{opt.out};
-    fs::create_directories(dir);
     const fs::path cache = dir / "cache";
+    // The output folder is made and opened before any work, so one that cannot be written fails
+    // now, naming --out, rather than after the first reference.
+    std::error_code made;
+    fs::create_directories(cache, made);
+    std::ofstream csv{dir / "results.csv"};
+    if (made || !csv)
+        throw std::runtime_error("cannot write the output folder " + dir.string() + " (--out)" +
+                                 (made ? ": " + made.message() : std::string{}));
     const image img{p.width, p.height};
     const auto t_all = clock_type::now();
     const std::vector<std::string> samplers = eval::sampler_names();
@@ -504,7 +513,6 @@ int run_eval(const options& opt) {
               << (1u << p.max_log2_spp) << ", " << p.seeds << " seeds, " << p.width << "x" << p.height << " pixels, "
               << thread_count() << " thread(s); output in " << dir.string() << "\n";
 
-    std::ofstream csv{dir / "results.csv"};
     csv << "scene,sampler,spp,rmse,rmse_stderr,sampler_ns_per_sample,total_seconds,seconds_per_image,rmse_uncorrected,"
            "noise_floor_rmse,seeds,width,height,reference_spp\n";
     std::vector<result_row> rows;
@@ -748,6 +756,8 @@ int run_eval(const options& opt) {
     }
     if (plots) md << "\n![discrepancy](discrepancy.png)\n";
     md.close();
+    csv.close();
+    if (!md || !csv) throw std::runtime_error("writing " + dir.string() + "/results.csv or report.md failed");
 
     std::cout << "nile eval: " << rows.size() << " rows in " << (dir / "results.csv").string() << "; report: "
               << (dir / "report.md").string() << " (" << fmt(seconds_since(t_all), 4) << " s)\n";

@@ -20,3 +20,6 @@ add_test(NAME cli.eval_quick_builtin
     -P ${CMAKE_CURRENT_SOURCE_DIR}/eval_quick_run.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.eval_quick_builtin PROPERTIES LABELS smoke)
+# An output folder that cannot be written fails before any work, naming --out.
+nile_cli_test(eval_unwritable_out EXIT 1 STDOUT "^$" STDERR "^nile: error: cannot write the output folder /proc/nile-eval \\(--out\\)"
+  ARGS eval --quick --scene tests/cli/scenes/tiny.scene --out /proc/nile-eval)
