@@ -7,6 +7,7 @@
 #include <exception>
 #include <iostream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace {
@@ -48,6 +49,9 @@ int main(int argc, char** argv) {
         std::cout << app.version() << '\n';
         return nile::cli::exit_ok;
     } catch (const CLI::ParseError& e) {
+        // A first word that is no option and no command: CLI11 only says a command is required.
+        if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty())
+            return usage_failure(app, "unknown command '" + std::string{argv[1]} + "'");
         return usage_failure(app, e.what());
     }
 

@@ -25,10 +25,11 @@ using spec::fixed_string;
 
 namespace detail {
 
-/// Instantiated for a name the spec does not define: the compiler prints the name.
+/// Instantiated for a name the spec does not define: the compiler prints the name. (The condition
+/// depends on Name so that it fails only here, and it holds for no name, the empty one included.)
 template <fixed_string Name>
 struct no_subspace_named {
-    static_assert(Name.size() == 0, "nile: the spec defines no subspace of this name");
+    static_assert(Name.size() == ~std::size_t{0}, "nile: the spec defines no subspace of this name");
     static constexpr bool reported = true;
 };
 
