@@ -6,7 +6,7 @@
 #include "nile/baseline/by_name.hpp"
 #include "nile/core/fixed_point.hpp"
 #include "nile/load.hpp"
-#include "nile/spec/check.hpp"
+#include "nile/sampler/sampler_core.hpp"
 #include "nile/spec/errors.hpp"
 
 #include <array>
@@ -110,8 +110,7 @@ auto before_any_row(std::uint64_t passes, Last last) {
 
 /// A --spp other than the spec's must fit the spec's bit budget: an error at the spec's position.
 void check_spp_fits(const options& opt, const spec::spec_ast& ast, std::uint64_t spp) {
-    if (spp == settings_of(ast).spp) return;
-    if (const spec::error e = spec::check(ast, spp))
+    if (const spec::error e = spp_override_error(ast, spp))
         throw usage_error("--spp " + std::to_string(spp) + " does not fit " + opt.file + ":" +
                           std::to_string(e.at.line) + ":" + std::to_string(e.at.column) + ": " +
                           std::string{spec::message(e.code)});

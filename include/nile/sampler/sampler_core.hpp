@@ -24,6 +24,14 @@ struct samples_per_pixel {
     std::uint64_t value;
 };
 
+/// The error that spp, replacing the spec's own, causes under `Rules` (the bit budget re-checked),
+/// or none when spp is the spec's. What a sampler constructed with spp reports, for callers (the
+/// nile tool) that want to report it first, with the spec's file.
+template <class Rules = spec::static_order_unchecked>
+constexpr spec::error spp_override_error(const spec::spec_ast& ast, std::uint64_t spp) noexcept {
+    return spp == settings_of(ast).spp ? spec::error{} : spec::check<Rules>(ast, spp);
+}
+
 class sampler_core {
 public:
     /// Throws std::invalid_argument when spp is not a valid design spp or, differing from the
@@ -58,13 +66,11 @@ private:
     template <class Rules>
     static std::uint64_t rechecked_spp(const spec::spec_ast& ast, std::uint64_t spp) {
         (void)checked_log2_spp(spp);
-        if (spp != settings_of(ast).spp) {
-            if (const spec::error e = spec::check<Rules>(ast, spp))
-                throw std::invalid_argument("nile: spp " + std::to_string(spp) + " does not fit this spec: " +
-                                            std::string{spec::message(e.code)} + " (line " +
-                                            std::to_string(e.at.line) + ", column " +
-                                            std::to_string(e.at.column) + ")");
-        }
+        if (const spec::error e = spp_override_error<Rules>(ast, spp))
+            throw std::invalid_argument("nile: spp " + std::to_string(spp) + " does not fit this spec: " +
+                                        std::string{spec::message(e.code)} + " (line " +
+                                        std::to_string(e.at.line) + ", column " +
+                                        std::to_string(e.at.column) + ")");
         return spp;
     }
 
