@@ -7,6 +7,7 @@
 #include "nile/element/digits.hpp"
 #include "nile/element/value.hpp"
 
+#include <array>
 #include <concepts>
 #include <cstdint>
 
@@ -20,12 +21,30 @@ enum class order_proof : std::uint8_t {
     violated,        ///< sobol2: exists so that the checker's rejection can be shown
 };
 
+/// The roles a provider plays (DESIGN §4), numbered as they enter the seed's role path.
+enum class provider_role : std::uint8_t { order = 1, sequence = 2, jitter = 3 };
+
+/// The seeds of an element's providers, by role (order, sequence, jitter): hash_combine(seed,
+/// role) of the element's seed, as provider_context derives them.
+struct provider_seeds {
+    std::array<std::uint64_t, 3> by_role;
+};
+
+constexpr provider_seeds provider_seeds_of(std::uint64_t seed) noexcept {
+    return {{hash_combine(seed, static_cast<std::uint64_t>(provider_role::order)),
+             hash_combine(seed, static_cast<std::uint64_t>(provider_role::sequence)),
+             hash_combine(seed, static_cast<std::uint64_t>(provider_role::jitter))}};
+}
+
 /// What an element knows besides V: the design spp = 2^log2_spp (its first log2_spp bits of V
 /// are the order digits) and its own seed: derive_seed(global seed, dimension) for an element,
-/// extended by provider_context for each level of providers below it.
+/// extended by provider_context for each level of providers below it. `providers`, when set,
+/// holds provider_seeds_of(seed): a sampler derives them once rather than on every sample, where
+/// they were a tenth of the Fig. 1 composite's instructions (docs/BENCHMARKS.md).
 struct element_context {
     int log2_spp;
     std::uint64_t seed;
+    const provider_seeds* providers = nullptr;
 };
 
 /// An element bound with `dim`: sample(V, context) returns fixed1 / fixed2 for the unit interval
@@ -62,14 +81,12 @@ concept square_provider = digit_map<E> && requires(const E& e, std::uint32_t v, 
     { e.sample(v, c) } -> std::same_as<fixed2>;
 };
 
-/// The roles a provider plays (DESIGN §4), numbered as they enter the seed's role path.
-enum class provider_role : std::uint8_t { order = 1, sequence = 2, jitter = 3 };
-
 /// The context a provider runs in: the host's spp, and the seed of the host's role path extended
-/// by this role: one hash per nesting level, so a seed is a function of (global seed, dimension,
-/// role path) alone.
+/// by this role: one hash per nesting level (or the host's precomputed one), so a seed is a
+/// function of (global seed, dimension, role path) alone.
 constexpr element_context provider_context(const element_context& host, provider_role role) noexcept {
-    return {host.log2_spp, hash_combine(host.seed, static_cast<std::uint64_t>(role))};
+    const auto r = static_cast<std::uint64_t>(role);
+    return {host.log2_spp, host.providers != nullptr ? host.providers->by_role[r - 1] : hash_combine(host.seed, r)};
 }
 
 /// The binary digits [first, last) of a word (0 = the most significant), as a mask.

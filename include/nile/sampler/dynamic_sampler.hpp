@@ -87,14 +87,33 @@ inline std::vector<subspace_entry> list_subspaces(const spec::spec_ast& ast) {
     return out;
 }
 
-/// Throws std::invalid_argument unless `entry` is one list_subspaces(ast) gives: an entry of
-/// another spec must not index this one's bindings. `digests` holds binding_digest of each binding
-/// of ast, computed once by the sampler, so the check compares numbers, not labels.
-inline void check_entry(const spec::spec_ast& ast, const std::uint64_t* digests, const subspace_entry& entry) {
-    const bool fits = entry.binding >= 0 && static_cast<std::size_t>(entry.binding) < ast.binding_count &&
-                      entry.digest == digests[entry.binding] &&
-                      entry.index < element_count(ast.bindings[entry.binding]) &&
-                      entry.pair == spec::detail::is_pair_target(ast.bindings[entry.binding].target);
+/// What a sampler reads off a binding on every get, computed once: its digest, where its
+/// elements' SZ dimensions start and step, how many elements it has and whether it binds pairs.
+struct binding_facts {
+    std::uint64_t digest;
+    std::uint64_t first;
+    std::uint64_t step;
+    std::size_t count;
+    bool pair;
+
+    /// The first SZ dimension of element i.
+    constexpr std::uint64_t dimension(std::size_t i) const noexcept { return first + step * i; }
+    /// Whether the binding makes one subspace, whose seeds the samplers keep.
+    constexpr bool scalar() const noexcept { return count == 1; }
+};
+
+constexpr binding_facts facts_of(const spec::spec_ast& ast, const spec::binding& b) noexcept {
+    return {binding_digest(ast, b), element_dimension(b, 0), dimension_step(b), element_count(b),
+            spec::detail::is_pair_target(b.target)};
+}
+
+/// Throws std::invalid_argument unless `entry` is one list_subspaces gives for the spec whose
+/// `bindings` facts these are: an entry of another spec must not index this one's bindings. The
+/// check compares numbers (the digests), not labels.
+inline void check_entry(const binding_facts* facts, std::size_t bindings, const subspace_entry& entry) {
+    const bool fits = entry.binding >= 0 && static_cast<std::size_t>(entry.binding) < bindings &&
+                      entry.digest == facts[entry.binding].digest && entry.index < facts[entry.binding].count &&
+                      entry.pair == facts[entry.binding].pair;
     if (!fits) throw std::invalid_argument("nile: subspace entry '" + entry.label + "' is not one of this spec's");
 }
 
@@ -105,7 +124,11 @@ public:
     dynamic_sampler(dynamic_spec spec, image img, std::uint64_t seed)
         : dynamic_sampler(spec, img, seed, samples_per_pixel{settings_of(spec.ast()).spp}) {}
     dynamic_sampler(dynamic_spec spec, image img, std::uint64_t seed, samples_per_pixel spp)
-        : spec_{std::move(spec)}, core_{spec_.ast(), img, seed, spp.value}, bank_{make_bank(spec_.ast())} {}
+        : spec_{std::move(spec)}, core_{spec_.ast(), img, seed, spp.value}, bank_{make_bank(spec_.ast(), core_)} {}
+
+    /// The SZ dimensions whose sequence values a pixel handle keeps: the first 16, whichever the
+    /// spec reads (the typed sampler keeps only those).
+    static constexpr std::size_t cached_dimensions = 16;
 
     std::uint32_t spp() const noexcept { return core_.indexer().spp(); }
     std::uint64_t seed() const noexcept { return core_.seed(); }
@@ -114,14 +137,14 @@ public:
 
     class sample_handle {
     public:
-        value2 film() const noexcept { return sampler_->core_.film(s_, n_); }
+        value2 film() const noexcept { return sampler_->core_.film(at_.s, at_.n); }
 
         /// A scalar subspace; throws std::invalid_argument for an unknown name or an array.
         any_value get(std::string_view name) const {
             const subspace_location at = sampler_->locate(name);
             if (is_array(sampler_->ast().bindings[at.binding]))
                 throw std::invalid_argument("nile: subspace '" + std::string{name} + "' is an array: pass an index");
-            return sampler_->evaluate(at.binding, at.first, n_);
+            return sampler_->evaluate(at.binding, at.first, at_);
         }
 
         /// Element `index` of an array subspace; throws std::out_of_range past its end.
@@ -132,36 +155,40 @@ public:
             if (index >= at.count)
                 throw std::out_of_range("nile: index " + std::to_string(index) + " of the " +
                                         std::to_string(at.count) + "-element subspace array '" + std::string{name} + "'");
-            return sampler_->evaluate(at.binding, index, n_);
+            return sampler_->evaluate(at.binding, index, at_);
         }
 
         /// The subspace a list_subspaces entry names.
         any_value get(const subspace_entry& entry) const {
-            check_entry(sampler_->ast(), sampler_->bank_->digests.data(), entry);
-            return sampler_->evaluate(entry.binding, entry.index, n_);
+            check_entry(sampler_->bank_->facts.data(), sampler_->bank_->facts.size(), entry);
+            return sampler_->evaluate(entry.binding, entry.index, at_);
         }
 
-        std::uint64_t index() const noexcept { return n_; }
+        std::uint64_t index() const noexcept { return at_.n; }
 
     private:
         friend dynamic_sampler;
-        sample_handle(const dynamic_sampler& sampler, std::uint64_t s, std::uint64_t n)
-            : sampler_{&sampler}, s_{s}, n_{n} {}
+        // Built in place, as the typed sampler's (sampler.hpp says why).
+        sample_handle(const dynamic_sampler& sampler, const zindex::pixel_key& key,
+                      const pixel_values<cached_dimensions>& values, std::uint64_t s)
+            : sampler_{&sampler}, at_{sampler.core_.sample(key, values, s)} {}
         const dynamic_sampler* sampler_;
-        std::uint64_t s_;
-        std::uint64_t n_;
+        sample_state<cached_dimensions> at_;
     };
 
     /// The samples of one pixel. Holds a pointer to the sampler, which must outlive it.
     class pixel_handle {
     public:
-        sample_handle sample(std::uint64_t s) const { return {*sampler_, s, sampler_->core_.indexer().index(key_, s)}; }
+        sample_handle sample(std::uint64_t s) const { return {*sampler_, key_, values_, s}; }
 
     private:
         friend dynamic_sampler;
-        pixel_handle(const dynamic_sampler& sampler, zindex::pixel_key key) : sampler_{&sampler}, key_{key} {}
+        pixel_handle(const dynamic_sampler& sampler, zindex::pixel_key key)
+            : sampler_{&sampler}, key_{key},
+              values_{sampler.core_.pixel<cached_dimensions>(key)} {}
         const dynamic_sampler* sampler_;
         zindex::pixel_key key_;
+        pixel_values<cached_dimensions> values_;
     };
 
     /// Pixel (x, y) of any integer types; std::out_of_range outside the image.
@@ -178,44 +205,49 @@ private:
         return at;
     }
 
-    any_value evaluate(int binding, std::size_t i, std::uint64_t n) const {
+    any_value evaluate(int binding, std::size_t i, const sample_state<cached_dimensions>& at) const {
+        const auto b = static_cast<std::size_t>(binding);
+        const binding_facts& facts = bank_->facts[b];
         any_value out;
-        bank_->evaluators[static_cast<std::size_t>(binding)](core_, ast().bindings[binding], i, n, out);
+        bank_->evaluators[b](core_, facts.dimension(i), facts.scalar() ? &bank_->seeds[b] : nullptr, at, out);
         return out;
     }
 
     // One evaluator per binding, built once: the element object with its providers, called through
-    // the same sampler_core::evaluate as in the typed sampler; and each binding's digest. The
+    // the same sampler_core::evaluate as in the typed sampler; each binding's facts; and the seeds
+    // of each scalar binding, as the typed sampler keeps them. The
     // evaluator writes its value into the caller's any_value rather than returning it: a
     // std::variant returned in registers is built with narrow stores and reloaded whole, a
     // store-forwarding stall that cost the dynamic `raw` get about 8 ns (docs/BENCHMARKS.md).
-    using evaluator = std::function<void(const sampler_core&, const spec::binding&, std::size_t,
-                                         std::uint64_t, any_value&)>;
+    using evaluator = std::function<void(const sampler_core&, std::uint64_t, const element_seeds*,
+                                         const sample_state<cached_dimensions>&, any_value&)>;
     struct binding_bank {
         std::vector<evaluator> evaluators;
-        std::vector<std::uint64_t> digests;
+        std::vector<binding_facts> facts;
+        std::vector<element_seeds> seeds;
     };
 
-    static std::shared_ptr<const binding_bank> make_bank(const spec::spec_ast& ast) {
+    static std::shared_ptr<const binding_bank> make_bank(const spec::spec_ast& ast, const sampler_core& seeds_of) {
         auto bank = std::make_shared<binding_bank>();
         for (std::size_t i = 0; i < ast.binding_count; ++i) {
             const spec::binding& b = ast.bindings[i];
             const bool pair = spec::detail::is_pair_target(b.target);
-            bank->digests.push_back(binding_digest(ast, b));
+            bank->facts.push_back(facts_of(ast, b));
+            bank->seeds.push_back(bank->facts.back().scalar() ? seeds_of.seeds(bank->facts.back().first) : element_seeds{});
             bank->evaluators.push_back(visit_dynamic_element(ast, b.root, [pair](const auto& element) -> evaluator {
                 using element_type = std::decay_t<decltype(element)>;
                 if constexpr (pair_element<element_type>) {
                     if (pair)
-                        return [element](const sampler_core& core, const spec::binding& b2, std::size_t k,
-                                         std::uint64_t n, any_value& out) {
-                            out = core.evaluate<true>(element, b2, k, n);
+                        return [element](const sampler_core& core, std::uint64_t d, const element_seeds* kept,
+                                         const sample_state<cached_dimensions>& at, any_value& out) {
+                            out = core.evaluate<true>(element, d, kept, at);
                         };
                 }
                 if constexpr (dim_element<element_type>) {
                     if (!pair)
-                        return [element](const sampler_core& core, const spec::binding& b2, std::size_t k,
-                                         std::uint64_t n, any_value& out) {
-                            out = core.evaluate<false>(element, b2, k, n);
+                        return [element](const sampler_core& core, std::uint64_t d, const element_seeds* kept,
+                                         const sample_state<cached_dimensions>& at, any_value& out) {
+                            out = core.evaluate<false>(element, d, kept, at);
                         };
                 }
                 throw std::logic_error("nile: element bound with the wrong arity (the spec checks prevent this)");

@@ -63,6 +63,18 @@ constexpr std::uint64_t element_dimension(const spec::binding& b, std::size_t i)
     return b.first.value + dimension_step(b) * i;
 }
 
+/// One past the highest SZ dimension the spec's bindings read (a pair reads two).
+constexpr std::uint64_t dimensions_read(const spec::spec_ast& ast) noexcept {
+    std::uint64_t end = 0;
+    for (std::size_t i = 0; i < ast.binding_count; ++i) {
+        const spec::binding& b = ast.bindings[i];
+        const std::uint64_t last =
+            element_dimension(b, element_count(b) - 1) + (spec::detail::is_pair_target(b.target) ? 1 : 0);
+        end = last + 1 > end ? last + 1 : end;
+    }
+    return end;
+}
+
 /// The subspace called `name` (an `as` name, or the default `d<dim>`).
 constexpr subspace_location find_subspace(const spec::spec_ast& ast, std::string_view name) noexcept {
     for (std::size_t i = 0; i < ast.binding_count; ++i) {

@@ -1,7 +1,9 @@
 // nile::sampler<spec>: a spec written in C++ compiled into a specialised sampler type (DESIGN §7).
 // The spec is parsed and checked while the program compiles, each subspace's element is a type,
 // and get<"name">() computes that subspace only: one Z-index, one SZ dimension (two for a pair),
-// one element. Pixel and sample handles hold copies of the sampler; nothing allocates.
+// one element. Pixel and sample handles hold copies of the sampler; nothing allocates. The
+// sampler keeps each scalar subspace's seeds and the pixel handle its pixel's sequence values
+// (sampler_core.hpp), which get would otherwise derive on every call.
 #pragma once
 
 #include "nile/element/static_order.hpp"
@@ -40,16 +42,23 @@ class typed_sampler {
 public:
     static constexpr const spec::spec_ast& ast = spec::checked_ast<Spec, detail::sampler_rules<Binds...>>;
     static constexpr sampler_settings defaults = settings_of(ast);
-    static constexpr std::array<std::uint64_t, ast.binding_count> binding_digests = [] {
-        std::array<std::uint64_t, ast.binding_count> out{};
-        for (std::size_t i = 0; i < ast.binding_count; ++i) out[i] = binding_digest(ast, ast.bindings[i]);
+    static constexpr std::array<binding_facts, ast.binding_count> facts = [] {
+        std::array<binding_facts, ast.binding_count> out{};
+        for (std::size_t i = 0; i < ast.binding_count; ++i) out[i] = facts_of(ast, ast.bindings[i]);
         return out;
     }();
+
+    /// The SZ dimensions whose sequence values a pixel handle keeps: those the spec reads, up to
+    /// 16 (so that a handle stays small; dimensions past them are evaluated whole).
+    static constexpr std::size_t cached_dimensions = dimensions_read(ast) < 16 ? dimensions_read(ast) : 16;
 
     explicit typed_sampler(image img) : typed_sampler(img, defaults.seed) {}
     typed_sampler(image img, std::uint64_t seed) : typed_sampler(img, seed, samples_per_pixel{defaults.spp}) {}
     typed_sampler(image img, std::uint64_t seed, samples_per_pixel spp)
-        : core_{ast, img, seed, spp.value, detail::sampler_rules<Binds...>{}} {}
+        : core_{ast, img, seed, spp.value, detail::sampler_rules<Binds...>{}} {
+        for (std::size_t i = 0; i < ast.binding_count; ++i)
+            if (facts[i].scalar()) seeds_[i] = core_.seeds(facts[i].first);
+    }
 
     std::uint32_t spp() const noexcept { return core_.indexer().spp(); }
     std::uint64_t seed() const noexcept { return core_.seed(); }
@@ -57,23 +66,25 @@ public:
 
     class sample_handle;
 
-    /// The samples of one pixel; holds the pixel's part of the Z-index.
+    /// The samples of one pixel; holds the pixel's part of the Z-index and its sequence values.
     class pixel_handle {
     public:
-        sample_handle sample(std::uint64_t s) const { return {sampler_, s, sampler_.core_.indexer().index(key_, s)}; }
+        sample_handle sample(std::uint64_t s) const { return {sampler_, key_, values_, s}; }
 
     private:
         friend typed_sampler;
-        pixel_handle(const typed_sampler& sampler, zindex::pixel_key key) : sampler_{sampler}, key_{key} {}
+        pixel_handle(const typed_sampler& sampler, zindex::pixel_key key)
+            : sampler_{sampler}, key_{key}, values_{sampler.core_.template pixel<cached_dimensions>(key)} {}
         typed_sampler sampler_;
         zindex::pixel_key key_;
+        pixel_values<cached_dimensions> values_;
     };
 
     /// One sample: its composite index, shared by every subspace.
     class sample_handle {
     public:
         /// Position inside the pixel, [0, 1)².
-        value2 film() const noexcept { return sampler_.core_.film(s_, n_); }
+        value2 film() const noexcept { return sampler_.core_.film(at_.s, at_.n); }
 
         template <fixed_string Name>
         auto get() const {
@@ -83,7 +94,7 @@ public:
             } else {
                 static_assert(!is_array(ast.bindings[at.binding]),
                               "nile: this subspace is an array: use get<\"name\">(index)");
-                return sampler_.template evaluate<at.binding>(at.first, n_);
+                return sampler_.template evaluate<at.binding>(at.first, at_);
             }
         }
 
@@ -99,34 +110,36 @@ public:
                 if (index >= at.count)
                     throw std::out_of_range("nile: index " + std::to_string(index) + " of a " +
                                             std::to_string(at.count) + "-element subspace array");
-                return sampler_.template evaluate<at.binding>(index, n_);
+                return sampler_.template evaluate<at.binding>(index, at_);
             }
         }
 
         /// Any subspace, chosen at run time (for tools that list a spec's subspaces).
         any_value get(const subspace_entry& entry) const {
-            check_entry(ast, binding_digests.data(), entry);
+            check_entry(facts.data(), facts.size(), entry);
             return dispatch(entry, std::make_index_sequence<ast.binding_count>{});
         }
 
-        std::uint64_t index() const noexcept { return n_; }
+        std::uint64_t index() const noexcept { return at_.n; }
 
     private:
         template <std::size_t... Binding>
         any_value dispatch(const subspace_entry& entry, std::index_sequence<Binding...>) const {
             any_value out;
             (void)((entry.binding == static_cast<int>(Binding) &&
-                    (out = sampler_.template evaluate<static_cast<int>(Binding)>(entry.index, n_), true)) ||
+                    (out = sampler_.template evaluate<static_cast<int>(Binding)>(entry.index, at_), true)) ||
                    ...);
             return out;
         }
 
         friend pixel_handle;
-        sample_handle(const typed_sampler& sampler, std::uint64_t s, std::uint64_t n)
-            : sampler_{sampler}, s_{s}, n_{n} {}
+        // The state is built in place: a copy of it, just written, would be read back whole before
+        // its narrow stores had landed (a store-forwarding stall on every sample).
+        sample_handle(const typed_sampler& sampler, const zindex::pixel_key& key,
+                      const pixel_values<cached_dimensions>& values, std::uint64_t s)
+            : sampler_{sampler}, at_{sampler.core_.sample(key, values, s)} {}
         typed_sampler sampler_;
-        std::uint64_t s_;
-        std::uint64_t n_;
+        sample_state<cached_dimensions> at_;
     };
 
     /// Pixel (x, y) of any integer types; std::out_of_range outside the image.
@@ -138,13 +151,14 @@ public:
 
 private:
     template <int Binding>
-    auto evaluate(std::size_t i, std::uint64_t n) const {
-        constexpr const spec::binding& b = ast.bindings[Binding];
-        return core_.template evaluate<spec::detail::is_pair_target(b.target)>(
-            detail::make_element<ast, b.root, Binds...>(), b, i, n);
+    auto evaluate(std::size_t i, const sample_state<cached_dimensions>& at) const {
+        constexpr binding_facts f = facts[Binding];
+        return core_.template evaluate<f.pair>(detail::make_element<ast, ast.bindings[Binding].root, Binds...>(),
+                                               f.dimension(i), f.scalar() ? &seeds_[Binding] : nullptr, at);
     }
 
     sampler_core core_;
+    std::array<element_seeds, ast.binding_count> seeds_{}; // of the scalar bindings
 };
 
 namespace detail {

@@ -2,6 +2,7 @@
 // the Z-index, the sequence, the seeds, the film and the evaluation of one element of a binding.
 #pragma once
 
+#include "nile/core/bits.hpp"
 #include "nile/core/hash.hpp"
 #include "nile/element/element.hpp"
 #include "nile/pixel/film.hpp"
@@ -12,6 +13,7 @@
 #include "nile/spec/ast.hpp"
 #include "nile/spec/check.hpp"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -32,6 +34,34 @@ constexpr spec::error spp_override_error(const spec::spec_ast& ast, std::uint64_
     return spp == settings_of(ast).spp ? spec::error{} : spec::check<Rules>(ast, spp);
 }
 
+/// The seeds of the element bound to one SZ dimension and of its providers: constant for a
+/// sampler, so the samplers derive them once for each scalar subspace.
+struct element_seeds {
+    std::uint64_t element = 0;
+    provider_seeds providers{};
+};
+
+/// The sequence values a pixel's samples share (DESIGN §7's per-pixel state), for SZ dimensions
+/// [0, Capacity). Both sequences are GF(2)-linear in the index, and in a pixel's first pass the
+/// index is the pixel's part (bits log2 spp and up, the same for all its samples) plus the
+/// sample's (the bits below), so V_d(n) = V_d(pixel part) ⊕ V_d(n mod spp): one byte-table load
+/// for spp <= 256 rather than one per index byte.
+template <std::size_t Capacity>
+struct pixel_values {
+    std::array<std::uint32_t, Capacity> high{};
+};
+
+/// What a sample handle holds besides its sampler: its pixel's values, its sample number s, its
+/// composite index n and, in the pixel's first pass, n's bits below log2 spp.
+template <std::size_t Capacity>
+struct sample_state {
+    pixel_values<Capacity> pixel;
+    std::uint64_t s;
+    std::uint64_t n;
+    std::uint64_t below;
+    bool first_pass;
+};
+
 class sampler_core {
 public:
     /// Throws std::invalid_argument when spp is not a valid design spp or, differing from the
@@ -40,7 +70,8 @@ public:
     template <class Rules = spec::static_order_unchecked>
     sampler_core(const spec::spec_ast& ast, image img, std::uint64_t seed, std::uint64_t spp, Rules = {})
         : zindex_{img, rechecked_spp<Rules>(ast, spp), seed, settings_of(ast).pixels},
-          seed_key_{seed_key(seed)}, film_seed_{film_seed(seed)}, sequence_{settings_of(ast).sequence} {}
+          seed_key_{seed_key(seed)}, film_seed_{film_seed(seed)},
+          tables_{settings_of(ast).sequence == sequence_kind::sz ? &sz_byte_tables() : &sobol_byte_tables()} {}
 
     const zindex& indexer() const noexcept { return zindex_; }
     std::uint64_t seed() const noexcept { return zindex_.seed(); }
@@ -51,15 +82,41 @@ public:
         return to_value(fixed2{f.x, f.y});
     }
 
-    /// Element i of binding b, at composite index n; Pair: b binds aligned pairs.
-    template <bool Pair, class Element>
-    auto evaluate(const Element& element, const spec::binding& b, std::size_t i, std::uint64_t n) const {
-        const std::uint64_t d = element_dimension(b, i);
-        const element_context context{zindex_.log2_spp(), dimension_seed(seed_key_, d)};
+    /// The seeds of the element at SZ dimension d, for a sampler to keep.
+    element_seeds seeds(std::uint64_t d) const noexcept {
+        const std::uint64_t seed = dimension_seed(seed_key_, d);
+        return {seed, provider_seeds_of(seed)};
+    }
+
+    /// The values of the pixel with this key.
+    template <std::size_t Capacity>
+    pixel_values<Capacity> pixel(const zindex::pixel_key& key) const noexcept {
+        pixel_values<Capacity> p;
+        for (std::size_t d = 0; d < Capacity; ++d) p.high[d] = sequence_value(key.pass0_digits, d);
+        return p;
+    }
+
+    /// Sample s of the pixel with this key and these values.
+    template <std::size_t Capacity>
+    sample_state<Capacity> sample(const zindex::pixel_key& key, const pixel_values<Capacity>& p,
+                                  std::uint64_t s) const {
+        const int m = zindex_.log2_spp();
+        const std::uint64_t n = zindex_.index(key, s);
+        return {p, s, n, n & low_mask(m), (s >> m) == 0};
+    }
+
+    /// The element at SZ dimension d (the first of a pair, Pair) for sample `at`, from its seeds
+    /// when the sampler keeps them (`kept`), else from seeds derived here.
+    template <bool Pair, class Element, std::size_t Capacity>
+    auto evaluate(const Element& element, std::uint64_t d, const element_seeds* kept,
+                  const sample_state<Capacity>& at) const {
+        const element_context context = kept != nullptr
+                                            ? element_context{zindex_.log2_spp(), kept->element, &kept->providers}
+                                            : element_context{zindex_.log2_spp(), dimension_seed(seed_key_, d)};
         if constexpr (Pair)
-            return to_value(element.sample(sequence_value(n, d), sequence_value(n, d + 1), context));
+            return to_value(element.sample(sequence_value(at, d), sequence_value(at, d + 1), context));
         else
-            return to_value(element.sample(sequence_value(n, d), context));
+            return to_value(element.sample(sequence_value(at, d), context));
     }
 
 private:
@@ -74,15 +131,28 @@ private:
         return spp;
     }
 
-    std::uint32_t sequence_value(std::uint64_t n, std::uint64_t dim) const noexcept {
-        const int d = static_cast<int>(dim);
-        return sequence_ == sequence_kind::sz ? sz_sample(n, d) : sobol_sample(n, d);
+    // Inlined by force: g++ 12 calls them from the dynamic sampler's evaluators otherwise, about
+    // 115 more instructions per Fig. 1 composite sample (callgrind).
+    [[gnu::always_inline]] std::uint32_t sequence_value(std::uint64_t n, std::uint64_t dim) const noexcept {
+        return dim < tabled_dimensions ? tables_->apply(n, static_cast<std::size_t>(dim))
+                                       : sobol_sample(n, static_cast<int>(dim));
+    }
+
+    template <std::size_t Capacity>
+    [[gnu::always_inline]] std::uint32_t sequence_value(const sample_state<Capacity>& at, std::uint64_t d) const noexcept {
+        if (d < Capacity && at.first_pass) return at.pixel.high[d] ^ sequence_value(at.below, d);
+        return sequence_value(at.n, d);
     }
 
     zindex zindex_;
     std::uint64_t seed_key_;  // seed_key(seed): each get's seed is one mix away
     std::uint64_t film_seed_; // film_seed(seed)
-    sequence_kind sequence_;
+    // The byte tables of the spec's sequence (sz_sample's or sobol_sample's, the same values),
+    // found once rather than through a function-local static on every get. Both sequences table
+    // their first 256 dimensions; only Sobol' has more, which sobol_sample evaluates.
+    static constexpr std::size_t tabled_dimensions = sz_dimensions;
+    static_assert(tabled_dimensions == sobol_tabled_dimensions);
+    const gf2_byte_tables<tabled_dimensions>* tables_;
 };
 
 } // namespace nile

@@ -84,6 +84,11 @@ inline const gf2_byte_tables<tabled_dimensions>& tables() noexcept {
 
 } // namespace sobol_detail
 
+/// The byte tables of Sobol' dimensions [0, sobol_tabled_dimensions), the ones sobol_sample
+/// evaluates by table, for callers that look them up once per sampler (sampler_core).
+inline constexpr std::size_t sobol_tabled_dimensions = sobol_detail::tabled_dimensions;
+inline const gf2_byte_tables<sobol_tabled_dimensions>& sobol_byte_tables() noexcept { return sobol_detail::tables(); }
+
 /// Generator matrix of Sobol' dimension `dim` (32 rows, 64 index columns).
 inline const gf2_matrix64& sobol_matrix(int dim) {
     if (dim < 0 || dim >= sobol_dimensions)

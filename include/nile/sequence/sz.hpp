@@ -41,6 +41,10 @@ inline const gf2_byte_tables<sz_dimensions>& tables() noexcept {
 
 } // namespace sz_detail
 
+/// The byte tables sz_sample evaluates with, for callers that look them up once per sampler
+/// rather than on every value (sampler_core).
+inline const gf2_byte_tables<sz_dimensions>& sz_byte_tables() noexcept { return sz_detail::tables(); }
+
 /// Generator matrix of SZ dimension `dim` (32 rows, 64 index columns). Dimensions 0–3 are the
 /// paper's; 4–255 are nile's construction with the same properties (see sz_matrices.hpp).
 inline const gf2_matrix64& sz_matrix(int dim) {

@@ -83,6 +83,21 @@ TEST(Element, ProviderSeedsFollowTheRolePath) {
     EXPECT_NE(nile::provider_context(order, nile::provider_role::order).seed, order.seed);
 }
 
+// A sampler passes each element its providers' seeds, derived once; a provider's context must be
+// the one it would derive itself, role by role, and the seeds stop at the first level.
+TEST(Element, KeptProviderSeedsAreTheDerivedOnes) {
+    const nile::provider_seeds kept = nile::provider_seeds_of(context.seed);
+    const nile::element_context with_kept{context.log2_spp, context.seed, &kept};
+    for (const auto role : {nile::provider_role::order, nile::provider_role::sequence, nile::provider_role::jitter}) {
+        const auto derived = nile::provider_context(context, role);
+        const auto from_kept = nile::provider_context(with_kept, role);
+        EXPECT_EQ(from_kept.seed, derived.seed) << static_cast<int>(role);
+        EXPECT_EQ(from_kept.log2_spp, derived.log2_spp);
+        EXPECT_EQ(from_kept.providers, nullptr);
+        EXPECT_EQ(nile::provider_context(from_kept, role).seed, nile::provider_context(derived, role).seed);
+    }
+}
+
 TEST(Element, FixedValuesConvertThroughTheOneFloatConversion) {
     EXPECT_EQ(nile::to_value(nile::fixed2{0xffffffffu, 0}), (nile::value2{nile::max_unit_float, 0.0f}));
     EXPECT_EQ(nile::to_value(nile::value2{0.25f, -0.5f}), (nile::value2{0.25f, -0.5f}));

@@ -85,7 +85,13 @@ TEST(TypedSampler, SamplesPastSppContinueIntoFreshIndices) {
     for (std::uint64_t i = 0; i < 48; ++i) EXPECT_TRUE(seen.insert(s.pixel(1, 0).sample(i).index()).second);
 }
 
+// A pixel keeps the sequence values of the dimensions its spec reads, at most 16 of them.
+static_assert(demo::cached_dimensions == 16);
+static_assert(nile::sampler<"sampler two { dim 0 = start; dims 2, 3 = o2; }">::cached_dimensions == 4);
+static_assert(nile::sampler<"sampler one { dim 0 = start; }">::cached_dimensions == 1);
+
 static_assert(std::is_trivially_copyable_v<demo>);
-static_assert(sizeof(demo) <= 64);
+// Small: the shared core (Z-index, seed keys) and the kept seeds, 32 bytes per binding.
+static_assert(sizeof(demo) <= 64 + 32 * demo::ast.binding_count);
 
 } // namespace
