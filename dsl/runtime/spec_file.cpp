@@ -55,11 +55,17 @@ std::string read_spec_text(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw unreadable();
     // A directory opens, then fails on the first read (libstdc++ throws from the stream buffer).
+    std::string text;
     try {
-        return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     } catch (const std::ios_base::failure&) {
         throw unreadable();
     }
+    // Editors that save UTF-8 with a byte order mark put it before the first line; it is no part
+    // of the spec, and left in, it would be a syntax error at 1:1 that the caret cannot show.
+    constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
+    if (text.starts_with(byte_order_mark)) text.erase(0, byte_order_mark.size());
+    return text;
 }
 
 spec::spec_ast read_spec_file(const std::filesystem::path& path) {

@@ -22,6 +22,10 @@ nile_cli_test(check.static_order_violation EXIT 1
 nile_cli_test(check.tab_and_crlf EXIT 1
   STDERR "^tests/specs/invalid/syntax_error_crlf_tab\\.nile:3:19: error: syntax error\n\tdim 0 = start as\t;\n\t                \t\\^\n$"
   ARGS check tests/specs/invalid/syntax_error_crlf_tab.nile)
+# A UTF-8 byte order mark before the first line is skipped (it used to be a syntax error at 1:1).
+nile_cli_test(check.byte_order_mark EXIT 0
+  STDOUT "^tests/cli/specs/byte_order_mark\\.nile: ok\n$"
+  ARGS check tests/cli/specs/byte_order_mark.nile)
 # Every file is checked: the good one is reported ok, the bad one fails the run.
 nile_cli_test(check.good_and_bad EXIT 1
   STDOUT "^examples/specs/o2_pairs\\.nile: ok\n$"

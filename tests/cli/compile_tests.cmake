@@ -11,6 +11,10 @@ nile_cli_test(compile.name_option EXIT 0
 nile_cli_test(compile.raw_delimiter EXIT 0
   STDOUT "raw_delimiter_text = R\"nile0\\(# This comment holds \\)nile\".*\\)nile0\";\n"
   ARGS compile tests/cli/specs/raw_delimiter.nile -o /dev/stdout)
+# ... from its first byte after a UTF-8 byte order mark, which the constexpr parser would reject.
+nile_cli_test(compile.byte_order_mark EXIT 0
+  STDOUT "bom_text = R\"nile\\(# Saved with a UTF-8 byte order mark"
+  ARGS compile tests/cli/specs/byte_order_mark.nile --name bom -o /dev/stdout)
 
 # The header's name is the file's stem unless --name says otherwise; it must be the sampler's.
 nile_cli_test(compile.stem_is_not_the_sampler_name EXIT 1 STDOUT "^$"

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <string>
+
 namespace {
 
 using nile::spec::errc;
@@ -50,6 +54,25 @@ TEST(SpecFile, AMissingFileIsASpecErrorWithoutPosition) {
         EXPECT_EQ(e.line(), 0u);
         EXPECT_EQ(std::string(e.what()), "/nonexistent/dir/none.nile: error: cannot read the file\n");
     }
+}
+
+// A file saved as "UTF-8 with BOM" reads as the text after the mark, so it parses and its
+// positions are the ones an editor shows; a mark anywhere else stays (and is a syntax error).
+TEST(SpecFile, AByteOrderMarkBeforeTheFirstLineIsSkipped) {
+    const auto path = std::filesystem::temp_directory_path() / "nile_spec_file_test_bom.nile";
+    const std::string spec = "sampler bom {\n  dim 0 = start as light;\n}\n";
+    {
+        std::ofstream out{path, std::ios::binary};
+        out << "\xEF\xBB\xBF" << spec;
+    }
+    EXPECT_EQ(nile::runtime::read_spec_text(path), spec);
+    EXPECT_EQ(nile::runtime::read_spec_file(path).sampler.view(), "bom");
+    {
+        std::ofstream out{path, std::ios::binary};
+        out << "sampler bom {\n  \xEF\xBB\xBF" << "dim 0 = start as light;\n}\n";
+    }
+    EXPECT_THROW((void)nile::runtime::read_spec_file(path), nile::spec_error);
+    std::filesystem::remove(path);
 }
 
 TEST(SpecFile, AGoodFileParses) {

@@ -23,7 +23,8 @@ namespace nile::runtime {
 /// Parses `text` (named `file` in messages) with the X3 parser; throws spec_error on a bad spec.
 [[nodiscard]] spec::spec_ast parse_spec_or_throw(std::string_view text, const std::string& file);
 
-/// The bytes of a spec file; throws spec_error (errc::none, position {0, 0}) when it cannot be read.
+/// The bytes of a spec file, less a leading UTF-8 byte order mark; throws spec_error (errc::none,
+/// position {0, 0}) when it cannot be read.
 [[nodiscard]] std::string read_spec_text(const std::filesystem::path& path);
 
 /// Reads and parses a spec file; throws spec_error for a bad spec or an unreadable file (whose
