@@ -21,9 +21,9 @@ constexpr int dimension = 1;
 nile::zindex frame(int log2_spp) { return {nile::image{1920, 1080}, std::uint64_t{1} << log2_spp, 7}; }
 
 nile::element_context opaque_context(int log2_spp) {
-    nile::element_context c{log2_spp, nile::derive_seed(7, dimension)};
-    benchmark::DoNotOptimize(c); // a run-time seed, as in a sampler
-    return c;
+    std::uint64_t seed = nile::derive_seed(7, dimension);
+    benchmark::DoNotOptimize(seed); // a run-time seed, as in a sampler
+    return {log2_spp, seed};
 }
 
 template <class Element>

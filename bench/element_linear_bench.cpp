@@ -13,9 +13,9 @@ namespace {
 
 /// A run-time context, as a sampler passes it (its seed is not a compile-time constant).
 nile::element_context context() {
-    nile::element_context c{4, nile::derive_seed(7, 3)};
-    benchmark::DoNotOptimize(c);
-    return c;
+    std::uint64_t seed = nile::derive_seed(7, 3);
+    benchmark::DoNotOptimize(seed);
+    return {4, seed};
 }
 
 template <class Element>

@@ -14,8 +14,9 @@ namespace {
 
 template <class Element>
 void sample_values(benchmark::State& state, Element element) {
-    nile::element_context context{static_cast<int>(state.range(0)), 0x51ed270b9e3779b9ull};
-    benchmark::DoNotOptimize(context);
+    std::uint64_t seed = 0x51ed270b9e3779b9ull;
+    benchmark::DoNotOptimize(seed); // a run-time seed, as in a sampler
+    const nile::element_context context{static_cast<int>(state.range(0)), seed};
     std::uint32_t v = 0x1234567u;
     for (auto _ : state) {
         v += 0x9e3779b9u;

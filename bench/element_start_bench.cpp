@@ -51,9 +51,9 @@ std::vector<std::uint32_t> pixel_values() {
 }
 
 nile::element_context opaque_context() {
-    nile::element_context c{8, nile::derive_seed(7, 0)};
-    benchmark::DoNotOptimize(c); // a run-time seed, as in a sampler
-    return c;
+    std::uint64_t seed = nile::derive_seed(7, 0);
+    benchmark::DoNotOptimize(seed); // a run-time seed, as in a sampler
+    return {8, seed};
 }
 
 template <class Element>

@@ -30,6 +30,8 @@ struct provider_seeds {
     std::array<std::uint64_t, 3> by_role;
 };
 
+static_assert(static_cast<int>(provider_role::jitter) == 3, "provider_seeds holds one seed per role");
+
 constexpr provider_seeds provider_seeds_of(std::uint64_t seed) noexcept {
     return {{hash_combine(seed, static_cast<std::uint64_t>(provider_role::order)),
              hash_combine(seed, static_cast<std::uint64_t>(provider_role::sequence)),
@@ -40,11 +42,13 @@ constexpr provider_seeds provider_seeds_of(std::uint64_t seed) noexcept {
 /// are the order digits) and its own seed: derive_seed(global seed, dimension) for an element,
 /// extended by provider_context for each level of providers below it. `providers`, when set,
 /// holds provider_seeds_of(seed): a sampler derives them once rather than on every sample, where
-/// they were a tenth of the Fig. 1 composite's instructions (docs/BENCHMARKS.md).
+/// they were a tenth of the Fig. 1 composite's instructions (docs/BENCHMARKS.md). The fields are
+/// const so that they stay each other's: an element that wants another seed makes a new context,
+/// whose providers are then derived.
 struct element_context {
-    int log2_spp;
-    std::uint64_t seed;
-    const provider_seeds* providers = nullptr;
+    const int log2_spp;
+    const std::uint64_t seed;
+    const provider_seeds* const providers = nullptr;
 };
 
 /// An element bound with `dim`: sample(V, context) returns fixed1 / fixed2 for the unit interval

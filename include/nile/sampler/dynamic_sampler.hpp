@@ -11,6 +11,7 @@
 #include "nile/sampler/sampler_core.hpp"
 #include "nile/spec/ast.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -124,11 +125,12 @@ public:
     dynamic_sampler(dynamic_spec spec, image img, std::uint64_t seed)
         : dynamic_sampler(spec, img, seed, samples_per_pixel{settings_of(spec.ast()).spp}) {}
     dynamic_sampler(dynamic_spec spec, image img, std::uint64_t seed, samples_per_pixel spp)
-        : spec_{std::move(spec)}, core_{spec_.ast(), img, seed, spp.value}, bank_{make_bank(spec_.ast(), core_)} {}
+        : spec_{std::move(spec)}, core_{spec_.ast(), img, seed, spp.value}, bank_{make_bank(spec_.ast(), core_)},
+          cached_{std::min(static_cast<std::size_t>(dimensions_read(spec_.ast())), cached_dimensions)} {}
 
-    /// The SZ dimensions whose sequence values a pixel handle keeps: the first 16, whichever the
-    /// spec reads (the typed sampler keeps only those).
-    static constexpr std::size_t cached_dimensions = 16;
+    /// The most SZ dimensions whose sequence values a pixel handle keeps; it keeps [0, n) for n
+    /// up to the highest one the spec reads, as the typed sampler does.
+    static constexpr std::size_t cached_dimensions = max_cached_dimensions;
 
     std::uint32_t spp() const noexcept { return core_.indexer().spp(); }
     std::uint64_t seed() const noexcept { return core_.seed(); }
@@ -185,7 +187,7 @@ public:
         friend dynamic_sampler;
         pixel_handle(const dynamic_sampler& sampler, zindex::pixel_key key)
             : sampler_{&sampler}, key_{key},
-              values_{sampler.core_.pixel<cached_dimensions>(key)} {}
+              values_{sampler.core_.pixel<cached_dimensions>(key, sampler.cached_)} {}
         const dynamic_sampler* sampler_;
         zindex::pixel_key key_;
         pixel_values<cached_dimensions> values_;
@@ -231,8 +233,8 @@ private:
         auto bank = std::make_shared<binding_bank>();
         for (std::size_t i = 0; i < ast.binding_count; ++i) {
             const spec::binding& b = ast.bindings[i];
-            const bool pair = spec::detail::is_pair_target(b.target);
             bank->facts.push_back(facts_of(ast, b));
+            const bool pair = bank->facts.back().pair;
             bank->seeds.push_back(bank->facts.back().scalar() ? seeds_of.seeds(bank->facts.back().first) : element_seeds{});
             bank->evaluators.push_back(visit_dynamic_element(ast, b.root, [pair](const auto& element) -> evaluator {
                 using element_type = std::decay_t<decltype(element)>;
@@ -259,6 +261,7 @@ private:
     dynamic_spec spec_;
     sampler_core core_;
     std::shared_ptr<const binding_bank> bank_;
+    std::size_t cached_; // the dimensions a pixel handle keeps
 };
 
 } // namespace nile

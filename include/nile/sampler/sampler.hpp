@@ -48,9 +48,11 @@ public:
         return out;
     }();
 
-    /// The SZ dimensions whose sequence values a pixel handle keeps: those the spec reads, up to
-    /// 16 (so that a handle stays small; dimensions past them are evaluated whole).
-    static constexpr std::size_t cached_dimensions = dimensions_read(ast) < 16 ? dimensions_read(ast) : 16;
+    /// The SZ dimensions [0, cached_dimensions) whose sequence values a pixel handle keeps: up to
+    /// the highest one the spec reads, at most max_cached_dimensions (the others are evaluated
+    /// whole).
+    static constexpr std::size_t cached_dimensions =
+        dimensions_read(ast) < max_cached_dimensions ? dimensions_read(ast) : max_cached_dimensions;
 
     explicit typed_sampler(image img) : typed_sampler(img, defaults.seed) {}
     typed_sampler(image img, std::uint64_t seed) : typed_sampler(img, seed, samples_per_pixel{defaults.spp}) {}
@@ -74,7 +76,7 @@ public:
     private:
         friend typed_sampler;
         pixel_handle(const typed_sampler& sampler, zindex::pixel_key key)
-            : sampler_{sampler}, key_{key}, values_{sampler.core_.template pixel<cached_dimensions>(key)} {}
+            : sampler_{sampler}, key_{key}, values_{sampler.core_.template pixel<cached_dimensions>(key, cached_dimensions)} {}
         typed_sampler sampler_;
         zindex::pixel_key key_;
         pixel_values<cached_dimensions> values_;

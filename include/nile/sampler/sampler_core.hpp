@@ -14,6 +14,7 @@
 #include "nile/spec/check.hpp"
 
 #include <array>
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -41,8 +42,12 @@ struct element_seeds {
     provider_seeds providers{};
 };
 
-/// The sequence values a pixel's samples share (DESIGN §7's per-pixel state), for SZ dimensions
-/// [0, Capacity). Both sequences are GF(2)-linear in the index, and in a pixel's first pass the
+/// The most SZ dimensions whose sequence values a pixel handle keeps, the first ones: enough for
+/// most specs, while a handle, copied into each sample's, stays small.
+inline constexpr std::size_t max_cached_dimensions = 16;
+
+/// The sequence values a pixel's samples share (DESIGN §7's per-pixel state), for the SZ
+/// dimensions below the spec's first `count` ones (count <= Capacity; the rest are not kept). Both sequences are GF(2)-linear in the index, and in a pixel's first pass the
 /// index is the pixel's part (bits log2 spp and up, the same for all its samples) plus the
 /// sample's (the bits below), so V_d(n) = V_d(pixel part) ⊕ V_d(n mod spp): one byte-table load
 /// for spp <= 256 rather than one per index byte.
@@ -88,11 +93,13 @@ public:
         return {seed, provider_seeds_of(seed)};
     }
 
-    /// The values of the pixel with this key.
+    /// The values of the pixel with this key for SZ dimensions [0, count), count <= Capacity:
+    /// count is the least of Capacity and dimensions_read, so no get reads a value not kept.
     template <std::size_t Capacity>
-    pixel_values<Capacity> pixel(const zindex::pixel_key& key) const noexcept {
+    pixel_values<Capacity> pixel(const zindex::pixel_key& key, std::size_t count) const noexcept {
+        assert(count <= Capacity);
         pixel_values<Capacity> p;
-        for (std::size_t d = 0; d < Capacity; ++d) p.high[d] = sequence_value(key.pass0_digits, d);
+        for (std::size_t d = 0; d < count; ++d) p.high[d] = sequence_value(key.pass0_digits, d);
         return p;
     }
 
@@ -134,6 +141,7 @@ private:
     // Inlined by force: g++ 12 calls them from the dynamic sampler's evaluators otherwise, about
     // 115 more instructions per Fig. 1 composite sample (callgrind).
     [[gnu::always_inline]] std::uint32_t sequence_value(std::uint64_t n, std::uint64_t dim) const noexcept {
+        assert(dim < tabled_dimensions || tables_ == &sobol_byte_tables()); // the spec check: SZ has 256
         return dim < tabled_dimensions ? tables_->apply(n, static_cast<std::size_t>(dim))
                                        : sobol_sample(n, static_cast<int>(dim));
     }

@@ -30,9 +30,9 @@ inline const matrix_table& matrices() noexcept {
 
 // Evaluation by byte tables, chosen over a diagonal-factoring shift-mask program and a branch-free
 // 64-column loop, which bench/sequence_bench.cpp measures beside them (docs/BENCHMARKS.md has the
-// figures: the tables are several times faster and meet the budget of 4 ns per value). Caching
-// each dimension's high part per pixel would be faster still, so far without an API for it. The
-// price is 2 MiB for all 256 dimensions, built at first use (about 5 ms).
+// figures: the tables are several times faster and meet the budget of 4 ns per value). The
+// samplers also keep each pixel's high part per dimension (sampler_core.hpp). The price is 2 MiB
+// for all 256 dimensions, built at first use (about 5 ms; a sampler's construction is one).
 inline const gf2_byte_tables<sz_dimensions>& tables() noexcept {
     static const gf2_byte_tables<sz_dimensions> table{
         [](std::size_t d) -> const gf2_matrix64& { return matrices().dims[d]; }};  // built in place

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <type_traits>
+
 namespace {
 
 // A provider that complements every digit it is shown (a bijective tree map), which makes visible
@@ -96,6 +98,10 @@ TEST(Element, KeptProviderSeedsAreTheDerivedOnes) {
         EXPECT_EQ(from_kept.providers, nullptr);
         EXPECT_EQ(nile::provider_context(from_kept, role).seed, nile::provider_context(derived, role).seed);
     }
+    // A context's seed cannot be changed apart from its kept providers: another seed needs a new
+    // context, whose providers are derived.
+    static_assert(!std::is_assignable_v<decltype((with_kept.seed)), std::uint64_t>);
+    static_assert(!std::is_copy_assignable_v<nile::element_context>);
 }
 
 TEST(Element, FixedValuesConvertThroughTheOneFloatConversion) {

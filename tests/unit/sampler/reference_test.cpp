@@ -2,14 +2,17 @@
 // its element, built directly with the spec's parameters, sampled at the sequence's V for the
 // sample's composite index, under derive_seed(seed, dimension). The samplers keep seeds and
 // per-pixel sequence values (sampler_core.hpp); the reference keeps nothing, so a cache that
-// returned anything else fails here: in the first pass (cached) and the second (not), in the
-// cached dimensions and past them, for pairs, arrays and nested providers, at spp up to 512
-// (where the sample's index bits span two bytes), for both sequences.
+// returned anything else fails here. Covered: the first pass (cached) and the second (not);
+// subspaces in the cached dimensions and past them (up to SZ's last, 255, and a Sobol' one past its
+// byte tables); scalar, unnamed-range, array and pair-array bindings, pairs, nested providers; spp
+// 1 to 512 (where a sample's index bits span two bytes) against the spec's 16, a seed other than
+// the spec's; both sequences and both pixel orders; named gets and list_subspaces entries.
 #include "nile/element/bn.hpp"
 #include "nile/element/cmj.hpp"
 #include "nile/element/jg.hpp"
 #include "nile/element/o2.hpp"
 #include "nile/element/start.hpp"
+#include "nile/element/start1.hpp"
 #include "nile/element/whitenet.hpp"
 #include "nile/load.hpp"
 #include "nile/sampler/sampler.hpp"
@@ -21,42 +24,41 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <string>
+#include <vector>
 
 namespace {
 
 namespace el = nile::element;
+using nile::test::value_bits;
+using bits = std::vector<std::uint32_t>;
 
-// Pairs past dimension 15 are read whole; Sobol' pairs only dimensions 0 and 1, so its spec binds
-// its far o2 to one dimension and its c to dimension 2.
-constexpr char sz_spec[] = R"nile(sampler reference_sz {
-  spp 16; seed 5;
-  dim 0 = cmj as c;
-  dim 3 = jg { jitter = cmj { order = start; }; } as nested;
-  dims 14, 15 = o2 as near_pair;
-  dims 16, 17 = o2(seed = 9) as far_o2;
-  dims 18..21 = bn(resolution = 16) as bounce;
-  dim 40 = whitenet(points = 16) as far;
-})nile";
+// The bindings all three specs share; each adds its own pairs (Sobol' pairs only dimensions 0
+// and 1) and a last dimension.
+#define NILE_REFERENCE_COMMON                                              \
+    "  dim 3 = jg { jitter = cmj { order = start; }; } as nested;\n"       \
+    "  dims 8..9 = start;\n"                                               \
+    "  dims 10..11 = start1 as arr;\n"                                     \
+    "  dims 18..21 = bn(resolution = 16) as bounce;\n"                     \
+    "  dim 40 = whitenet(points = 16) as far;\n"
+#define NILE_REFERENCE_SZ                                                  \
+    "  dim 0 = cmj as c;\n"                                                \
+    "  pairs 4..7 = o2 as pp;\n"                                           \
+    "  dims 14, 15 = o2 as near_pair;\n"                                   \
+    "  dims 16, 17 = o2(seed = 9) as far_o2;\n"                            \
+    "  dim 255 = start as last;\n" NILE_REFERENCE_COMMON
 
-constexpr char sobol_spec[] = R"nile(sampler reference_sobol {
-  sequence sobol; spp 16; seed 5;
-  dims 0, 1 = o2 as near_pair;
-  dim 2 = cmj as c;
-  dim 3 = jg { jitter = cmj { order = start; }; } as nested;
-  dim 16 = o2(seed = 9) as far_o2;
-  dims 18..21 = bn(resolution = 16) as bounce;
-  dim 40 = whitenet(points = 16) as far;
-})nile";
+constexpr char sz_spec[] = "sampler reference_sz {\n  spp 16; seed 5;\n" NILE_REFERENCE_SZ "}";
+constexpr char morton_spec[] = "sampler reference_morton {\n  spp 16; seed 5; pixels morton;\n" NILE_REFERENCE_SZ "}";
+constexpr char sobol_spec[] = "sampler reference_sobol {\n  sequence sobol; spp 16; seed 5;\n"
+                              "  dims 0, 1 = o2 as near_pair;\n"
+                              "  dim 2 = cmj as c;\n"
+                              "  dim 16 = o2(seed = 9) as far_o2;\n"
+                              "  dim 300 = start as last;\n" NILE_REFERENCE_COMMON "}";
 
-/// Where the specs put their subspaces.
-struct layout {
-    std::uint64_t c, near_pair;
-    bool far_o2_is_pair;
-};
-constexpr layout sz_layout{0, 14, true}, sobol_layout{2, 0, false};
-
-/// What every subspace of the specs above must return for a sample with composite index n.
+/// The sequence, seed and spp a sampler runs under, and what an element returns there.
 struct reference {
     bool sobol;
     std::uint64_t seed;
@@ -67,86 +69,127 @@ struct reference {
     }
     nile::element_context context(std::uint64_t d) const { return {log2_spp, nile::derive_seed(seed, d)}; }
     template <class Element>
-    auto at(const Element& e, std::uint64_t n, std::uint64_t d) const {
-        return nile::to_value(e.sample(v(n, d), context(d)));
+    bits at(const Element& e, std::uint64_t n, std::uint64_t d) const {
+        return value_bits(nile::to_value(e.sample(v(n, d), context(d))));
     }
     template <class Element>
-    auto pair_at(const Element& e, std::uint64_t n, std::uint64_t d) const {
-        return nile::to_value(e.sample(v(n, d), v(n, d + 1), context(d)));
+    bits pair_at(const Element& e, std::uint64_t n, std::uint64_t d) const {
+        return value_bits(nile::to_value(e.sample(v(n, d), v(n, d + 1), context(d))));
     }
 };
 
-using nile::test::value_bits;
+/// Each subspace's label (as list_subspaces gives it) and its reference value at index n.
+using expected = std::map<std::string, std::function<bits(std::uint64_t)>>;
 
-// Each sample's values through get<"name">() (typed) or get("name") (dynamic), against the
-// reference, for the first two passes of every pixel.
-template <class Sampler, class Get>
-void expect_reference(const Sampler& s, const reference& r, const layout& at, Get get) {
-    const el::cmj<> c{};
+expected reference_values(const reference& r) {
     const el::jg<el::start, el::cmj<el::start>> nested{};
-    const el::o2 near_pair{0}, far_o2{9};
-    const el::bn<> bounce{16};
-    const el::whitenet<> far{16, 0};
+    expected out{
+        {"nested", [=](std::uint64_t n) { return r.at(nested, n, 3); }},
+        {"d8", [=](std::uint64_t n) { return r.at(el::start{}, n, 8); }},
+        {"d9", [=](std::uint64_t n) { return r.at(el::start{}, n, 9); }},
+        {"far", [=](std::uint64_t n) { return r.at(el::whitenet<>{16, 0}, n, 40); }},
+        {"c", [=](std::uint64_t n) { return r.at(el::cmj<>{}, n, r.sobol ? 2 : 0); }},
+        {"near_pair", [=](std::uint64_t n) { return r.pair_at(el::o2{0}, n, r.sobol ? 0 : 14); }},
+        {"far_o2", [=](std::uint64_t n) { return r.sobol ? r.at(el::o2{9}, n, 16) : r.pair_at(el::o2{9}, n, 16); }},
+        {"last", [=](std::uint64_t n) { return r.at(el::start{}, n, r.sobol ? 300 : 255); }},
+    };
+    for (std::uint64_t k = 0; k < 2; ++k)
+        out["arr[" + std::to_string(k) + "]"] = [=](std::uint64_t n) { return r.at(el::start1{}, n, 10 + k); };
+    for (std::uint64_t k = 0; k < 4; ++k)
+        out["bounce[" + std::to_string(k) + "]"] = [=](std::uint64_t n) { return r.at(el::bn<>{16}, n, 18 + k); };
+    if (!r.sobol)
+        for (std::uint64_t k = 0; k < 2; ++k)
+            out["pp[" + std::to_string(k) + "]"] = [=](std::uint64_t n) { return r.pair_at(el::o2{0}, n, 4 + 2 * k); };
+    return out;
+}
+
+bits any_bits(const nile::any_value& v) {
+    return std::visit([](const auto& value) { return value_bits(value); }, v);
+}
+
+// A typed get by name needs the name at compile time: the subspaces every spec has.
+template <class Sample>
+std::map<std::string, bits> typed_named(const Sample& smp) {
+    std::map<std::string, bits> out{
+        {"nested", value_bits(smp.template get<"nested">())},   {"d8", value_bits(smp.template get<"d8">())},
+        {"d9", value_bits(smp.template get<"d9">())},           {"far", value_bits(smp.template get<"far">())},
+        {"c", value_bits(smp.template get<"c">())},             {"near_pair", value_bits(smp.template get<"near_pair">())},
+        {"far_o2", value_bits(smp.template get<"far_o2">())},   {"last", value_bits(smp.template get<"last">())},
+    };
+    for (std::size_t k = 0; k < 2; ++k) out["arr[" + std::to_string(k) + "]"] = value_bits(smp.template get<"arr">(k));
+    for (std::size_t k = 0; k < 4; ++k)
+        out["bounce[" + std::to_string(k) + "]"] = value_bits(smp.template get<"bounce">(k));
+    return out;
+}
+
+// A dynamic get by name: `name` or `name[k]` as the label reads.
+template <class Sample>
+std::map<std::string, bits> dynamic_named(const Sample& smp, const std::vector<nile::subspace_entry>& entries) {
+    std::map<std::string, bits> out;
+    for (const auto& e : entries) {
+        const auto open = e.label.find('[');
+        out[e.label] = open == std::string::npos
+                           ? any_bits(smp.get(e.label))
+                           : any_bits(smp.get(e.label.substr(0, open), std::stoul(e.label.substr(open + 1))));
+    }
+    return out;
+}
+
+const nile::spec::spec_ast& ast_of(const nile::dynamic_sampler& s) { return s.ast(); }
+template <class Typed>
+const nile::spec::spec_ast& ast_of(const Typed&) {
+    return Typed::ast;
+}
+
+// Every subspace of every sample of the first two passes of every pixel, by list_subspaces
+// entry and by name, against the reference. One sample per pixel comes through a pixel handle
+// that is a temporary, so a sample handle that kept a reference into it fails under ASan.
+template <class Sampler, class Named>
+void expect_reference(const Sampler& s, const reference& r, Named named) {
+    const expected want = reference_values(r);
+    const auto entries = nile::list_subspaces(ast_of(s));
+    ASSERT_EQ(entries.size(), want.size());
     std::size_t compared = 0;
     for (std::uint32_t y = 0; y < s.frame().height; ++y)
         for (std::uint32_t x = 0; x < s.frame().width; ++x) {
             const auto px = s.pixel(x, y);
             for (std::uint64_t i = 0; i < 2 * std::uint64_t{s.spp()}; ++i) {
-                const auto smp = px.sample(i);
-                const std::uint64_t n = smp.index();
-                const auto where = [&](const char* name) {
-                    return std::string{name} + " at pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                           "), sample " + std::to_string(i);
-                };
-                ASSERT_EQ(get(smp, "c"), value_bits(r.at(c, n, at.c))) << where("c");
-                ASSERT_EQ(get(smp, "nested"), value_bits(r.at(nested, n, 3))) << where("nested");
-                ASSERT_EQ(get(smp, "near_pair"), value_bits(r.pair_at(near_pair, n, at.near_pair))) << where("near_pair");
-                ASSERT_EQ(get(smp, "far_o2"),
-                          at.far_o2_is_pair ? value_bits(r.pair_at(far_o2, n, 16)) : value_bits(r.at(far_o2, n, 16)))
-                    << where("far_o2");
-                for (std::size_t k = 0; k < 4; ++k)
-                    ASSERT_EQ(get(smp, "bounce", k), value_bits(r.at(bounce, n, 18 + k))) << where("bounce");
-                ASSERT_EQ(get(smp, "far"), value_bits(r.at(far, n, 40))) << where("far");
-                compared += 9;
+                const auto smp = i == 1 ? s.pixel(x, y).sample(i) : px.sample(i);
+                const auto by_name = named(smp, entries);
+                for (const auto& e : entries) {
+                    const auto where = e.label + " at pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                       "), sample " + std::to_string(i);
+                    const bits reference_bits = want.at(e.label)(smp.index());
+                    ASSERT_EQ(any_bits(smp.get(e)), reference_bits) << where;
+                    if (by_name.contains(e.label)) {
+                        ASSERT_EQ(by_name.at(e.label), reference_bits) << where << " (by name)";
+                    }
+                    ++compared;
+                }
             }
         }
-    EXPECT_EQ(compared, std::size_t{s.frame().width} * s.frame().height * 2 * s.spp() * 9);
+    EXPECT_EQ(compared, std::size_t{s.frame().width} * s.frame().height * 2 * s.spp() * want.size());
 }
 
-// The typed get needs its name at compile time: one branch per subspace.
-const auto typed_get = [](const auto& smp, std::string_view name, std::size_t k = 0) {
-    using value = std::vector<std::uint32_t>;
-    if (name == "c") return value_bits(smp.template get<"c">());
-    if (name == "nested") return value_bits(smp.template get<"nested">());
-    if (name == "near_pair") return value_bits(smp.template get<"near_pair">());
-    if (name == "far_o2") return value_bits(smp.template get<"far_o2">());
-    if (name == "bounce") return value_bits(smp.template get<"bounce">(k));
-    if (name == "far") return value_bits(smp.template get<"far">());
-    ADD_FAILURE() << "no subspace " << name;
-    return value{};
-};
-
-// The dynamic get returns an any_value; the reference a value of one type: compare the bits of the
-// alternative held.
-const auto dynamic_get = [](const auto& smp, std::string_view name, std::size_t k = 0) {
-    const nile::any_value v = name == "bounce" ? smp.get(name, k) : smp.get(name);
-    return std::visit([](const auto& value) { return value_bits(value); }, v);
-};
-
 template <nile::fixed_string Spec>
-void expect_both_samplers(bool sobol, const layout& at) {
+void expect_both_samplers(bool sobol) {
+    constexpr std::uint64_t seed = 7; // not the spec's 5
     const nile::dynamic_spec spec = nile::load_text(Spec.view());
-    for (const std::uint64_t spp : {4u, 16u, 512u}) {
+    for (const std::uint64_t spp : {1u, 4u, 16u, 512u}) {
         SCOPED_TRACE("spp " + std::to_string(spp));
-        const reference r{sobol, 5, nile::log2_floor(spp)};
+        const reference r{sobol, seed, nile::log2_floor(spp)};
         const nile::image img{5, 3};
-        expect_reference(nile::sampler<Spec>{img, 5, nile::samples_per_pixel{spp}}, r, at, typed_get);
-        expect_reference(nile::dynamic_sampler{spec, img, 5, nile::samples_per_pixel{spp}}, r, at, dynamic_get);
+        expect_reference(nile::sampler<Spec>{img, seed, nile::samples_per_pixel{spp}}, r,
+                         [](const auto& smp, const auto&) { return typed_named(smp); });
+        expect_reference(nile::dynamic_sampler{spec, img, seed, nile::samples_per_pixel{spp}}, r,
+                         [](const auto& smp, const auto& entries) { return dynamic_named(smp, entries); });
     }
 }
 
-TEST(SamplerReference, EveryGetIsItsElementAtTheSzValue) { expect_both_samplers<sz_spec>(false, sz_layout); }
+TEST(SamplerReference, EveryGetIsItsElementAtTheSzValue) { expect_both_samplers<sz_spec>(false); }
 
-TEST(SamplerReference, EveryGetIsItsElementAtTheSobolValue) { expect_both_samplers<sobol_spec>(true, sobol_layout); }
+TEST(SamplerReference, EveryGetIsItsElementInMortonPixelOrder) { expect_both_samplers<morton_spec>(false); }
+
+TEST(SamplerReference, EveryGetIsItsElementAtTheSobolValue) { expect_both_samplers<sobol_spec>(true); }
 
 } // namespace

@@ -85,13 +85,28 @@ TEST(TypedSampler, SamplesPastSppContinueIntoFreshIndices) {
     for (std::uint64_t i = 0; i < 48; ++i) EXPECT_TRUE(seen.insert(s.pixel(1, 0).sample(i).index()).second);
 }
 
+// No subspace: the pixel handles keep no values (cached_dimensions 0) and the film still samples.
+TEST(TypedSampler, ASpecWithoutSubspacesStillSamplesTheFilm) {
+    using film_only = nile::sampler<"sampler film_only { spp 4; }">;
+    static_assert(film_only::cached_dimensions == 0);
+    const film_only s{nile::image{3, 2}};
+    const nile::dynamic_sampler d{nile::dynamic_spec{film_only::ast}, nile::image{3, 2}};
+    for (std::uint64_t i = 0; i < 8; ++i) {
+        const nile::value2 f = s.pixel(2, 1).sample(i).film();
+        EXPECT_TRUE(f.x >= 0.0f && f.x < 1.0f && f.y >= 0.0f && f.y < 1.0f) << i;
+        EXPECT_EQ(f, d.pixel(2, 1).sample(i).film()) << i;
+    }
+}
+
 // A pixel keeps the sequence values of the dimensions its spec reads, at most 16 of them.
 static_assert(demo::cached_dimensions == 16);
 static_assert(nile::sampler<"sampler two { dim 0 = start; dims 2, 3 = o2; }">::cached_dimensions == 4);
 static_assert(nile::sampler<"sampler one { dim 0 = start; }">::cached_dimensions == 1);
 
 static_assert(std::is_trivially_copyable_v<demo>);
-// Small: the shared core (Z-index, seed keys) and the kept seeds, 32 bytes per binding.
-static_assert(sizeof(demo) <= 64 + 32 * demo::ast.binding_count);
+// Small: the shared core (Z-index, seed keys, the sequence's tables) and the kept seeds of each
+// binding, nothing more.
+static_assert(sizeof(nile::sampler_core) <= 72 && sizeof(nile::element_seeds) <= 40);
+static_assert(sizeof(demo) == sizeof(nile::sampler_core) + demo::ast.binding_count * sizeof(nile::element_seeds));
 
 } // namespace
