@@ -480,6 +480,10 @@ std::vector<scene> select_scenes(const options& opt) {
             return out;
         }
     const fs::path file{opt.scene};
+    // A directory opens as a stream and reads as nothing, which would be reported as a scene
+    // without a camera.
+    if (std::error_code ec; fs::is_directory(file, ec))
+        throw std::runtime_error("'" + opt.scene + "' is a directory, not a scene file");
     std::ifstream in{file, std::ios::binary};
     if (!in) {
         std::string known;

@@ -5,6 +5,8 @@ nile_cli_test(eval_quick_and_full EXIT 2 STDERR "Usage" ARGS eval --quick --full
 nile_cli_test(eval_unknown_option EXIT 2 STDERR "Usage" ARGS eval --bogus)
 nile_cli_test(eval_scene_without_value EXIT 2 STDERR "Usage" ARGS eval --scene)
 nile_cli_test(eval_unknown_scene EXIT 1 STDERR "no built-in scene 'no_such_scene'.*deep" ARGS eval --scene no_such_scene --out ${CMAKE_CURRENT_BINARY_DIR}/eval-none)
+nile_cli_test(eval_scene_is_a_directory EXIT 1 STDERR "'tests/cli/scenes' is a directory, not a scene file"
+  ARGS eval --scene tests/cli/scenes --out ${CMAKE_CURRENT_BINARY_DIR}/eval-directory)
 nile_cli_test(eval_bad_scene EXIT 1 STDERR "bad_effect.scene:3:6: error: unknown pixel filter 'gauss'"
   ARGS eval --quick --scene tests/cli/scenes/bad_effect.scene --out ${CMAKE_CURRENT_BINARY_DIR}/eval-bad)
 
