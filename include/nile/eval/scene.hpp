@@ -192,13 +192,6 @@ private:
     std::vector<token> tokens_;
 };
 
-inline bool is_identifier(std::string_view s) {
-    if (s.empty() || !spec::is_ident_start(s[0])) return false;
-    for (char ch : s)
-        if (!spec::is_ident_char(ch)) return false;
-    return true;
-}
-
 } // namespace detail
 
 /// Parses a scene file's text; `file` names it in messages and `default_name` is the scene's name
@@ -263,7 +256,7 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
 
         if (key == "scene") {
             if (have_scene) p.fail(0, "duplicate 'scene' line");
-            if (!detail::is_identifier(p.at(1))) p.fail(1, "a scene name is an identifier");
+            if (!spec::is_identifier(p.at(1))) p.fail(1, "a scene name is an identifier");
             p.end(2);
             sc.name = std::string{p.at(1)};
             have_scene = true;
@@ -281,7 +274,7 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             sc.sky = p.radiance(1);
         } else if (key == "material") {
             const std::string_view name = p.at(1);
-            if (!detail::is_identifier(name)) p.fail(1, "a material name is an identifier");
+            if (!spec::is_identifier(name)) p.fail(1, "a material name is an identifier");
             for (const auto& m : sc.materials)
                 if (m.name == name) p.fail(1, "duplicate material '" + std::string{name} + "'");
             material m;
@@ -370,7 +363,7 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             have_bounces = true;
         } else if (key == "light") {
             const std::string_view name = p.at(1);
-            if (!detail::is_identifier(name)) p.fail(1, "a light's subspace name is an identifier");
+            if (!spec::is_identifier(name)) p.fail(1, "a light's subspace name is an identifier");
             if (name == "film" || name == "lens" || name == "time" || name == "bounce")
                 p.fail(1, "'" + std::string{name} + "' is the subspace of another effect");
             for (const auto& l : sc.lights)

@@ -17,21 +17,9 @@
 
 namespace nile {
 
-namespace detail {
-
-/// A name a spec can use for a user's element: an identifier that no catalogue element has.
-constexpr bool is_identifier(std::string_view name) noexcept {
-    if (name.empty() || !spec::is_ident_start(name.front())) return false;
-    for (const char c : name)
-        if (!spec::is_ident_char(c)) return false;
-    return true;
-}
-
-} // namespace detail
-
 template <spec::fixed_string Name, class Element>
 struct bind {
-    static_assert(detail::is_identifier(Name.view()),
+    static_assert(spec::is_identifier(Name.view()),
                   "nile::bind: the name must be an identifier (letters, digits, _; not starting with a "
                   "digit), as a spec writes element names");
     static_assert(spec::find_by_name(spec::elements, Name.view()) == nullptr,

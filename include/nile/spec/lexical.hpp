@@ -17,6 +17,14 @@ namespace nile::spec {
     return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
 }
 [[nodiscard]] constexpr bool is_ident_char(char c) noexcept { return is_ident_start(c) || is_digit(c); }
+/// Whether a whole word is an identifier (letters, digits, _; not starting with a digit), as a
+/// spec writes names; for the names that reach nile by other ways (binds, scene files).
+[[nodiscard]] constexpr bool is_identifier(std::string_view word) noexcept {
+    if (word.empty() || !is_ident_start(word.front())) return false;
+    for (const char c : word)
+        if (!is_ident_char(c)) return false;
+    return true;
+}
 
 /// Whitespace between tokens. A CR is whitespace, so CRLF line endings need no special case; only
 /// LF ends a line.

@@ -62,9 +62,9 @@ TEST(Bind, ASamplerWithABindTakesAnotherSpp) {
 }
 
 // A bind's name must be one a spec can write (checked by a static assertion in nile::bind).
-static_assert(nile::detail::is_identifier("mine") && nile::detail::is_identifier("_my_2d"));
-static_assert(!nile::detail::is_identifier("") && !nile::detail::is_identifier("not an ident") &&
-              !nile::detail::is_identifier("2d") && !nile::detail::is_identifier("my-element"));
+static_assert(nile::spec::is_identifier("mine") && nile::spec::is_identifier("_my_2d"));
+static_assert(!nile::spec::is_identifier("") && !nile::spec::is_identifier("not an ident") &&
+              !nile::spec::is_identifier("2d") && !nile::spec::is_identifier("my-element"));
 
 static_assert(nile::bind<"mine", quadrant_walk>::info.binding == nile::spec::binds::dim);
 static_assert(nile::bind<"mine", quadrant_walk>::info.base == 4);
