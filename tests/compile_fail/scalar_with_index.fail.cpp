@@ -1,15 +1,9 @@
 // NILE_EXPECT: this subspace is not an array: use get<.name.>\(\) without an index
 // A scalar subspace asked for with an index must not compile, with the static assertion saying
 // how to ask for it.
-#include "nile/sampler/sampler.hpp"
+#include "one_subspace.hpp"
 
-using demo = nile::sampler<R"nile(sampler demo { dim 0 = start as light; })nile">;
-
-#ifdef NILE_COMPILE_FAIL_CONTROL
-float first(const demo& s) {
-    return s.pixel(0, 0).sample(0).get<"light">().x;
-}
-#else
+#ifndef NILE_COMPILE_FAIL_CONTROL
 float first(const demo& s) {
     return s.pixel(0, 0).sample(0).get<"light">(0).x;
 }

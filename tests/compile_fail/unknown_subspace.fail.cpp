@@ -1,15 +1,9 @@
 // NILE_EXPECT: no_subspace_named<.*("lens"|108, 101, 110, 115, 0)
 // Asking a typed sampler for a subspace its spec does not define must not compile; the static
 // assertion's instantiation names the subspace (g++ spells the string, clang its character codes).
-#include "nile/sampler/sampler.hpp"
+#include "one_subspace.hpp"
 
-using demo = nile::sampler<R"nile(sampler demo { dim 0 = start as light; })nile">;
-
-#ifdef NILE_COMPILE_FAIL_CONTROL
-float first(const demo& s) {
-    return s.pixel(0, 0).sample(0).get<"light">().x;
-}
-#else
+#ifndef NILE_COMPILE_FAIL_CONTROL
 float first(const demo& s) {
     return s.pixel(0, 0).sample(0).get<"lens">().x;
 }
