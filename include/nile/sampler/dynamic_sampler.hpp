@@ -11,7 +11,6 @@
 #include "nile/sampler/sampler_core.hpp"
 #include "nile/spec/ast.hpp"
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -126,10 +125,10 @@ public:
         : dynamic_sampler(spec, img, seed, samples_per_pixel{settings_of(spec.ast()).spp}) {}
     dynamic_sampler(dynamic_spec spec, image img, std::uint64_t seed, samples_per_pixel spp)
         : spec_{std::move(spec)}, core_{spec_.ast(), img, seed, spp.value}, bank_{make_bank(spec_.ast(), core_)},
-          cached_{std::min(static_cast<std::size_t>(dimensions_read(spec_.ast())), cached_dimensions)} {}
+          cached_{cached_dimensions_of(spec_.ast())} {}
 
-    /// The most SZ dimensions whose sequence values a pixel handle keeps; it keeps [0, n) for n
-    /// up to the highest one the spec reads, as the typed sampler does.
+    /// The most SZ dimensions whose sequence values a pixel handle keeps; it keeps
+    /// [0, cached_dimensions_of(spec)), as the typed sampler does.
     static constexpr std::size_t cached_dimensions = max_cached_dimensions;
 
     std::uint32_t spp() const noexcept { return core_.indexer().spp(); }

@@ -48,11 +48,8 @@ public:
         return out;
     }();
 
-    /// The SZ dimensions [0, cached_dimensions) whose sequence values a pixel handle keeps: up to
-    /// the highest one the spec reads, at most max_cached_dimensions (the others are evaluated
-    /// whole).
-    static constexpr std::size_t cached_dimensions =
-        dimensions_read(ast) < max_cached_dimensions ? dimensions_read(ast) : max_cached_dimensions;
+    /// The SZ dimensions [0, cached_dimensions) whose sequence values a pixel handle keeps.
+    static constexpr std::size_t cached_dimensions = cached_dimensions_of(ast);
 
     explicit typed_sampler(image img) : typed_sampler(img, defaults.seed) {}
     typed_sampler(image img, std::uint64_t seed) : typed_sampler(img, seed, samples_per_pixel{defaults.spp}) {}

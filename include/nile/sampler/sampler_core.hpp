@@ -46,6 +46,13 @@ struct element_seeds {
 /// most specs, while a handle, copied into each sample's, stays small.
 inline constexpr std::size_t max_cached_dimensions = 16;
 
+/// The SZ dimensions [0, n) whose values a spec's pixel handles keep: up to the highest one the
+/// spec reads, at most max_cached_dimensions (the others are evaluated whole).
+constexpr std::size_t cached_dimensions_of(const spec::spec_ast& ast) noexcept {
+    const std::uint64_t read = dimensions_read(ast);
+    return read < max_cached_dimensions ? static_cast<std::size_t>(read) : max_cached_dimensions;
+}
+
 /// The sequence values a pixel's samples share (DESIGN §7's per-pixel state), for the SZ
 /// dimensions below the spec's first `count` ones (count <= Capacity; the rest are not kept). Both sequences are GF(2)-linear in the index, and in a pixel's first pass the
 /// index is the pixel's part (bits log2 spp and up, the same for all its samples) plus the
