@@ -36,21 +36,41 @@ struct cmj {
     /// The fine cell's digits, then the jitter: the stratum, then the code XOR a constant of the
     /// stratum (a bijective refinement at every level), then the jitter provider's digits.
     constexpr std::uint32_t digits(std::uint32_t v, const element_context& c) const noexcept {
-        const std::uint32_t w = apply_provider(jitter_provider, coded(v, c), 2 * c.log2_spp, 32,
+        const std::uint32_t w = apply_provider(jitter_provider, coded(v, c, shared(v, c)), 2 * c.log2_spp, 32,
                                                provider_scope::prefix, provider_context(c, provider_role::jitter));
         return w ^ code_offset(w, c.log2_spp);
     }
 
-    constexpr fixed2 sample(std::uint32_t v, const element_context& c) const noexcept {
-        const std::uint32_t w = coded(v, c);
+    /// The pixel's code (pixel_sharing): its digits [m + m mod 2, 2m) scrambled by the sequence
+    /// provider, the rest zero. The provider sees those digits alone (range scope), and they
+    /// follow the order digits, so the code is common to the pixel.
+    using shared_part = std::uint32_t;
+
+    constexpr std::uint32_t shared(std::uint32_t v, const element_context& c) const noexcept {
+        const int m = c.log2_spp;
+        return apply_provider(sequence_provider, v, m + m % 2, 2 * m, provider_scope::range,
+                              provider_context(c, provider_role::sequence)) &
+               code_mask(m);
+    }
+
+    constexpr fixed2 sample(std::uint32_t v, const element_context& c, std::uint32_t code) const noexcept {
+        const std::uint32_t w = coded(v, c, code);
         const fixed2 cell = deinterleave(leading_bits(w ^ code_offset(w, c.log2_spp), 2 * c.log2_spp));
         const fixed2 jitter = jitter_provider.sample(w, provider_context(c, provider_role::jitter));
         return with_bits_below(cell, jitter, c.log2_spp);
     }
 
+    constexpr fixed2 sample(std::uint32_t v, const element_context& c) const noexcept {
+        return sample(v, c, shared(v, c));
+    }
+
 private:
-    /// V with its order digits and code digits scrambled by their providers.
-    constexpr std::uint32_t coded(std::uint32_t v, const element_context& c) const noexcept {
+    /// The binary digits the sequence provider scrambles.
+    static constexpr std::uint32_t code_mask(int m) noexcept { return digit_mask(m + m % 2, 2 * m); }
+
+    /// V with its order digits scrambled by the order provider and its code digits replaced by
+    /// the pixel's code. The order provider and the odd-m digit stay below digit m + m mod 2.
+    constexpr std::uint32_t coded(std::uint32_t v, const element_context& c, std::uint32_t code) const noexcept {
         const int m = c.log2_spp;
         const int full = m & ~1;
         const element_context order_context = provider_context(c, provider_role::order);
@@ -59,8 +79,7 @@ private:
             const auto hash = hash_words({order_context.seed, static_cast<std::uint64_t>(full / 2)});
             w ^= (static_cast<std::uint32_t>(hash) & 3u) << (30 - full);
         }
-        return apply_provider(sequence_provider, w, m + m % 2, 2 * m, provider_scope::range,
-                              provider_context(c, provider_role::sequence));
+        return (w & ~code_mask(m)) | code;
     }
 
     /// (π(j), π(i)) at the code's place, digits [m, 2m) of the output: x's bits after the

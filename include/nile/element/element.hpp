@@ -10,6 +10,7 @@
 #include <array>
 #include <concepts>
 #include <cstdint>
+#include <type_traits>
 
 namespace nile {
 
@@ -60,6 +61,26 @@ concept dim_element = requires(const E& e, std::uint32_t v, const element_contex
     e.sample(v, c);
     to_value(e.sample(v, c));
 };
+
+/// An element (optionally) sharing work among a pixel's samples (DESIGN §7's per-pixel state).
+/// In a pixel's first pass its samples' V's differ only in their first log2_spp binary digits, the
+/// order digits (the sequences' matrices are upper triangular), so whatever an element derives
+/// from the digits after them is the same for all of them: JG's offset, CMJ's code. Such an
+/// element names it `shared_part`, computes it with `shared(V, context)` from V's digits
+/// [log2_spp, 32) alone, and takes it back in `sample(V, context, part)`, which must equal
+/// `sample(V, context)` whenever part = shared(V', context) for a V' with those digits of V. The
+/// samplers compute it once per pixel, and keep it in one 64-bit word: it must be trivially
+/// copyable and at most 8 bytes.
+template <class E>
+concept pixel_sharing = dim_element<E> && requires(const E& e, std::uint32_t v, const element_context& c,
+                                                   const typename E::shared_part& part) {
+    { e.shared(v, c) } -> std::same_as<typename E::shared_part>;
+    { e.sample(v, c, part) } -> std::same_as<decltype(e.sample(v, c))>;
+};
+
+/// Whether a shared part fits the 64-bit word a pixel handle keeps it in.
+template <class Part>
+inline constexpr bool fits_pixel_word = std::is_trivially_copyable_v<Part> && sizeof(Part) <= sizeof(std::uint64_t);
 
 /// An element bound with `dims 2j, 2j+1` or `pairs`: both V's of the aligned SZ pair in, a 3D
 /// sample out.

@@ -33,11 +33,22 @@ struct jg {
                               provider_scope::range, provider_context(c, provider_role::jitter));
     }
 
-    constexpr fixed2 sample(std::uint32_t v, const element_context& c) const noexcept {
+    /// The pixel's offset (pixel_sharing): the jitter provider's sample of the digits after the
+    /// strata, which start at or after the order digits.
+    using shared_part = fixed2;
+
+    constexpr fixed2 shared(std::uint32_t v, const element_context& c) const noexcept {
+        return jitter_provider.sample(v << strata_bits(c.log2_spp), provider_context(c, provider_role::jitter));
+    }
+
+    constexpr fixed2 sample(std::uint32_t v, const element_context& c, const fixed2& offset) const noexcept {
         const int bits = strata_bits(c.log2_spp);
         const fixed2 cell = deinterleave(stratum(v, c));
-        const fixed2 offset = jitter_provider.sample(v << bits, provider_context(c, provider_role::jitter));
         return {cell.x | (offset.x >> (bits / 2)), cell.y | (offset.y >> (bits / 2))};
+    }
+
+    constexpr fixed2 sample(std::uint32_t v, const element_context& c) const noexcept {
+        return sample(v, c, shared(v, c));
     }
 
 private:

@@ -75,27 +75,38 @@ public:
     constexpr std::uint32_t digits(std::uint32_t v, const element_context& c) const noexcept {
         const int m = log2_points(c);
         const std::uint32_t jitter = jitter_.digits(v, provider_context(c, provider_role::jitter));
-        return interleave(net_point(v, m, c)) | (jitter & digit_mask(2 * m, 32));
+        return interleave(net_point(v, m, shared(v, c))) | (jitter & digit_mask(2 * m, 32));
+    }
+
+    /// The key of the flag hashes (pixel_sharing): a function of the seeds alone, so common to
+    /// every sample.
+    using shared_part = std::uint64_t;
+
+    constexpr std::uint64_t shared(std::uint32_t, const element_context& c) const noexcept {
+        return hash_combine(c.seed, seed_);
     }
 
     /// The net point's m bits per axis, then the jitter's sample below them (whose leading digits
     /// are its digit map's, so this agrees with digits()).
-    constexpr fixed2 sample(std::uint32_t v, const element_context& c) const noexcept {
+    constexpr fixed2 sample(std::uint32_t v, const element_context& c, std::uint64_t key) const noexcept {
         const int m = log2_points(c);
         const fixed2 fine = jitter_.sample(v, provider_context(c, provider_role::jitter));
-        const fixed2 net = net_point(v, m, c);
+        const fixed2 net = net_point(v, m, key);
         return with_bits_below(net, fine, m);
+    }
+
+    constexpr fixed2 sample(std::uint32_t v, const element_context& c) const noexcept {
+        return sample(v, c, shared(v, c));
     }
 
 private:
     /// The point of the net chosen by V's design digits, in V's order cell, as m-bit fractions.
-    constexpr fixed2 net_point(std::uint32_t v, int m, const element_context& c) const noexcept {
+    constexpr fixed2 net_point(std::uint32_t v, int m, std::uint64_t key) const noexcept {
         if (m == 0) return {0, 0};
         const int half = m / 2;
         const fixed2 cell = deinterleave(v), code = deinterleave(v << m);
         std::uint32_t x = cell.x >> (32 - half), y = cell.y >> (32 - half);
         const std::uint32_t code_x = code.x >> (32 - half), code_y = code.y >> (32 - half);
-        const std::uint64_t key = hash_combine(c.seed, seed_);
         dyadic_net_point(m, half, x, y, [&](int k, std::uint32_t block) noexcept {
             // Design digit j complements vector half − j (x) and half − 1 + j (y).
             const std::uint32_t complement =

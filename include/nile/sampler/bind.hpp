@@ -33,6 +33,16 @@ struct bind {
                   "nile::bind: digit_base must be 2 (a 1D element: sample gives fixed1 or value1) or 4 (a 2D "
                   "one: V's bits read in pairs)");
 
+    static_assert(pixel_sharing<Element> || !requires { typename Element::shared_part; },
+                  "nile::bind: the element names a shared_part but not shared(V, context) -> shared_part and "
+                  "sample(V, context, part) (see pixel_sharing in nile/element/element.hpp)");
+    static_assert([] {
+        if constexpr (pixel_sharing<Element>) return fits_pixel_word<typename Element::shared_part>;
+        else return true;
+    }(),
+                  "nile::bind: the element's shared_part must be trivially copyable and at most 8 bytes "
+                  "(a pixel handle keeps it in one 64-bit word)");
+
     using element_type = Element;
     static constexpr spec::fixed_string name = Name;
 

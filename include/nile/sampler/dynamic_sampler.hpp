@@ -186,7 +186,7 @@ public:
         friend dynamic_sampler;
         pixel_handle(const dynamic_sampler& sampler, zindex::pixel_key key)
             : sampler_{&sampler}, key_{key},
-              values_{sampler.core_.pixel<cached_dimensions>(key, sampler.cached_)} {}
+              values_{sampler.values_of(key)} {}
         const dynamic_sampler* sampler_;
         zindex::pixel_key key_;
         pixel_values<cached_dimensions> values_;
@@ -206,6 +206,18 @@ private:
         return at;
     }
 
+    /// A pixel's sequence values and the shared parts of its elements in the cached dimensions.
+    pixel_values<cached_dimensions> values_of(const zindex::pixel_key& key) const {
+        pixel_values<cached_dimensions> values = core_.pixel<cached_dimensions>(key, cached_);
+        for (std::size_t b = 0; b < bank_->sharers.size(); ++b) {
+            const binding_facts& facts = bank_->facts[b];
+            if (!bank_->sharers[b]) continue;
+            for (std::size_t i = 0; i < facts.count && facts.dimension(i) < cached_; ++i)
+                bank_->sharers[b](core_, facts.dimension(i), facts.scalar() ? &bank_->seeds[b] : nullptr, values);
+        }
+        return values;
+    }
+
     any_value evaluate(int binding, std::size_t i, const sample_state<cached_dimensions>& at) const {
         const auto b = static_cast<std::size_t>(binding);
         const binding_facts& facts = bank_->facts[b];
@@ -222,8 +234,13 @@ private:
     // store-forwarding stall that cost the dynamic `raw` get about 8 ns (docs/BENCHMARKS.md).
     using evaluator = std::function<void(const sampler_core&, std::uint64_t, const element_seeds*,
                                          const sample_state<cached_dimensions>&, any_value&)>;
+    // Keeps the shared part of a binding's element at a dimension in a pixel's values (empty for
+    // elements that are not pixel_sharing, and for pairs).
+    using sharer = std::function<void(const sampler_core&, std::uint64_t, const element_seeds*,
+                                      pixel_values<cached_dimensions>&)>;
     struct binding_bank {
         std::vector<evaluator> evaluators;
+        std::vector<sharer> sharers;
         std::vector<binding_facts> facts;
         std::vector<element_seeds> seeds;
     };
@@ -235,6 +252,14 @@ private:
             bank->facts.push_back(facts_of(ast, b));
             const bool pair = bank->facts.back().pair;
             bank->seeds.push_back(bank->facts.back().scalar() ? seeds_of.seeds(bank->facts.back().first) : element_seeds{});
+            bank->sharers.push_back(visit_dynamic_element(ast, b.root, [pair](const auto& element) -> sharer {
+                if constexpr (pixel_sharing<std::decay_t<decltype(element)>>) {
+                    if (!pair)
+                        return [element](const sampler_core& core, std::uint64_t d, const element_seeds* kept,
+                                         pixel_values<cached_dimensions>& values) { core.share(element, d, kept, values); };
+                }
+                return {};
+            }));
             bank->evaluators.push_back(visit_dynamic_element(ast, b.root, [pair](const auto& element) -> evaluator {
                 using element_type = std::decay_t<decltype(element)>;
                 if constexpr (pair_element<element_type>) {

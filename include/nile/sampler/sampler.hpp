@@ -73,7 +73,7 @@ public:
     private:
         friend typed_sampler;
         pixel_handle(const typed_sampler& sampler, zindex::pixel_key key)
-            : sampler_{sampler}, key_{key}, values_{sampler.core_.template pixel<cached_dimensions>(key, cached_dimensions)} {}
+            : sampler_{sampler}, key_{key}, values_{sampler.values_of(key, std::make_index_sequence<ast.binding_count>{})} {}
         typed_sampler sampler_;
         zindex::pixel_key key_;
         pixel_values<cached_dimensions> values_;
@@ -149,6 +149,24 @@ public:
     }
 
 private:
+    /// A pixel's sequence values and the shared parts of its elements in the cached dimensions.
+    template <std::size_t... Binding>
+    pixel_values<cached_dimensions> values_of(const zindex::pixel_key& key, std::index_sequence<Binding...>) const {
+        pixel_values<cached_dimensions> values = core_.template pixel<cached_dimensions>(key, cached_dimensions);
+        (share<static_cast<int>(Binding)>(values), ...);
+        return values;
+    }
+
+    template <int Binding>
+    void share(pixel_values<cached_dimensions>& values) const {
+        constexpr binding_facts f = facts[Binding];
+        if constexpr (!f.pair) {
+            const auto element = detail::make_element<ast, ast.bindings[Binding].root, Binds...>();
+            for (std::size_t i = 0; i < f.count && f.dimension(i) < cached_dimensions; ++i)
+                core_.share(element, f.dimension(i), f.scalar() ? &seeds_[Binding] : nullptr, values);
+        }
+    }
+
     template <int Binding>
     auto evaluate(std::size_t i, const sample_state<cached_dimensions>& at) const {
         constexpr binding_facts f = facts[Binding];

@@ -17,6 +17,7 @@
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -53,15 +54,36 @@ constexpr std::size_t cached_dimensions_of(const spec::spec_ast& ast) noexcept {
     return read < max_cached_dimensions ? static_cast<std::size_t>(read) : max_cached_dimensions;
 }
 
-/// The sequence values a pixel's samples share (DESIGN §7's per-pixel state), for the SZ
-/// dimensions below the spec's first `count` ones (count <= Capacity; the rest are not kept). Both sequences are GF(2)-linear in the index, and in a pixel's first pass the
-/// index is the pixel's part (bits log2 spp and up, the same for all its samples) plus the
-/// sample's (the bits below), so V_d(n) = V_d(pixel part) ⊕ V_d(n mod spp): one byte-table load
-/// for spp <= 256 rather than one per index byte.
+/// The sequence values a pixel's samples share (DESIGN §7's per-pixel state), for the spec's first
+/// `count` SZ dimensions (count <= Capacity; the rest are not kept). Both sequences are
+/// GF(2)-linear in the index, and in a pixel's first pass the index is the pixel's part (bits
+/// log2 spp and up, the same for all its samples) plus the sample's (the bits below), so
+/// V_d(n) = V_d(pixel part) ⊕ V_d(n mod spp): one byte-table load for spp <= 256 rather than one
+/// per index byte.
+///
+/// `shared[d]` holds the shared part of the pixel's first pass for an element of a pixel_sharing
+/// type at dimension d, packed in a word (pack_shared); the samplers fill it for each such element.
 template <std::size_t Capacity>
 struct pixel_values {
     std::array<std::uint32_t, Capacity> high{};
+    std::array<std::uint64_t, Capacity> shared{};
 };
+
+/// An element's shared part as a pixel handle keeps it, and back.
+template <class Part>
+std::uint64_t pack_shared(const Part& part) noexcept {
+    static_assert(fits_pixel_word<Part>, "nile: an element's shared_part must be trivially copyable and at most 8 bytes");
+    std::uint64_t word = 0;
+    std::memcpy(&word, &part, sizeof part);
+    return word;
+}
+
+template <class Part>
+Part unpack_shared(std::uint64_t word) noexcept {
+    Part part;
+    std::memcpy(&part, &word, sizeof part);
+    return part;
+}
 
 /// What a sample handle holds besides its sampler: its pixel's values, its sample number s, its
 /// composite index n and, in the pixel's first pass, n's bits below log2 spp.
@@ -110,6 +132,14 @@ public:
         return p;
     }
 
+    /// Keeps the shared part of `element`, a pixel's element at SZ dimension d < the count of
+    /// `p`'s dimensions, in p (from its seeds, as evaluate finds them). Elements that are not
+    /// pixel_sharing keep nothing.
+    template <class Element, std::size_t Capacity>
+    void share(const Element& element, std::uint64_t d, const element_seeds* kept, pixel_values<Capacity>& p) const noexcept {
+        if constexpr (pixel_sharing<Element>) p.shared[d] = pack_shared(element.shared(p.high[d], context(d, kept)));
+    }
+
     /// Sample s of the pixel with this key and these values.
     template <std::size_t Capacity>
     sample_state<Capacity> sample(const zindex::pixel_key& key, const pixel_values<Capacity>& p,
@@ -124,16 +154,26 @@ public:
     template <bool Pair, class Element, std::size_t Capacity>
     auto evaluate(const Element& element, std::uint64_t d, const element_seeds* kept,
                   const sample_state<Capacity>& at) const {
-        const element_context context = kept != nullptr
-                                            ? element_context{zindex_.log2_spp(), kept->element, &kept->providers}
-                                            : element_context{zindex_.log2_spp(), dimension_seed(seed_key_, d)};
-        if constexpr (Pair)
-            return to_value(element.sample(sequence_value(at, d), sequence_value(at, d + 1), context));
-        else
-            return to_value(element.sample(sequence_value(at, d), context));
+        const element_context c = context(d, kept);
+        if constexpr (Pair) {
+            return to_value(element.sample(sequence_value(at, d), sequence_value(at, d + 1), c));
+        } else if constexpr (pixel_sharing<Element>) {
+            const std::uint32_t v = sequence_value(at, d);
+            const auto part = d < Capacity && at.first_pass
+                                  ? unpack_shared<typename Element::shared_part>(at.pixel.shared[d])
+                                  : element.shared(v, c);
+            return to_value(element.sample(v, c, part));
+        } else {
+            return to_value(element.sample(sequence_value(at, d), c));
+        }
     }
 
 private:
+    element_context context(std::uint64_t d, const element_seeds* kept) const noexcept {
+        return kept != nullptr ? element_context{zindex_.log2_spp(), kept->element, &kept->providers}
+                               : element_context{zindex_.log2_spp(), dimension_seed(seed_key_, d)};
+    }
+
     template <class Rules>
     static std::uint64_t rechecked_spp(const spec::spec_ast& ast, std::uint64_t spp) {
         (void)checked_log2_spp(spp);
