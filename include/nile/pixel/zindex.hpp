@@ -44,6 +44,7 @@ public:
     struct pixel_key {
         std::uint64_t morton;        ///< morton(p), unscrambled
         std::uint64_t pass0_digits;  ///< the scrambled pixel digits of pass 0, already shifted
+        std::uint64_t pass0_top;     ///< pass 0's scrambled top sample bits: nibble t is those of t
     };
 
     zindex(nile::image img, std::uint64_t spp, std::uint64_t seed, pixel_order order = pixel_order::zorder)
@@ -66,37 +67,59 @@ public:
         return pass_bits() == 0 || (s >> log2_spp_) >> (64 - pass_bits()) == 0;
     }
 
+    /// The pixel's part of pass 0's scramble: its digits, and the top (up to four) bits of every
+    /// sample's, whose digits are keyed by the pixel's code and the sample bits above them alone:
+    /// a pixel's samples then hash only the digits below those (none up to 16 spp).
     pixel_key pixel(std::uint32_t x, std::uint32_t y) const {
         image_.check_pixel(x, y);
         const std::uint64_t morton = morton_encode(x, y);
-        return {morton, scramble_digits(morton << log2_spp_, pass0_key_, log2_spp_, pass_bits())};
+        const int below_top = log2_spp_ - top_bits();
+        std::uint64_t top = 0;
+        for (std::uint64_t t = 0; t < (std::uint64_t{1} << top_bits()); ++t)
+            top |= (scramble_digits((morton << log2_spp_) | (t << below_top), pass0_key_, below_top, log2_spp_) >>
+                    below_top) << (4 * t);
+        return {morton, scramble_digits(morton << log2_spp_, pass0_key_, log2_spp_, pass_bits()), top};
     }
 
     /// The composite index n of sample s of the pixel. Samples past spp continue into later passes
     /// (fresh blocks, never a repeat); a pass beyond 64 bits is an error.
     std::uint64_t index(const pixel_key& key, std::uint64_t s) const {
-        if (!has_sample(s))
-            throw std::out_of_range("nile: sample " + std::to_string(s) +
-                                    " needs more passes than a 64-bit index holds");
-        const std::uint64_t pass = s >> log2_spp_;
-        const std::uint64_t within = s & low_mask(log2_spp_);
-        const std::uint64_t z = (key.morton << log2_spp_) | within;
-        const std::uint64_t pass_seed = pass == 0 ? pass0_key_ : pass_key(pass);
-        const std::uint64_t high =
-            pass == 0 ? key.pass0_digits : scramble_digits(z, pass_seed, log2_spp_, pass_bits());
-        const std::uint64_t low = scramble_digits(z, pass_seed, 0, log2_spp_);
-        return (pass << pass_bits()) | high | low;
+        check_sample(s);
+        if ((s >> log2_spp_) != 0) return scrambled(key.morton, s);
+        const int below_top = log2_spp_ - top_bits();
+        const std::uint64_t top = ((key.pass0_top >> (4 * (s >> below_top))) & 15u) << below_top;
+        return key.pass0_digits | top | scramble_digits((key.morton << log2_spp_) | s, pass0_key_, 0, below_top);
     }
 
+    /// The same without a pixel key, for callers that index one sample at a time.
     std::uint64_t index(std::uint32_t x, std::uint32_t y, std::uint64_t s) const {
-        return index(pixel(x, y), s);
+        image_.check_pixel(x, y);
+        check_sample(s);
+        return scrambled(morton_encode(x, y), s);
     }
 
 private:
+    /// The sample bits whose scramble a pixel key holds.
+    int top_bits() const noexcept { return log2_spp_ < 4 ? log2_spp_ : 4; }
+
+    void check_sample(std::uint64_t s) const {
+        if (!has_sample(s))
+            throw std::out_of_range("nile: sample " + std::to_string(s) +
+                                    " needs more passes than a 64-bit index holds");
+    }
+
+    /// The index of sample s of the pixel with this Morton code, every digit scrambled here.
+    std::uint64_t scrambled(std::uint64_t morton, std::uint64_t s) const noexcept {
+        const std::uint64_t pass = s >> log2_spp_;
+        const std::uint64_t z = (morton << log2_spp_) | (s & low_mask(log2_spp_));
+        const std::uint64_t pass_seed = pass == 0 ? pass0_key_ : pass_key(pass);
+        return (pass << pass_bits()) | scramble_digits(z, pass_seed, 0, pass_bits());
+    }
+
     std::uint64_t pass_key(std::uint64_t pass) const noexcept { return hash_words({seed_, pass}); }
 
-    // Scrambles the digits of the pass-local code z in bits [from_bit, to_bit), where the bounds
-    // are 0, m or 2r + m, and returns them in place: the digit at `shift` (shift ≡ m mod 2) is
+    // Scrambles the digits of the pass-local code z in bits [from_bit, to_bit), where each bound
+    // is 0 or ≡ m (mod 2), and returns them in place: the digit at `shift` (shift ≡ m mod 2) is
     // permuted by an AGL(2,2) map chosen by the hash of its node, the unscrambled digits above it
     // (node_key: a sentinel bit above the prefix, so nodes of different levels never share a key);
     // the pass is hashed in, so every pass gets its own scramble of its own block. With odd m the

@@ -69,7 +69,21 @@ TEST_P(ZIndexBySpp, PassesContinueIntoFreshBlocksWithoutRepeats) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(EvenAndOddLog2Spp, ZIndexBySpp, ::testing::Values(1u, 2u, 4u, 8u, 16u, 32u));
+// A pixel key keeps the scramble of its pass-0 samples' top bits; the index of a pixel and sample
+// alone scrambles every digit itself. Both must give every sample the same index, in every pass.
+TEST_P(ZIndexBySpp, APixelKeyGivesEverySampleTheIndexComputedWithoutIt) {
+    for (auto order : {pixel_order::zorder, pixel_order::morton}) {
+        const zindex z{nile::image{7, 5}, GetParam(), 13, order};
+        for (std::uint32_t y = 0; y < 5; ++y)
+            for (std::uint32_t x = 0; x < 7; ++x) {
+                const auto key = z.pixel(x, y);
+                for (std::uint64_t s = 0; s < 3 * z.spp(); ++s)
+                    ASSERT_EQ(z.index(key, s), z.index(x, y, s)) << "pixel " << x << "," << y << " sample " << s;
+            }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(EvenAndOddLog2Spp, ZIndexBySpp, ::testing::Values(1u, 2u, 4u, 8u, 16u, 32u, 128u));
 
 TEST(ZIndex, InjectiveForNonPowerOfTwoSizes) {
     for (auto size : {std::array<int, 2>{13, 7}, {1, 9}, {9, 1}, {1, 1}, {5, 33}}) {
