@@ -73,12 +73,7 @@ public:
     pixel_key pixel(std::uint32_t x, std::uint32_t y) const {
         image_.check_pixel(x, y);
         const std::uint64_t morton = morton_encode(x, y);
-        const int below_top = log2_spp_ - top_bits();
-        std::uint64_t top = 0;
-        for (std::uint64_t t = 0; t < (std::uint64_t{1} << top_bits()); ++t)
-            top |= (scramble_digits((morton << log2_spp_) | (t << below_top), pass0_key_, below_top, log2_spp_) >>
-                    below_top) << (4 * t);
-        return {morton, scramble_digits(morton << log2_spp_, pass0_key_, log2_spp_, pass_bits()), top};
+        return {morton, scramble_digits(morton << log2_spp_, pass0_key_, log2_spp_, pass_bits()), top_table(morton)};
     }
 
     /// The composite index n of sample s of the pixel. Samples past spp continue into later passes
@@ -128,20 +123,54 @@ private:
     std::uint64_t scramble_digits(std::uint64_t z, std::uint64_t key, int from_bit,
                                   int to_bit) const noexcept {
         if (order_ == pixel_order::morton) return z & low_mask(to_bit) & ~low_mask(from_bit);
-        const int bits = pass_bits();
         const int lone = log2_spp_ & 1;
         std::uint64_t out = 0;
         for (int shift = to_bit - 2; shift >= lone && shift >= from_bit; shift -= 2) {
-            const std::uint64_t node = node_key(z >> (shift + 2), bits - shift - 2);
-            const auto choice = agl2_choice(static_cast<std::uint32_t>(mix64(node ^ key) >> 32));
             const auto digit = static_cast<std::uint32_t>((z >> shift) & 3u);
-            out |= std::uint64_t{agl2_apply(choice, digit)} << shift;
+            out |= std::uint64_t{agl2_apply(digit_choice(z, shift, key), digit)} << shift;
         }
-        if (lone && from_bit == 0) {
-            const std::uint64_t node = node_key(z >> 1, bits - 1);
-            out |= (z ^ (mix64(node ^ key) >> 63)) & 1u;
-        }
+        if (lone && from_bit == 0) out |= (z ^ lone_flip(z, key)) & 1u;
         return out;
+    }
+
+    /// The AGL(2,2) map of the digit of z at `shift`, keyed by the digits above it.
+    std::uint32_t digit_choice(std::uint64_t z, int shift, std::uint64_t key) const noexcept {
+        const std::uint64_t node = node_key(z >> (shift + 2), pass_bits() - shift - 2);
+        return agl2_choice(static_cast<std::uint32_t>(mix64(node ^ key) >> 32));
+    }
+
+    /// The flip of the lone lowest bit of z at odd m, keyed by every bit above it.
+    std::uint64_t lone_flip(std::uint64_t z, std::uint64_t key) const noexcept {
+        return mix64(node_key(z >> 1, pass_bits() - 1) ^ key) >> 63;
+    }
+
+    /// For pixel_key::pass0_top: the scrambled top bits of every pass-0 sample of the pixel, as
+    /// nibbles, found digit by digit: a digit's map depends only on the bits above it, so the
+    /// table's 16 entries take 1 + 4 hashes where scrambling each sample would take 32.
+    std::uint64_t top_table(std::uint64_t morton) const noexcept {
+        const int m = log2_spp_, below = m - top_bits(), lone = m & 1;
+        if (order_ == pixel_order::morton) return 0xfedcba9876543210ull & low_mask(4 << top_bits());
+        std::uint64_t table = 0; // nibble p: the scrambled bits of sample-bit prefix p
+        int done = 0;            // the prefix bits the table holds
+        for (int shift = m - 2; shift >= lone && shift >= below; shift -= 2, done += 2) {
+            std::uint64_t next = 0;
+            for (std::uint64_t p = 0; p < (std::uint64_t{1} << done); ++p) {
+                const std::uint32_t choice = digit_choice((morton << m) | (p << (shift + 2)), shift, pass0_key_);
+                const std::uint64_t above = ((table >> (4 * p)) & 15u) << 2;
+                for (std::uint32_t d = 0; d < 4; ++d) next |= (above | agl2_apply(choice, d)) << (4 * ((p << 2) | d));
+            }
+            table = next;
+        }
+        if (lone && below == 0) { // m = 1 or 3: the lone bit is among the top bits
+            std::uint64_t next = 0;
+            for (std::uint64_t p = 0; p < (std::uint64_t{1} << done); ++p) {
+                const std::uint64_t flip = lone_flip((morton << m) | (p << 1), pass0_key_);
+                const std::uint64_t above = ((table >> (4 * p)) & 15u) << 1;
+                for (std::uint64_t b = 0; b < 2; ++b) next |= (above | (b ^ flip)) << (4 * ((p << 1) | b));
+            }
+            table = next;
+        }
+        return table;
     }
 
     nile::image image_;
