@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <stdexcept>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -44,21 +45,39 @@ auto visit_dynamic_element(const spec::spec_ast& ast, std::uint16_t node, F&& f)
     const std::string_view kind = ast.elements[node].kind.view();
     using spec::role;
     const auto provider = [&](role r) { return dynamic_provider_for(ast, node, r); };
+    // Where every provider is StART (named or by default), the element gets the concrete type the
+    // typed sampler builds, rather than calls through dynamic_provider: the same values, without
+    // an indirect call per provider and sample.
+    const auto all_start = [&](std::initializer_list<role> roles) {
+        for (const role r : roles) {
+            const std::uint16_t p = detail::provider_node(ast, node, r);
+            if (p != ast.element_count && ast.elements[p].kind.view() != "start") return false;
+        }
+        return true;
+    };
     const auto parameter = [&](std::string_view key) { return spec::detail::integer_parameter(ast, node, key); };
     if (kind == "raw") return f(element::raw{});
     if (kind == "start1") return f(element::start1{});
     if (kind == "start") return f(element::start{});
-    if (kind == "jg")
+    if (kind == "jg") {
+        if (all_start({role::order, role::jitter})) return f(element::jg<>{});
         return f(element::jg<dynamic_provider, dynamic_provider>{provider(role::order), provider(role::jitter)});
-    if (kind == "cmj")
+    }
+    if (kind == "cmj") {
+        if (all_start({role::order, role::sequence, role::jitter})) return f(element::cmj<>{});
         return f(element::cmj<dynamic_provider, dynamic_provider, dynamic_provider>{
             provider(role::order), provider(role::sequence), provider(role::jitter)});
-    if (kind == "bn")
-        return f(element::bn<dynamic_provider>{static_cast<std::uint32_t>(parameter("resolution")),
-                                               provider(role::jitter)});
-    if (kind == "whitenet")
-        return f(element::whitenet<dynamic_provider>{static_cast<std::uint32_t>(parameter("points")),
-                                                      parameter("seed"), provider(role::jitter)});
+    }
+    if (kind == "bn") {
+        const auto resolution = static_cast<std::uint32_t>(parameter("resolution"));
+        if (all_start({role::jitter})) return f(element::bn<>{resolution});
+        return f(element::bn<dynamic_provider>{resolution, provider(role::jitter)});
+    }
+    if (kind == "whitenet") {
+        const auto points = static_cast<std::uint32_t>(parameter("points"));
+        if (all_start({role::jitter})) return f(element::whitenet<>{points, parameter("seed")});
+        return f(element::whitenet<dynamic_provider>{points, parameter("seed"), provider(role::jitter)});
+    }
     if (kind == "triangle") return f(element::triangle{});
     if (kind == "disc") return f(element::disc{});
     if (kind == "o2") return f(element::o2{parameter("seed")});

@@ -13,7 +13,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -209,74 +208,80 @@ private:
     /// A pixel's sequence values and the shared parts of its elements in the cached dimensions.
     pixel_values<cached_dimensions> values_of(const zindex::pixel_key& key) const {
         pixel_values<cached_dimensions> values = core_.pixel<cached_dimensions>(key, cached_);
-        for (std::size_t b = 0; b < bank_->sharers.size(); ++b) {
+        for (std::size_t b = 0; b < bank_->slots.size(); ++b) {
+            const binding_slot& slot = bank_->slots[b];
             const binding_facts& facts = bank_->facts[b];
-            if (!bank_->sharers[b]) continue;
+            if (slot.share == nullptr) continue;
             for (std::size_t i = 0; i < facts.count && facts.dimension(i) < cached_; ++i)
-                bank_->sharers[b](core_, facts.dimension(i), facts.scalar() ? &bank_->seeds[b] : nullptr, values);
+                slot.share(slot.element.get(), core_, facts.dimension(i), facts.scalar() ? &slot.seeds : nullptr, values);
         }
         return values;
     }
 
     any_value evaluate(int binding, std::size_t i, const sample_state<cached_dimensions>& at) const {
         const auto b = static_cast<std::size_t>(binding);
+        const binding_slot& slot = bank_->slots[b];
         const binding_facts& facts = bank_->facts[b];
         any_value out;
-        bank_->evaluators[b](core_, facts.dimension(i), facts.scalar() ? &bank_->seeds[b] : nullptr, at, out);
+        slot.evaluate(slot.element.get(), core_, facts.dimension(i), facts.scalar() ? &slot.seeds : nullptr, at, out);
         return out;
     }
 
-    // One evaluator per binding, built once: the element object with its providers, called through
-    // the same sampler_core::evaluate as in the typed sampler; each binding's facts; and the seeds
-    // of each scalar binding, as the typed sampler keeps them. The
-    // evaluator writes its value into the caller's any_value rather than returning it: a
-    // std::variant returned in registers is built with narrow stores and reloaded whole, a
-    // store-forwarding stall that cost the dynamic `raw` get about 8 ns (docs/BENCHMARKS.md).
-    using evaluator = std::function<void(const sampler_core&, std::uint64_t, const element_seeds*,
-                                         const sample_state<cached_dimensions>&, any_value&)>;
-    // Keeps the shared part of a binding's element at a dimension in a pixel's values (empty for
-    // elements that are not pixel_sharing, and for pairs).
-    using sharer = std::function<void(const sampler_core&, std::uint64_t, const element_seeds*,
-                                      pixel_values<cached_dimensions>&)>;
-    struct binding_bank {
-        std::vector<evaluator> evaluators;
-        std::vector<sharer> sharers;
-        std::vector<binding_facts> facts;
-        std::vector<element_seeds> seeds;
+    // What the sampler keeps of each binding, built once: its element object with its providers
+    // (type-erased), the function that evaluates it through the same sampler_core::evaluate as in
+    // the typed sampler, the one that keeps its shared part in a pixel's values (null for elements
+    // that are not pixel_sharing, and for pairs), and its seeds if it is scalar, as the typed
+    // sampler keeps them. Plain function pointers: a get makes one indirect call. The evaluator
+    // writes its value into the caller's any_value rather than returning it: a std::variant
+    // returned in registers is built with narrow stores and reloaded whole, a store-forwarding
+    // stall that cost the dynamic `raw` get about 8 ns (docs/BENCHMARKS.md). The facts are a
+    // table of their own, which check_entry reads.
+    using evaluator = void (*)(const void*, const sampler_core&, std::uint64_t, const element_seeds*,
+                               const sample_state<cached_dimensions>&, any_value&);
+    using sharer = void (*)(const void*, const sampler_core&, std::uint64_t, const element_seeds*,
+                            pixel_values<cached_dimensions>&);
+    struct binding_slot {
+        std::shared_ptr<const void> element;
+        evaluator evaluate;
+        sharer share;
+        element_seeds seeds;
     };
+    struct binding_bank {
+        std::vector<binding_slot> slots;
+        std::vector<binding_facts> facts;
+    };
+
+    template <class Element, bool Pair>
+    static void evaluate_as(const void* element, const sampler_core& core, std::uint64_t d, const element_seeds* kept,
+                            const sample_state<cached_dimensions>& at, any_value& out) {
+        out = core.evaluate<Pair>(*static_cast<const Element*>(element), d, kept, at);
+    }
+
+    template <class Element>
+    static void share_as(const void* element, const sampler_core& core, std::uint64_t d, const element_seeds* kept,
+                         pixel_values<cached_dimensions>& values) {
+        core.share(*static_cast<const Element*>(element), d, kept, values);
+    }
 
     static std::shared_ptr<const binding_bank> make_bank(const spec::spec_ast& ast, const sampler_core& seeds_of) {
         auto bank = std::make_shared<binding_bank>();
         for (std::size_t i = 0; i < ast.binding_count; ++i) {
-            const spec::binding& b = ast.bindings[i];
-            bank->facts.push_back(facts_of(ast, b));
-            const bool pair = bank->facts.back().pair;
-            bank->seeds.push_back(bank->facts.back().scalar() ? seeds_of.seeds(bank->facts.back().first) : element_seeds{});
-            bank->sharers.push_back(visit_dynamic_element(ast, b.root, [pair](const auto& element) -> sharer {
-                if constexpr (pixel_sharing<std::decay_t<decltype(element)>>) {
-                    if (!pair)
-                        return [element](const sampler_core& core, std::uint64_t d, const element_seeds* kept,
-                                         pixel_values<cached_dimensions>& values) { core.share(element, d, kept, values); };
-                }
-                return {};
-            }));
-            bank->evaluators.push_back(visit_dynamic_element(ast, b.root, [pair](const auto& element) -> evaluator {
+            const binding_facts facts = facts_of(ast, ast.bindings[i]);
+            bank->facts.push_back(facts);
+            bank->slots.push_back(visit_dynamic_element(ast, ast.bindings[i].root, [&](const auto& element) {
                 using element_type = std::decay_t<decltype(element)>;
-                if constexpr (pair_element<element_type>) {
-                    if (pair)
-                        return [element](const sampler_core& core, std::uint64_t d, const element_seeds* kept,
-                                         const sample_state<cached_dimensions>& at, any_value& out) {
-                            out = core.evaluate<true>(element, d, kept, at);
-                        };
-                }
+                binding_slot slot{std::make_shared<const element_type>(element), nullptr, nullptr,
+                                  facts.scalar() ? seeds_of.seeds(facts.first) : element_seeds{}};
+                if constexpr (pair_element<element_type>)
+                    if (facts.pair) slot.evaluate = &evaluate_as<element_type, true>;
                 if constexpr (dim_element<element_type>) {
-                    if (!pair)
-                        return [element](const sampler_core& core, std::uint64_t d, const element_seeds* kept,
-                                         const sample_state<cached_dimensions>& at, any_value& out) {
-                            out = core.evaluate<false>(element, d, kept, at);
-                        };
+                    if (!facts.pair) slot.evaluate = &evaluate_as<element_type, false>;
+                    if constexpr (pixel_sharing<element_type>)
+                        if (!facts.pair) slot.share = &share_as<element_type>;
                 }
-                throw std::logic_error("nile: element bound with the wrong arity (the spec checks prevent this)");
+                if (slot.evaluate == nullptr)
+                    throw std::logic_error("nile: element bound with the wrong arity (the spec checks prevent this)");
+                return slot;
             }));
         }
         return bank;
