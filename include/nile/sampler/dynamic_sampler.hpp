@@ -124,7 +124,7 @@ public:
         : dynamic_sampler(spec, img, seed, samples_per_pixel{settings_of(spec.ast()).spp}) {}
     dynamic_sampler(dynamic_spec spec, image img, std::uint64_t seed, samples_per_pixel spp)
         : spec_{std::move(spec)}, core_{spec_.ast(), img, seed, spp.value}, bank_{make_bank(spec_.ast(), core_)},
-          cached_{cached_dimensions_of(spec_.ast())} {}
+          slots_{bank_->slots.data()}, facts_{bank_->facts.data()}, cached_{cached_dimensions_of(spec_.ast())} {}
 
     /// The most SZ dimensions whose sequence values a pixel handle keeps; it keeps
     /// [0, cached_dimensions_of(spec)), as the typed sampler does.
@@ -160,7 +160,7 @@ public:
 
         /// The subspace a list_subspaces entry names.
         any_value get(const subspace_entry& entry) const {
-            check_entry(sampler_->bank_->facts.data(), sampler_->bank_->facts.size(), entry);
+            check_entry(sampler_->facts_, sampler_->ast().binding_count, entry);
             return sampler_->evaluate(entry.binding, entry.index, at_);
         }
 
@@ -208,9 +208,9 @@ private:
     /// A pixel's sequence values and the shared parts of its elements in the cached dimensions.
     pixel_values<cached_dimensions> values_of(const zindex::pixel_key& key) const {
         pixel_values<cached_dimensions> values = core_.pixel<cached_dimensions>(key, cached_);
-        for (std::size_t b = 0; b < bank_->slots.size(); ++b) {
-            const binding_slot& slot = bank_->slots[b];
-            const binding_facts& facts = bank_->facts[b];
+        for (std::size_t b = 0; b < ast().binding_count; ++b) {
+            const binding_slot& slot = slots_[b];
+            const binding_facts& facts = facts_[b];
             if (slot.share == nullptr) continue;
             for (std::size_t i = 0; i < facts.count && facts.dimension(i) < cached_; ++i)
                 slot.share(slot.element.get(), core_, facts.dimension(i), facts.scalar() ? &slot.seeds : nullptr, values);
@@ -220,8 +220,8 @@ private:
 
     any_value evaluate(int binding, std::size_t i, const sample_state<cached_dimensions>& at) const {
         const auto b = static_cast<std::size_t>(binding);
-        const binding_slot& slot = bank_->slots[b];
-        const binding_facts& facts = bank_->facts[b];
+        const binding_slot& slot = slots_[b];
+        const binding_facts& facts = facts_[b];
         any_value out;
         slot.evaluate(slot.element.get(), core_, facts.dimension(i), facts.scalar() ? &slot.seeds : nullptr, at, out);
         return out;
@@ -290,6 +290,10 @@ private:
     dynamic_spec spec_;
     sampler_core core_;
     std::shared_ptr<const binding_bank> bank_;
+    // The bank's tables, which bank_ keeps alive (copies of the sampler share it): a get reads them
+    // directly rather than through bank_, one dependent load fewer before its call.
+    const binding_slot* slots_;
+    const binding_facts* facts_;
     std::size_t cached_; // the dimensions a pixel handle keeps
 };
 
