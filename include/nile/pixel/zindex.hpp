@@ -129,7 +129,7 @@ private:
             const auto digit = static_cast<std::uint32_t>((z >> shift) & 3u);
             out |= std::uint64_t{agl2_apply(digit_choice(z, shift, key), digit)} << shift;
         }
-        if (lone && from_bit == 0) out |= (z ^ lone_flip(z, key)) & 1u;
+        if (lone && from_bit == 0 && to_bit > 0) out |= (z ^ lone_flip(z, key)) & 1u;
         return out;
     }
 

@@ -14,6 +14,7 @@
 #include "nile/spec/check.hpp"
 
 #include <array>
+#include <bit>
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
@@ -43,8 +44,9 @@ struct element_seeds {
     provider_seeds providers{};
 };
 
-/// The most SZ dimensions whose sequence values a pixel handle keeps, the first ones: enough for
-/// most specs, while a handle, copied into each sample's, stays small.
+/// The most SZ dimensions whose sequence values (and elements' shared parts) a pixel handle keeps,
+/// the first ones: enough for most specs, while what a sample handle copies of it stays at most
+/// 12 bytes per dimension.
 inline constexpr std::size_t max_cached_dimensions = 16;
 
 /// The SZ dimensions [0, n) whose values a spec's pixel handles keep: up to the highest one the
@@ -80,9 +82,9 @@ std::uint64_t pack_shared(const Part& part) noexcept {
 
 template <class Part>
 Part unpack_shared(std::uint64_t word) noexcept {
-    Part part;
-    std::memcpy(&part, &word, sizeof part);
-    return part;
+    std::array<std::byte, sizeof(Part)> bytes;
+    std::memcpy(bytes.data(), &word, sizeof(Part));
+    return std::bit_cast<Part>(bytes); // a Part need not be default-constructible
 }
 
 /// What a sample handle holds besides its sampler: its pixel's values, its sample number s, its
@@ -136,7 +138,7 @@ public:
     /// `p`'s dimensions, in p (from its seeds, as evaluate finds them). Elements that are not
     /// pixel_sharing keep nothing.
     template <class Element, std::size_t Capacity>
-    void share(const Element& element, std::uint64_t d, const element_seeds* kept, pixel_values<Capacity>& p) const noexcept {
+    void share(const Element& element, std::uint64_t d, const element_seeds* kept, pixel_values<Capacity>& p) const {
         if constexpr (pixel_sharing<Element>) p.shared[d] = pack_shared(element.shared(p.high[d], context(d, kept)));
     }
 

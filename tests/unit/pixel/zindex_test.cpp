@@ -83,7 +83,7 @@ TEST_P(ZIndexBySpp, APixelKeyGivesEverySampleTheIndexComputedWithoutIt) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(EvenAndOddLog2Spp, ZIndexBySpp, ::testing::Values(1u, 2u, 4u, 8u, 16u, 32u, 128u));
+INSTANTIATE_TEST_SUITE_P(EvenAndOddLog2Spp, ZIndexBySpp, ::testing::Values(1u, 2u, 4u, 8u, 16u, 32u, 128u, 256u));
 
 TEST(ZIndex, InjectiveForNonPowerOfTwoSizes) {
     for (auto size : {std::array<int, 2>{13, 7}, {1, 9}, {9, 1}, {1, 1}, {5, 33}}) {

@@ -41,6 +41,7 @@ using bits = std::vector<std::uint32_t>;
     "  dim 3 = jg { jitter = cmj { order = start; }; } as nested;\n"       \
     "  dims 8..9 = start;\n"                                               \
     "  dims 10..11 = start1 as arr;\n"                                     \
+    "  dims 12..13 = whitenet(points = 16) as nets;\n"                     \
     "  dims 18..21 = bn(resolution = 16) as bounce;\n"                     \
     "  dim 40 = whitenet(points = 16) as far;\n"
 #define NILE_REFERENCE_SZ                                                  \
@@ -97,6 +98,8 @@ expected reference_values(const reference& r) {
         out["arr[" + std::to_string(k) + "]"] = [=](std::uint64_t n) { return r.at(el::start1{}, n, 10 + k); };
     for (std::uint64_t k = 0; k < 4; ++k)
         out["bounce[" + std::to_string(k) + "]"] = [=](std::uint64_t n) { return r.at(el::bn<>{16}, n, 18 + k); };
+    for (std::uint64_t k = 0; k < 2; ++k) // elements sharing per-pixel work, in an array, in the cache
+        out["nets[" + std::to_string(k) + "]"] = [=](std::uint64_t n) { return r.at(el::whitenet<>{16, 0}, n, 12 + k); };
     if (!r.sobol)
         for (std::uint64_t k = 0; k < 2; ++k)
             out["pp[" + std::to_string(k) + "]"] = [=](std::uint64_t n) { return r.pair_at(el::o2{0}, n, 4 + 2 * k); };
@@ -119,6 +122,7 @@ std::map<std::string, bits> typed_named(const Sample& smp) {
     for (std::size_t k = 0; k < 2; ++k) out["arr[" + std::to_string(k) + "]"] = value_bits(smp.template get<"arr">(k));
     for (std::size_t k = 0; k < 4; ++k)
         out["bounce[" + std::to_string(k) + "]"] = value_bits(smp.template get<"bounce">(k));
+    for (std::size_t k = 0; k < 2; ++k) out["nets[" + std::to_string(k) + "]"] = value_bits(smp.template get<"nets">(k));
     return out;
 }
 
