@@ -86,21 +86,6 @@ inline std::vector<subspace_entry> list_subspaces(const spec::spec_ast& ast) {
     return out;
 }
 
-/// What a sampler reads off a binding on every get, computed once: its digest, where its
-/// elements' SZ dimensions start and step, how many elements it has and whether it binds pairs.
-struct binding_facts {
-    std::uint64_t digest;
-    std::uint64_t first;
-    std::uint64_t step;
-    std::size_t count;
-    bool pair;
-
-    /// The first SZ dimension of element i.
-    constexpr std::uint64_t dimension(std::size_t i) const noexcept { return first + step * i; }
-    /// Whether the binding makes one subspace, whose seeds the samplers keep.
-    constexpr bool scalar() const noexcept { return count == 1; }
-};
-
 constexpr binding_facts facts_of(const spec::spec_ast& ast, const spec::binding& b) noexcept {
     return {binding_digest(ast, b), element_dimension(b, 0), dimension_step(b), element_count(b),
             spec::detail::is_pair_target(b.target)};
@@ -210,10 +195,7 @@ private:
         pixel_values<cached_dimensions> values = core_.pixel<cached_dimensions>(key, cached_);
         for (std::size_t b = 0; b < ast().binding_count; ++b) {
             const binding_slot& slot = slots_[b];
-            const binding_facts& facts = facts_[b];
-            if (slot.share == nullptr) continue;
-            for (std::size_t i = 0; i < facts.count && facts.dimension(i) < cached_; ++i)
-                slot.share(slot.element.get(), core_, facts.dimension(i), facts.scalar() ? &slot.seeds : nullptr, values);
+            if (slot.share != nullptr) slot.share(slot.element.get(), core_, facts_[b], &slot.seeds, cached_, values);
         }
         return values;
     }
@@ -230,7 +212,7 @@ private:
     // What the sampler keeps of each binding, built once: its element object with its providers
     // (type-erased), the function that evaluates it through the same sampler_core::evaluate as in
     // the typed sampler, the one that keeps its shared part in a pixel's values (null for elements
-    // that are not pixel_sharing, and for pairs), and its seeds if it is scalar, as the typed
+    // that are not pixel_sharing), and its seeds if it is scalar, as the typed
     // sampler keeps them. Plain function pointers: a get makes one indirect call. The evaluator
     // writes its value into the caller's any_value rather than returning it: a std::variant
     // returned in registers is built with narrow stores and reloaded whole, a store-forwarding
@@ -238,7 +220,7 @@ private:
     // table of their own, which check_entry reads.
     using evaluator = void (*)(const void*, const sampler_core&, std::uint64_t, const element_seeds*,
                                const sample_state<cached_dimensions>&, any_value&);
-    using sharer = void (*)(const void*, const sampler_core&, std::uint64_t, const element_seeds*,
+    using sharer = void (*)(const void*, const sampler_core&, const binding_facts&, const element_seeds*, std::size_t,
                             pixel_values<cached_dimensions>&);
     struct binding_slot {
         std::shared_ptr<const void> element;
@@ -258,9 +240,9 @@ private:
     }
 
     template <class Element>
-    static void share_as(const void* element, const sampler_core& core, std::uint64_t d, const element_seeds* kept,
-                         pixel_values<cached_dimensions>& values) {
-        core.share(*static_cast<const Element*>(element), d, kept, values);
+    static void share_as(const void* element, const sampler_core& core, const binding_facts& facts,
+                         const element_seeds* seeds, std::size_t count, pixel_values<cached_dimensions>& values) {
+        core.share(*static_cast<const Element*>(element), facts, seeds, count, values);
     }
 
     static std::shared_ptr<const binding_bank> make_bank(const spec::spec_ast& ast, const sampler_core& seeds_of) {
@@ -276,8 +258,7 @@ private:
                     if (facts.pair) slot.evaluate = &evaluate_as<element_type, true>;
                 if constexpr (dim_element<element_type>) {
                     if (!facts.pair) slot.evaluate = &evaluate_as<element_type, false>;
-                    if constexpr (pixel_sharing<element_type>)
-                        if (!facts.pair) slot.share = &share_as<element_type>;
+                    if constexpr (pixel_sharing<element_type>) slot.share = &share_as<element_type>;
                 }
                 if (slot.evaluate == nullptr)
                     throw std::logic_error("nile: element bound with the wrong arity (the spec checks prevent this)");

@@ -159,12 +159,8 @@ private:
 
     template <int Binding>
     void share(pixel_values<cached_dimensions>& values) const {
-        constexpr binding_facts f = facts[Binding];
-        if constexpr (!f.pair) {
-            const auto element = detail::make_element<ast, ast.bindings[Binding].root, Binds...>();
-            for (std::size_t i = 0; i < f.count && f.dimension(i) < cached_dimensions; ++i)
-                core_.share(element, f.dimension(i), f.scalar() ? &seeds_[Binding] : nullptr, values);
-        }
+        core_.share(detail::make_element<ast, ast.bindings[Binding].root, Binds...>(), facts[Binding], &seeds_[Binding],
+                    cached_dimensions, values);
     }
 
     template <int Binding>

@@ -87,6 +87,21 @@ Part unpack_shared(std::uint64_t word) noexcept {
     return std::bit_cast<Part>(bytes); // a Part need not be default-constructible
 }
 
+/// What a sampler reads off a binding on every get, computed once: its digest, where its
+/// elements' SZ dimensions start and step, how many elements it has and whether it binds pairs.
+struct binding_facts {
+    std::uint64_t digest;
+    std::uint64_t first;
+    std::uint64_t step;
+    std::size_t count;
+    bool pair;
+
+    /// The first SZ dimension of element i.
+    constexpr std::uint64_t dimension(std::size_t i) const noexcept { return first + step * i; }
+    /// Whether the binding makes one subspace, whose seeds the samplers keep.
+    constexpr bool scalar() const noexcept { return count == 1; }
+};
+
 /// What a sample handle holds besides its sampler: its pixel's values, its sample number s, its
 /// composite index n and, in the pixel's first pass, n's bits below log2 spp.
 template <std::size_t Capacity>
@@ -134,12 +149,20 @@ public:
         return p;
     }
 
-    /// Keeps the shared part of `element`, a pixel's element at SZ dimension d < the count of
-    /// `p`'s dimensions, in p (from its seeds, as evaluate finds them). Elements that are not
-    /// pixel_sharing keep nothing.
+    /// Keeps in p the shared parts of a binding's elements (of type Element) at its dimensions
+    /// below `count`, the ones p keeps, each from its seeds as evaluate finds them: the binding's
+    /// `seeds` if it is scalar, else derived. Pairs, and elements that are not pixel_sharing, keep
+    /// nothing.
     template <class Element, std::size_t Capacity>
-    void share(const Element& element, std::uint64_t d, const element_seeds* kept, pixel_values<Capacity>& p) const {
-        if constexpr (pixel_sharing<Element>) p.shared[d] = pack_shared(element.shared(p.high[d], context(d, kept)));
+    void share(const Element& element, const binding_facts& f, const element_seeds* seeds, std::size_t count,
+               pixel_values<Capacity>& p) const {
+        if constexpr (pixel_sharing<Element>) {
+            if (f.pair) return;
+            for (std::size_t i = 0; i < f.count && f.dimension(i) < count; ++i) {
+                const std::uint64_t d = f.dimension(i);
+                p.shared[d] = pack_shared(element.shared(p.high[d], context(d, f.scalar() ? seeds : nullptr)));
+            }
+        }
     }
 
     /// Sample s of the pixel with this key and these values.
@@ -161,9 +184,8 @@ public:
             return to_value(element.sample(sequence_value(at, d), sequence_value(at, d + 1), c));
         } else if constexpr (pixel_sharing<Element>) {
             const std::uint32_t v = sequence_value(at, d);
-            const auto part = d < Capacity && at.first_pass
-                                  ? unpack_shared<typename Element::shared_part>(at.pixel.shared[d])
-                                  : element.shared(v, c);
+            const auto part = kept_in_pixel(at, d) ? unpack_shared<typename Element::shared_part>(at.pixel.shared[d])
+                                                   : element.shared(v, c);
             return to_value(element.sample(v, c, part));
         } else {
             return to_value(element.sample(sequence_value(at, d), c));
@@ -171,6 +193,13 @@ public:
     }
 
 private:
+    /// Whether the pixel's values hold dimension d for this sample: a cached dimension, in the
+    /// pixel's first pass (later passes index other pixel parts).
+    template <std::size_t Capacity>
+    static bool kept_in_pixel(const sample_state<Capacity>& at, std::uint64_t d) noexcept {
+        return d < Capacity && at.first_pass;
+    }
+
     element_context context(std::uint64_t d, const element_seeds* kept) const noexcept {
         return kept != nullptr ? element_context{zindex_.log2_spp(), kept->element, &kept->providers}
                                : element_context{zindex_.log2_spp(), dimension_seed(seed_key_, d)};
@@ -197,7 +226,7 @@ private:
 
     template <std::size_t Capacity>
     [[gnu::always_inline]] std::uint32_t sequence_value(const sample_state<Capacity>& at, std::uint64_t d) const noexcept {
-        if (d < Capacity && at.first_pass) return at.pixel.high[d] ^ sequence_value(at.below, d);
+        if (kept_in_pixel(at, d)) return at.pixel.high[d] ^ sequence_value(at.below, d);
         return sequence_value(at.n, d);
     }
 
