@@ -63,12 +63,38 @@ constexpr std::size_t cached_dimensions_of(const spec::spec_ast& ast) noexcept {
 /// V_d(n) = V_d(pixel part) ⊕ V_d(n mod spp): one byte-table load for spp <= 256 rather than one
 /// per index byte.
 ///
-/// `shared[d]` holds the shared part of the pixel's first pass for an element of a pixel_sharing
-/// type at dimension d, packed in a word (pack_shared); the samplers fill it for each such element.
+/// `high(d)` is V_d of the pixel part; `shared(d)` the shared part of the pixel's first pass for an
+/// element of a pixel_sharing type at dimension d, packed in a word (pack_shared), which the
+/// samplers set for each such element.
+///
+/// Built without zeroing: a pixel sets only its spec's dimensions and shared parts, and no get
+/// reads another. The values are bytes so that copying the ones never set is defined
+/// ([basic.indet]); zeroing all 16 dimensions of the dynamic sampler's took about 2 ns of each of
+/// its `raw` gets (docs/BENCHMARKS.md).
 template <std::size_t Capacity>
-struct pixel_values {
-    std::array<std::uint32_t, Capacity> high{};
-    std::array<std::uint64_t, Capacity> shared{};
+class pixel_values {
+public:
+    std::uint32_t high(std::size_t d) const noexcept { return load<std::uint32_t>(high_, d); }
+    std::uint64_t shared(std::size_t d) const noexcept { return load<std::uint64_t>(shared_, d); }
+    void set_high(std::size_t d, std::uint32_t v) noexcept { store(high_, d, v); }
+    void set_shared(std::size_t d, std::uint64_t word) noexcept { store(shared_, d, word); }
+
+private:
+    template <class Word, std::size_t Size>
+    static Word load(const std::array<std::byte, Size>& bytes, std::size_t d) noexcept {
+        assert((d + 1) * sizeof(Word) <= Size);
+        Word w;
+        std::memcpy(&w, bytes.data() + d * sizeof(Word), sizeof(Word));
+        return w;
+    }
+    template <class Word, std::size_t Size>
+    static void store(std::array<std::byte, Size>& bytes, std::size_t d, Word w) noexcept {
+        assert((d + 1) * sizeof(Word) <= Size);
+        std::memcpy(bytes.data() + d * sizeof(Word), &w, sizeof(Word));
+    }
+
+    std::array<std::byte, sizeof(std::uint32_t) * Capacity> high_;
+    std::array<std::byte, sizeof(std::uint64_t) * Capacity> shared_;
 };
 
 /// An element's shared part as a pixel handle keeps it, and back.
@@ -145,7 +171,7 @@ public:
     pixel_values<Capacity> pixel(const zindex::pixel_key& key, std::size_t count) const noexcept {
         assert(count <= Capacity);
         pixel_values<Capacity> p;
-        for (std::size_t d = 0; d < count; ++d) p.high[d] = sequence_value(key.pass0_digits, d);
+        for (std::size_t d = 0; d < count; ++d) p.set_high(d, sequence_value(key.pass0_digits, d));
         return p;
     }
 
@@ -160,7 +186,7 @@ public:
             if (f.pair) return;
             for (std::size_t i = 0; i < f.count && f.dimension(i) < count; ++i) {
                 const std::uint64_t d = f.dimension(i);
-                p.shared[d] = pack_shared(element.shared(p.high[d], context(d, f.scalar() ? seeds : nullptr)));
+                p.set_shared(d, pack_shared(element.shared(p.high(d), context(d, f.scalar() ? seeds : nullptr))));
             }
         }
     }
@@ -184,7 +210,7 @@ public:
             return to_value(element.sample(sequence_value(at, d), sequence_value(at, d + 1), c));
         } else if constexpr (pixel_sharing<Element>) {
             const std::uint32_t v = sequence_value(at, d);
-            const auto part = kept_in_pixel(at, d) ? unpack_shared<typename Element::shared_part>(at.pixel.shared[d])
+            const auto part = kept_in_pixel(at, d) ? unpack_shared<typename Element::shared_part>(at.pixel.shared(d))
                                                    : element.shared(v, c);
             return to_value(element.sample(v, c, part));
         } else {
@@ -226,7 +252,7 @@ private:
 
     template <std::size_t Capacity>
     [[gnu::always_inline]] std::uint32_t sequence_value(const sample_state<Capacity>& at, std::uint64_t d) const noexcept {
-        if (kept_in_pixel(at, d)) return at.pixel.high[d] ^ sequence_value(at.below, d);
+        if (kept_in_pixel(at, d)) return at.pixel.high(d) ^ sequence_value(at.below, d);
         return sequence_value(at.n, d);
     }
 
