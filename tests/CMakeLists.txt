@@ -45,6 +45,16 @@ foreach(layer_dir IN LISTS unit_layers)
 endforeach()
 nile_add_test_folder(nile_property_tests ${CMAKE_CURRENT_SOURCE_DIR}/properties)
 
+# A pixel's values are built without zeroing (sampler/sampler_core.hpp): under valgrind's memcheck,
+# any get that reads a value never set fails the sampler tests. Not in sanitized builds, whose
+# binaries valgrind cannot run.
+find_program(NILE_VALGRIND valgrind)
+if(NILE_VALGRIND AND TARGET nile_sampler_tests AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME memcheck.sampler_tests
+           COMMAND ${NILE_VALGRIND} --error-exitcode=1 -q $<TARGET_FILE:nile_sampler_tests>)
+  set_tests_properties(memcheck.sampler_tests PROPERTIES LABELS memcheck)
+endif()
+
 # Translation units that are lists of static_asserts: building them is the test.
 file(GLOB static_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/static/*.cpp)
 if(static_sources)

@@ -68,9 +68,9 @@ constexpr std::size_t cached_dimensions_of(const spec::spec_ast& ast) noexcept {
 /// samplers set for each such element.
 ///
 /// Built without zeroing: a pixel sets only its spec's dimensions and shared parts, and no get
-/// reads another. The values are bytes so that copying the ones never set is defined
-/// ([basic.indet]); zeroing all 16 dimensions of the dynamic sampler's took about 2 ns of each of
-/// its `raw` gets (docs/BENCHMARKS.md).
+/// reads another (a memcheck test watches this). The values are bytes so that copying the ones
+/// never set is defined ([basic.indet]). Zeroing all 16 dimensions of the dynamic sampler's cost
+/// its single-element gets 1 to 2 ns each (docs/BENCHMARKS.md).
 template <std::size_t Capacity>
 class pixel_values {
 public:
