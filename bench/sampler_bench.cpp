@@ -90,4 +90,25 @@ void dynamic_fig1(benchmark::State& state) {
 }
 BENCHMARK(dynamic_fig1)->Name("dynamic/fig1_composite")->Args({side, side})->Args({1920, 1080});
 
+// Only the pixel handles (ns per pixel): the pixel key, the cached sequence values and the
+// elements' shared parts, the per-pixel work the figures above amortise over 16 samples.
+template <class Sampler>
+void per_pixel_handle(benchmark::State& state, const Sampler& s) {
+    const std::uint64_t width = s.frame().width, pixels = width * s.frame().height;
+    std::uint64_t pixel = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(
+            s.pixel(static_cast<std::uint32_t>(pixel % width), static_cast<std::uint32_t>(pixel / width)));
+        pixel = pixel + 1 == pixels ? 0 : pixel + 1;
+    }
+}
+void typed_fig1_pixel(benchmark::State& state) {
+    per_pixel_handle(state, nile::sampler<nile::bench::fig1_spec>{nile::image{side, side}});
+}
+void dynamic_fig1_pixel(benchmark::State& state) {
+    per_pixel_handle(state, nile::dynamic_sampler{nile::load_text(nile::bench::fig1_spec), nile::image{side, side}});
+}
+BENCHMARK(typed_fig1_pixel)->Name("typed/fig1_pixel_handle");
+BENCHMARK(dynamic_fig1_pixel)->Name("dynamic/fig1_pixel_handle");
+
 } // namespace
