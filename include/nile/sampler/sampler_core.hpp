@@ -69,8 +69,8 @@ constexpr std::size_t cached_dimensions_of(const spec::spec_ast& ast) noexcept {
 ///
 /// Built without zeroing: a pixel sets only its spec's dimensions and shared parts, and no get
 /// reads another (a memcheck test watches this). The values are bytes so that copying the ones
-/// never set is defined ([basic.indet]). Zeroing all 16 dimensions of the dynamic sampler's cost
-/// its single-element gets 1 to 2 ns each (docs/BENCHMARKS.md).
+/// never set is defined ([basic.indet]). Zeroing them cost a pixel handle 20 to 35 ns, 1.3 to
+/// 2.2 ns per sample at 16 spp (docs/BENCHMARKS.md).
 template <std::size_t Capacity>
 class pixel_values {
 public:
