@@ -10,8 +10,8 @@
 #include "nile/spec/ast.hpp"
 
 #include <cstdint>
-#include <stdexcept>
 #include <initializer_list>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <type_traits>

@@ -195,7 +195,7 @@ private:
         pixel_values<cached_dimensions> values = core_.pixel<cached_dimensions>(key, cached_);
         for (std::size_t b = 0; b < ast().binding_count; ++b) {
             const binding_slot& slot = slots_[b];
-            if (slot.share != nullptr) slot.share(slot.element.get(), core_, facts_[b], &slot.seeds, cached_, values);
+            if (slot.share != nullptr) slot.share(slot.element.get(), core_, facts_[b], slot.seeds, cached_, values);
         }
         return values;
     }
@@ -205,7 +205,7 @@ private:
         const binding_slot& slot = slots_[b];
         const binding_facts& facts = facts_[b];
         any_value out;
-        slot.evaluate(slot.element.get(), core_, facts.dimension(i), facts.scalar() ? &slot.seeds : nullptr, at, out);
+        slot.evaluate(slot.element.get(), core_, facts.dimension(i), kept_seeds(facts, slot.seeds), at, out);
         return out;
     }
 
@@ -220,7 +220,7 @@ private:
     // table of their own, which check_entry reads.
     using evaluator = void (*)(const void*, const sampler_core&, std::uint64_t, const element_seeds*,
                                const sample_state<cached_dimensions>&, any_value&);
-    using sharer = void (*)(const void*, const sampler_core&, const binding_facts&, const element_seeds*, std::size_t,
+    using sharer = void (*)(const void*, const sampler_core&, const binding_facts&, const element_seeds&, std::size_t,
                             pixel_values<cached_dimensions>&);
     struct binding_slot {
         std::shared_ptr<const void> element;
@@ -241,7 +241,7 @@ private:
 
     template <class Element>
     static void share_as(const void* element, const sampler_core& core, const binding_facts& facts,
-                         const element_seeds* seeds, std::size_t count, pixel_values<cached_dimensions>& values) {
+                         const element_seeds& seeds, std::size_t count, pixel_values<cached_dimensions>& values) {
         core.share(*static_cast<const Element*>(element), facts, seeds, count, values);
     }
 

@@ -159,7 +159,7 @@ private:
 
     template <int Binding>
     void share(pixel_values<cached_dimensions>& values) const {
-        core_.share(detail::make_element<ast, ast.bindings[Binding].root, Binds...>(), facts[Binding], &seeds_[Binding],
+        core_.share(detail::make_element<ast, ast.bindings[Binding].root, Binds...>(), facts[Binding], seeds_[Binding],
                     cached_dimensions, values);
     }
 
@@ -167,7 +167,7 @@ private:
     auto evaluate(std::size_t i, const sample_state<cached_dimensions>& at) const {
         constexpr binding_facts f = facts[Binding];
         return core_.template evaluate<f.pair>(detail::make_element<ast, ast.bindings[Binding].root, Binds...>(),
-                                               f.dimension(i), f.scalar() ? &seeds_[Binding] : nullptr, at);
+                                               f.dimension(i), kept_seeds(f, seeds_[Binding]), at);
     }
 
     sampler_core core_;

@@ -128,6 +128,12 @@ struct binding_facts {
     constexpr bool scalar() const noexcept { return count == 1; }
 };
 
+/// The seeds a sampler keeps for a binding's elements: its `seeds` if it is scalar, else none
+/// (evaluate and share then derive each element's from its dimension).
+constexpr const element_seeds* kept_seeds(const binding_facts& f, const element_seeds& seeds) noexcept {
+    return f.scalar() ? &seeds : nullptr;
+}
+
 /// What a sample handle holds besides its sampler: its pixel's values, its sample number s, its
 /// composite index n and, in the pixel's first pass, n's bits below log2 spp.
 template <std::size_t Capacity>
@@ -176,17 +182,16 @@ public:
     }
 
     /// Keeps in p the shared parts of a binding's elements (of type Element) at its dimensions
-    /// below `count`, the ones p keeps, each from its seeds as evaluate finds them: the binding's
-    /// `seeds` if it is scalar, else derived. Pairs, and elements that are not pixel_sharing, keep
-    /// nothing.
+    /// below `count`, the ones p keeps, each from its seeds as evaluate finds them (kept_seeds).
+    /// Pairs, and elements that are not pixel_sharing, keep nothing.
     template <class Element, std::size_t Capacity>
-    void share(const Element& element, const binding_facts& f, const element_seeds* seeds, std::size_t count,
+    void share(const Element& element, const binding_facts& f, const element_seeds& seeds, std::size_t count,
                pixel_values<Capacity>& p) const {
         if constexpr (pixel_sharing<Element>) {
             if (f.pair) return;
             for (std::size_t i = 0; i < f.count && f.dimension(i) < count; ++i) {
                 const std::uint64_t d = f.dimension(i);
-                p.set_shared(d, pack_shared(element.shared(p.high(d), context(d, f.scalar() ? seeds : nullptr))));
+                p.set_shared(d, pack_shared(element.shared(p.high(d), context(d, kept_seeds(f, seeds)))));
             }
         }
     }
