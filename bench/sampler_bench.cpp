@@ -16,14 +16,23 @@ constexpr std::uint32_t side = 64;
 
 #define NILE_ONE_ELEMENT_SPEC(element) "sampler one { spp 16; dim 0 = " element " as e; }"
 
+/// The image's pixels in scanline order, over and over: one per benchmark iteration.
+template <class Sampler>
+auto next_pixel(const Sampler& s) {
+    return [&s, width = std::uint64_t{s.frame().width}, pixels = std::uint64_t{s.frame().width} * s.frame().height,
+            pixel = std::uint64_t{0}]() mutable {
+        const auto px = s.pixel(static_cast<std::uint32_t>(pixel % width), static_cast<std::uint32_t>(pixel / width));
+        pixel = pixel + 1 == pixels ? 0 : pixel + 1;
+        return px;
+    };
+}
+
 template <class Sampler, class Get>
 void per_sample(benchmark::State& state, const Sampler& s, Get get) {
-    const std::uint64_t width = s.frame().width, pixels = width * s.frame().height;
-    std::uint64_t pixel = 0;
+    auto next = next_pixel(s);
     for (auto _ : state) {
-        const auto px = s.pixel(static_cast<std::uint32_t>(pixel % width), static_cast<std::uint32_t>(pixel / width));
+        const auto px = next();
         for (std::uint64_t i = 0; i < 16; ++i) get(px.sample(i));
-        pixel = pixel + 1 == pixels ? 0 : pixel + 1;
     }
     state.SetItemsProcessed(state.iterations() * 16);
 }
@@ -94,13 +103,8 @@ BENCHMARK(dynamic_fig1)->Name("dynamic/fig1_composite")->Args({side, side})->Arg
 // elements' shared parts, the per-pixel work the figures above amortise over 16 samples.
 template <class Sampler>
 void per_pixel_handle(benchmark::State& state, const Sampler& s) {
-    const std::uint64_t width = s.frame().width, pixels = width * s.frame().height;
-    std::uint64_t pixel = 0;
-    for (auto _ : state) {
-        benchmark::DoNotOptimize(
-            s.pixel(static_cast<std::uint32_t>(pixel % width), static_cast<std::uint32_t>(pixel / width)));
-        pixel = pixel + 1 == pixels ? 0 : pixel + 1;
-    }
+    auto next = next_pixel(s);
+    for (auto _ : state) benchmark::DoNotOptimize(next());
 }
 void typed_fig1_pixel(benchmark::State& state) {
     per_pixel_handle(state, nile::sampler<nile::bench::fig1_spec>{nile::image{side, side}});
