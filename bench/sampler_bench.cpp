@@ -71,6 +71,13 @@ void typed_index_only(benchmark::State& state) {
 }
 BENCHMARK(typed_index_only)->Name("typed/index_only");
 
+// The film position alone, on top of the sample handle: its cost is the difference to index_only.
+void typed_film(benchmark::State& state) {
+    const nile::sampler<NILE_ONE_ELEMENT_SPEC("start")> s{nile::image{side, side}, 1};
+    per_sample(state, s, [](const auto& smp) { benchmark::DoNotOptimize(smp.film()); });
+}
+BENCHMARK(typed_film)->Name("typed/film");
+
 // The sequence's cost grows with the index's bytes (sequence/byte_tables.hpp), so the composite
 // runs at two image sizes: 64 x 64 (2-byte indices) and 1920 x 1080 (4-byte indices).
 void typed_fig1(benchmark::State& state) {

@@ -1,7 +1,7 @@
 // The Fig. 1 composite of bench/sampler_bench.cpp as a plain program, for counting instructions
 // (scripts/count-instructions): `fig1_parts PART PIXELS` renders PIXELS pixels of 16 samples of a
 // 64 x 64 image and takes, per sample, only PART: `handle` (the sample handle alone), `film`, one
-// subspace name, or `all` (the film and all eight subspaces, as the benchmark does). Counting two
+// subspace name, `index` (the composite index alone, the part of the handle the film reads), or `all` (the film and all eight subspaces, as the benchmark does). Counting two
 // pixel counts and subtracting cancels the start-up (spec tables, sequence tables).
 #include "../fig1_spec.hpp"
 #include "nile/sampler/sampler.hpp"
@@ -37,7 +37,7 @@ void subspace(const fig1::sample_handle& smp) {
 
 int main(int argc, char** argv) {
     if (argc != 3) {
-        std::fprintf(stderr, "usage: fig1_parts handle|film|a|b|c|d|e|time|g|h|all PIXELS\n");
+        std::fprintf(stderr, "usage: fig1_parts handle|index|film|a|b|c|d|e|time|g|h|all PIXELS\n");
         return 2;
     }
     const std::string_view part = argv[1];
@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
     const fig1 s{nile::image{64, 64}};
     // Each part is its own lambda, so that render is instantiated and inlined per part.
     if (part == "handle") render(s, pixels, [](const auto& smp) { keep(smp); });
+    else if (part == "index") render(s, pixels, [](const auto& smp) { keep(smp.index()); });
     else if (part == "film") render(s, pixels, [](const auto& smp) { keep(smp.film()); });
     else if (part == "a") render(s, pixels, [](const auto& smp) { subspace<"a">(smp); });
     else if (part == "b") render(s, pixels, [](const auto& smp) { subspace<"b">(smp); });

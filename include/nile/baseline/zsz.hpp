@@ -1,6 +1,7 @@
 // Baseline "zsz": Z-indexed SZ without elements. One global Z-index feeds every SZ dimension, and
 // each dimension gets a global fast Owen scramble (which keeps every net property), so each pixel
-// receives an aligned block: its pairs (2j, 2j+1) are (0,m,2)-nets.
+// receives an aligned block: its pairs (2j, 2j+1) are (0,m,2)-nets. Its film is the NILE samplers'
+// (pixel/film.hpp), so the two differ only in what lies past the film.
 #pragma once
 
 #include "nile/baseline/baseline.hpp"
@@ -27,7 +28,8 @@ public:
 
     film_fixed film(std::uint32_t x, std::uint32_t y, std::uint64_t s) const {
         const std::uint64_t n = zindex_.index(x, y, s);
-        return film_position(s & low_mask(zindex_.log2_spp()), zindex_.log2_spp(), film_jitter_key(film_seed_, n));
+        const int m = zindex_.log2_spp();
+        return film_position(s & low_mask(m), m, film_net_key(film_seed_, n >> m));
     }
 
 private:

@@ -17,9 +17,13 @@ constexpr std::uint32_t reverse_bits(std::uint32_t v) noexcept {
     return __builtin_bswap32(v);
 }
 
+/// The same swaps on a whole 64-bit word: one reversal of two packed 32-bit words costs what one
+/// 32-bit reversal does (the halves come back swapped).
 constexpr std::uint64_t reverse_bits(std::uint64_t v) noexcept {
-    return (std::uint64_t{reverse_bits(static_cast<std::uint32_t>(v))} << 32) |
-           reverse_bits(static_cast<std::uint32_t>(v >> 32));
+    v = ((v >> 1) & 0x5555555555555555ull) | ((v & 0x5555555555555555ull) << 1);
+    v = ((v >> 2) & 0x3333333333333333ull) | ((v & 0x3333333333333333ull) << 2);
+    v = ((v >> 4) & 0x0f0f0f0f0f0f0f0full) | ((v & 0x0f0f0f0f0f0f0f0full) << 4);
+    return __builtin_bswap64(v);
 }
 
 /// Inserts a zero bit above every bit of a 32-bit value.
@@ -44,15 +48,29 @@ constexpr std::uint32_t compact_bits(std::uint64_t v) noexcept {
     return static_cast<std::uint32_t>(v);
 }
 
-/// The outer shuffle of a 32-bit word: its low half, in order, to the even bits and its high half
-/// to the odd bits (four delta swaps, Hacker's Delight §7-2), cheaper than two spread_bits.
-constexpr std::uint32_t outer_shuffle(std::uint32_t v) noexcept {
+namespace detail {
+/// Delta swap `step` of the outer shuffle (Hacker's Delight §7-2): exchanges the bits under the
+/// mask with those 2^step above them. Each swap is its own inverse.
+constexpr std::uint32_t shuffle_swap(std::uint32_t v, int step) noexcept {
     constexpr std::uint32_t masks[4] = {0x22222222u, 0x0c0c0c0cu, 0x00f000f0u, 0x0000ff00u};
-    for (int step = 3; step >= 0; --step) {
-        const int shift = 1 << step;
-        const std::uint32_t t = (v ^ (v >> shift)) & masks[step];
-        v ^= t ^ (t << shift);
-    }
+    const int shift = 1 << step;
+    const std::uint32_t t = (v ^ (v >> shift)) & masks[step];
+    return v ^ t ^ (t << shift);
+}
+} // namespace detail
+
+/// The outer shuffle of a 32-bit word: its low half, in order, to the even bits and its high half
+/// to the odd bits (four delta swaps), cheaper than two spread_bits.
+constexpr std::uint32_t outer_shuffle(std::uint32_t v) noexcept {
+    for (int step = 3; step >= 0; --step) v = detail::shuffle_swap(v, step);
+    return v;
+}
+
+/// The inverse of outer_shuffle: the even bits, in order, to the low half and the odd bits to the
+/// high half (the same swaps in the opposite order). Of a Morton code below 2^32 it gives
+/// x | y << 16 in one pass, where morton_decode compacts each axis on its own.
+constexpr std::uint32_t outer_unshuffle(std::uint32_t v) noexcept {
+    for (int step = 0; step <= 3; ++step) v = detail::shuffle_swap(v, step);
     return v;
 }
 

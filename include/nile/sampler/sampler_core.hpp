@@ -161,7 +161,7 @@ public:
 
     value2 film(std::uint64_t s, std::uint64_t n) const noexcept {
         const int m = zindex_.log2_spp();
-        const film_fixed f = film_position(s & low_mask(m), m, film_jitter_key(film_seed_, n));
+        const film_fixed f = film_position(s & low_mask(m), m, film_net_key(film_seed_, n >> m));
         return to_value(fixed2{f.x, f.y});
     }
 

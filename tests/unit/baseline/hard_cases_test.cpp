@@ -142,7 +142,7 @@ TEST(HardCases, GlobalSobolLargestImageIndicesBeyondTwoToThe32) {
 
 // spp 2^20, the largest design spp, in one corner pixel of the largest image: the Z-index gives the
 // pixel one aligned block of 2^20 codes, so the pair (254, 255) is a (0,20,2)-net and the film hits
-// each of the 2^10 x 2^10 subpixel cells once. (The baseline's values are these SZ values under a
+// each of the 2^10 x 2^10 subpixel cells once, as the point of a (0,20,2)-net. (The baseline's values are these SZ values under a
 // fast Owen scramble per dimension, which keeps nets; checked on the first 1024 samples.)
 TEST(HardCases, ZszLargestSppInTheCornerOfTheLargestImage) {
     constexpr std::uint64_t spp = std::uint64_t{1} << 20;
@@ -154,11 +154,12 @@ TEST(HardCases, ZszLargestSppInTheCornerOfTheLargestImage) {
     for (std::uint64_t s = 0; s < spp; ++s) {
         const std::uint64_t n = z.index(key, s);
         pair.push_back({nile::sz_sample(n, 254), nile::sz_sample(n, 255)});
-        const auto f = nile::film_position(s, 20, n);
+        const auto f = nile::film_position(s, 20, nile::film_net_key(nile::film_seed(8), n >> 20));
         film.push_back({f.x, f.y});
     }
     EXPECT_TRUE(is_dyadic_02_net(pair, 20));
     EXPECT_TRUE(is_stratified_2d(film, 10, 10));
+    EXPECT_TRUE(is_dyadic_02_net(film, 20));
     for (std::uint64_t s = 0; s < 1024; ++s)
         for (int d : {254, 255}) {
             const nile::fast_owen_scrambler scramble{static_cast<std::uint32_t>(nile::derive_seed(8, static_cast<std::uint64_t>(d)))};

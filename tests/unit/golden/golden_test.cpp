@@ -112,7 +112,7 @@ TEST(Golden, ZIndexFilmAndHashes) {
     std::vector<std::uint32_t> film;
     for (int m : g::film_log2_spp)
         for (std::uint64_t s = 0; s < (std::uint64_t{1} << m); ++s) {
-            const auto f = nile::film_position(s, m, nile::hash_combine(g::seed, s));
+            const auto f = nile::film_position(s, m, nile::film_net_key(g::seed, static_cast<std::uint64_t>(m)));
             film.push_back(f.x);
             film.push_back(f.y);
         }

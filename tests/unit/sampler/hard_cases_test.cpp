@@ -20,20 +20,9 @@
 
 namespace {
 
+using nile::test::fixed_of;
 using nile::test::is_stratified_1d;
 using nile::test::is_stratified_2d;
-
-/// A float of [0, 1) back in 32-bit fixed point: exact, the float keeps the top 24 bits (DESIGN
-/// §5).
-std::uint32_t fixed_of(float v) {
-    return static_cast<std::uint32_t>(static_cast<double>(v) * 0x1p32);
-}
-std::uint32_t fixed_of(nile::value1 v) {
-    return fixed_of(v.x);
-}
-std::array<std::uint32_t, 2> fixed_of(nile::value2 v) {
-    return {fixed_of(v.x), fixed_of(v.y)};
-}
 
 void expect_in_unit_square(nile::value2 v) {
     EXPECT_GE(v.x, 0.0f);
@@ -159,7 +148,8 @@ TEST(SamplerHardCases, OneSamplePerPixelStratifiesAlignedBlocks) {
 
 TEST(SamplerHardCases, TwoToTheTwentySamplesPerPixel) {
     // The largest design spp (m = 20): one pixel's 2^20 samples hit each of the 1024 × 1024 cells
-    // of `a` and of the film once, and each of the 2^20 intervals of `t` once.
+    // of `a` and of the film once (the film as a (0,20,2)-net), and each of the 2^20 intervals of
+    // `t` once.
     constexpr std::uint64_t spp = std::uint64_t{1} << 20;
     const nile::image img{5, 3};
     const extremes typed{img, 8, nile::samples_per_pixel{spp}};
@@ -180,6 +170,7 @@ TEST(SamplerHardCases, TwoToTheTwentySamplesPerPixel) {
     }
     EXPECT_TRUE(is_stratified_2d(a, 10, 10));
     EXPECT_TRUE(is_stratified_2d(film, 10, 10));
+    EXPECT_TRUE(nile::test::is_dyadic_02_net(film, 20));
     EXPECT_TRUE(is_stratified_1d(t, 20));
     expect_typed_equals_dynamic(typed, dynamic, 4, 2, 0, 100);
     expect_typed_equals_dynamic(typed, dynamic, 4, 2, spp - 50, 100); // across the pass border
@@ -216,6 +207,7 @@ TEST(SamplerHardCases, OddLogTwoSppFollowsTheOddLevelRule) {
                 }
                 EXPECT_TRUE(is_stratified_1d(t, m)) << x << "," << y;
                 EXPECT_TRUE(is_stratified_2d(film, k + 1, k)) << x << "," << y;
+                EXPECT_TRUE(nile::test::is_dyadic_02_net(film, m)) << x << "," << y;
                 expect_typed_equals_dynamic(typed, dynamic, x, y, 0, 2 * spp);
             }
     }
