@@ -84,8 +84,8 @@ BENCHMARK_TEMPLATE(sample_pixel, nile::element::start);
 BENCHMARK_TEMPLATE(sample_pixel, start_exact);
 BENCHMARK_TEMPLATE(sample_pixel, nile::element::start1);
 BENCHMARK_TEMPLATE(sample_pixel, start1_exact);
-BENCHMARK_TEMPLATE(sample_pixel, nile::element::triangle);
-BENCHMARK_TEMPLATE(sample_pixel, nile::element::disc);
+BENCHMARK_TEMPLATE(sample_pixel, nile::element::triangle<>);
+BENCHMARK_TEMPLATE(sample_pixel, nile::element::disc<>);
 BENCHMARK(sample_pixel_with_index);
 
 } // namespace

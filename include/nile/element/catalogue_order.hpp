@@ -37,8 +37,8 @@ struct catalogue_order {
         {"cmj", first_order_violation<element::cmj<>>()},
         {"bn", first_order_violation<element::bn<>>()},
         {"whitenet", first_order_violation<element::whitenet<>>()},
-        {"triangle", first_order_violation<element::triangle>()},
-        {"disc", first_order_violation<element::disc>()},
+        {"triangle", first_order_violation<element::triangle<>>()},
+        {"disc", first_order_violation<element::disc<>>()},
         {"o2", first_order_violation<element::o2>()},
         {"sobol2", first_order_violation<element::sobol2>()},
     };

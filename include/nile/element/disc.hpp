@@ -1,8 +1,9 @@
 // disc (DESIGN §4; paper §4.5; Shirley and Chiu 1997 with Franz's fix of the second wedge, the
-// form of pbrt-v4's SampleUniformDiskConcentric; notes/elements.md §5.4): StART in the square,
-// then the concentric map, which is area-preserving and sends each square "ring" max(|a|, |b|) = r
-// to the circle of radius r and each quadrant of the square to a quarter disc. Every square slice
-// thus maps to a disc slice of the same area, and static interval order carries over.
+// form of pbrt-v4's SampleUniformDiskConcentric; notes/elements.md §5.4): a square sample from the
+// base element (StART or CMJ), then the concentric map, which is area-preserving and sends each
+// square "ring" max(|a|, |b|) = r to the circle of radius r and each quadrant of the square to a
+// quarter disc. Every square slice thus maps to a disc slice of the same area, and static interval
+// order carries over.
 //
 // The map is computed in integer arithmetic (DESIGN §7): the only float operations are an exact
 // integer conversion and a multiplication by a power of two, so there is nothing to contract and
@@ -11,6 +12,7 @@
 #pragma once
 
 #include "nile/element/element.hpp"
+#include "nile/element/square_map.hpp"
 #include "nile/element/start.hpp"
 
 #include <array>
@@ -86,15 +88,9 @@ constexpr value2 concentric_disc(fixed2 p) noexcept {
     return {p.x >= half ? fx : -fx, p.y >= half ? fy : -fy};
 }
 
-/// StART in the square (16 scrambled base-4 digits, hashed jitter below them), then the
-/// concentric map.
-struct disc {
-    static constexpr int digit_base = 4;
-    static constexpr order_proof order = order_proof::by_construction;
-
-    constexpr value2 sample(std::uint32_t v, const element_context& c) const noexcept {
-        return concentric_disc(start{}.sample(v, c));
-    }
-};
+/// A square sample from its base (DESIGN §4's `base`: StART, 16 scrambled base-4 digits with a
+/// hashed jitter below them, or CMJ, a (0,m,2)-net per pixel), then the concentric map.
+template <class Base = start>
+using disc = square_map<Base, concentric_disc>;
 
 } // namespace nile::element

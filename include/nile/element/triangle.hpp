@@ -1,11 +1,13 @@
 // triangle (DESIGN §4; paper §4.5; Basu and Owen, "Low discrepancy constructions in the triangle",
-// 2015; notes/elements.md §5.3): StART digits read as a path in the Basu–Owen subdivision, where
-// each triangle has 4 congruent children: its three corners and the inverted middle one. Each
-// digit picks a child, so the tree of V's intervals maps onto the tree of sub-triangles with the
-// same bijective nesting as the square's quadrants, and static interval order carries over.
+// 2015; notes/elements.md §5.3): the base element's digits (StART or CMJ) read as a path in the
+// Basu–Owen subdivision, where each triangle has 4 congruent children: its three corners and the
+// inverted middle one. Each digit picks a child, so the tree of V's intervals maps onto the tree of
+// sub-triangles with the same bijective nesting as the square's quadrants, and static interval
+// order carries over.
 #pragma once
 
 #include "nile/element/element.hpp"
+#include "nile/element/square_map.hpp"
 #include "nile/element/start.hpp"
 
 #include <cstdint>
@@ -42,15 +44,9 @@ constexpr value2 basu_owen_point(fixed2 p) noexcept {
             static_cast<float>(coordinate(y) + quarter_side) * 0x1p-24f};
 }
 
-/// StART in the square (16 scrambled digits, then the hashed jitter bits as 6 more digits), read
-/// as a Basu–Owen path.
-struct triangle {
-    static constexpr int digit_base = 4;
-    static constexpr order_proof order = order_proof::by_construction;
-
-    constexpr value2 sample(std::uint32_t v, const element_context& c) const noexcept {
-        return basu_owen_point(start{}.sample(v, c));
-    }
-};
+/// A square sample from its base (DESIGN §4's `base`: StART or CMJ; 16 scrambled digits, then the
+/// hashed jitter bits as 6 more digits), read as a Basu–Owen path.
+template <class Base = start>
+using triangle = square_map<Base, basu_owen_point>;
 
 } // namespace nile::element

@@ -78,8 +78,11 @@ auto visit_dynamic_element(const spec::spec_ast& ast, std::uint16_t node, F&& f)
         if (all_start({role::jitter})) return f(element::whitenet<>{points, parameter("seed")});
         return f(element::whitenet<dynamic_provider>{points, parameter("seed"), provider(role::jitter)});
     }
-    if (kind == "triangle") return f(element::triangle{});
-    if (kind == "disc") return f(element::disc{});
+    if (kind == "triangle" || kind == "disc") {
+        const bool cmj_base = spec::detail::choice_parameter(ast, node, "base") == "cmj";
+        if (kind == "triangle") return cmj_base ? f(element::triangle<element::cmj<>>{}) : f(element::triangle<>{});
+        return cmj_base ? f(element::disc<element::cmj<>>{}) : f(element::disc<>{});
+    }
     if (kind == "o2") return f(element::o2{parameter("seed")});
     if (kind == "sobol2") return f(element::sobol2{});
     throw std::invalid_argument("nile: element '" + std::string{kind} + "' has no implementation in this build");

@@ -71,6 +71,15 @@ constexpr auto find_bind() {
     });
 }
 
+/// The square element a disc or triangle maps: its `base` parameter, with default providers.
+template <const spec::spec_ast& Ast, std::uint16_t Node>
+constexpr auto make_square_base() {
+    if constexpr (spec::detail::choice_parameter(Ast, Node, "base") == "cmj")
+        return element::cmj<>{};
+    else
+        return element::start{};
+}
+
 // Parameters go through constexpr locals: a get builds its element in place, so a lookup by name
 // left to run time would run in every get (it once cost the Fig. 1 composite about 20 %).
 template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
@@ -107,10 +116,12 @@ constexpr auto make_element() {
         constexpr auto points = static_cast<std::uint32_t>(integer_parameter(Ast, Node, "points"));
         constexpr std::uint64_t seed = integer_parameter(Ast, Node, "seed");
         return element::whitenet<decltype(jitter)>{points, seed, jitter};
-    } else if constexpr (kind == "triangle") {
-        return element::triangle{};
-    } else if constexpr (kind == "disc") {
-        return element::disc{};
+    } else if constexpr (kind == "triangle" || kind == "disc") {
+        constexpr auto base = make_square_base<Ast, Node>();
+        if constexpr (kind == "triangle")
+            return element::triangle<std::remove_const_t<decltype(base)>>{{}, base};
+        else
+            return element::disc<std::remove_const_t<decltype(base)>>{{}, base};
     } else if constexpr (kind == "o2") {
         constexpr std::uint64_t seed = integer_parameter(Ast, Node, "seed");
         return element::o2{seed};

@@ -90,6 +90,15 @@ namespace detail {
     return find_param(*find_by_name(elements, ast.elements[index].kind.view()), key)->fallback;
 }
 
+/// Choice parameter `key` of catalogue element node `index`: the spec's identifier, else the
+/// registry's default choice.
+[[nodiscard]] constexpr std::string_view choice_parameter(const spec_ast& ast, std::size_t index,
+                                                         std::string_view key) noexcept {
+    if (const value* v = given_parameter(ast, index, key)) return v->word.view();
+    const parameter_info& p = *find_param(*find_by_name(elements, ast.elements[index].kind.view()), key);
+    return p.choices[p.fallback];
+}
+
 /// An element's order digits in its own base: m bits, or ceil(m/2) base-4 digits (a half digit
 /// at odd m still occupies a digit).
 [[nodiscard]] constexpr unsigned order_digits(const element_info& e, const check_context& ctx) noexcept {
@@ -102,6 +111,8 @@ namespace detail {
     case design_rule::none: return 0;
     case design_rule::order_digit_count: return order_digits(e, ctx);
     case design_rule::log4_of_param: break;
+    case design_rule::of_base:
+        return design_digits(ast, index, *find_by_name(elements, choice_parameter(ast, index, e.params[e.design_param].name)), ctx);
     }
     const parameter_info& p = e.params[e.design_param];
     const value* given = given_parameter(ast, index, p.name);

@@ -24,7 +24,7 @@ struct parameter_info {
     value_type type = value_type::integer;
     std::uint64_t min = 0;
     std::uint64_t max = ~std::uint64_t{0};
-    std::uint64_t fallback = 0;   // the default of an integer
+    std::uint64_t fallback = 0;   // the default of an integer; of a choice, its index
     bool defaults_to_spp = false; // the default is the sampler's spp (whitenet's points)
     std::string_view choices[2]{};
 };
@@ -61,7 +61,9 @@ enum class binds : std::uint8_t { dim, pair, both };
 enum class design_rule : std::uint8_t {
     none,             // no design digits
     log4_of_param,    // log4 of parameter `design_param` (bn's resolution, whitenet's points)
-    order_digit_count // as many as the order digits (cmj's code digits)
+    order_digit_count, // as many as the order digits (cmj's code digits)
+    of_base            // those of the square element parameter `design_param` names (disc's and
+                       // triangle's base: none for start, cmj's code digits for cmj)
 };
 
 struct element_info {
@@ -91,6 +93,8 @@ inline constexpr std::uint8_t roles(std::initializer_list<role> rs) noexcept {
     return m;
 }
 inline constexpr parameter_info seed_param{"seed", value_type::integer, 0, ~std::uint64_t{0}, 0, false, {}};
+/// The square element a disc or triangle maps (fallback: the index of the default choice).
+inline constexpr parameter_info base_param{"base", value_type::choice, 0, 0, 0, false, {"start", "cmj"}};
 } // namespace detail
 
 // The catalogue of DESIGN §4. o2 and sobol2 may not act as providers: o2 needs V unscrambled and
@@ -106,8 +110,8 @@ inline constexpr element_info elements[] = {
      {{"resolution", value_type::power_of_four, 4, std::uint64_t{1} << 16, 16, false, {}}}, 1},
     {"whitenet", binds::dim, 4, 16, design_rule::log4_of_param, 0, detail::roles({role::jitter}), true,
      {{"points", value_type::power_of_four, 1, max_spp, 0, true, {}}, detail::seed_param}, 2},
-    {"triangle", binds::dim, 4, 16, design_rule::none, 0, 0, true, {}, 0, false},
-    {"disc", binds::dim, 4, 16, design_rule::none, 0, 0, true, {}, 0, false},
+    {"triangle", binds::dim, 4, 16, design_rule::of_base, 0, 0, true, {detail::base_param}, 1, false},
+    {"disc", binds::dim, 4, 16, design_rule::of_base, 0, 0, true, {detail::base_param}, 1, false},
     {"o2", binds::both, 2, 32, design_rule::none, 0, 0, false, {detail::seed_param}, 1},
     {"sobol2", binds::dim, 4, 16, design_rule::none, 0, 0, false, {}, 0},
 };

@@ -1,3 +1,4 @@
+#include "nile/element/cmj.hpp"
 #include "nile/element/disc.hpp"
 
 #include "support/element_harness.hpp"
@@ -13,7 +14,9 @@
 
 namespace {
 
-static_assert(nile::dim_element<nile::element::disc>);
+static_assert(nile::dim_element<nile::element::disc<>>);
+static_assert(nile::pixel_sharing<nile::element::disc<nile::element::cmj<>>>); // CMJ's code, once per pixel
+static_assert(!nile::pixel_sharing<nile::element::disc<>>);
 
 constexpr std::uint32_t half = 0x80000000u;
 
@@ -94,7 +97,7 @@ TEST(Disc, PixelsAndBlocksHitEverySquareCellOfTheirLevel) {
             std::array<std::size_t, 4> quarters{};
             for (std::uint32_t v : nile::test::block_v(z, 8, 8, side, 7)) {
                 const auto square = nile::element::start{}.sample(v, c);
-                const auto d = nile::element::disc{}.sample(v, c);
+                const auto d = nile::element::disc<>{}.sample(v, c);
                 ASSERT_EQ(d, nile::element::concentric_disc(square));
                 cells.push_back({square.x, square.y});
                 ++quarters[(d.x < 0.0f ? 0u : 2u) + (d.y < 0.0f ? 0u : 1u)];
@@ -107,6 +110,29 @@ TEST(Disc, PixelsAndBlocksHitEverySquareCellOfTheirLevel) {
     }
 }
 
+// The CMJ base (DESIGN §4's `base`): the disc is the concentric image of the CMJ sample at the same
+// dimension and seed, with the pixel's code shared or not, and a pixel's CMJ squares form a
+// (0,m,2)-net, so every elementary box's image holds one of the pixel's disc samples.
+TEST(Disc, ACmjBaseGivesThePixelTheImageOfANet) {
+    const nile::element::disc<nile::element::cmj<>> disc{};
+    const nile::element::cmj<> cmj{};
+    for (int m : {0, 1, 2, 3, 4, 5, 6, 8}) {
+        const nile::zindex z{nile::image{8, 8}, std::uint64_t{1} << m, 3};
+        const nile::element_context c{m, nile::derive_seed(3, 2)};
+        for (std::uint32_t p = 0; p < 64; ++p) {
+            const auto vs = nile::test::pixel_v(z, p % 8, p / 8, 2);
+            std::vector<std::array<std::uint32_t, 2>> squares;
+            for (std::uint32_t v : vs) {
+                const nile::fixed2 square = cmj.sample(v, c);
+                ASSERT_EQ(disc.sample(v, c), nile::element::concentric_disc(square));
+                ASSERT_EQ(disc.sample(v, c, disc.shared(vs[0], c)), disc.sample(v, c));
+                squares.push_back({square.x, square.y});
+            }
+            ASSERT_TRUE(nile::test::is_dyadic_02_net(squares, m)) << "m " << m << ", pixel " << p;
+        }
+    }
+}
+
 // P5 on the square cells whose images the disc's slices are: every V the check reads must give the
 // disc point that is the concentric image of that square point, so the check is of the disc's own
 // map and fails if the disc stops being the image of an ordered square.
@@ -115,7 +141,7 @@ TEST(Disc, StaticIntervalOrderAtEveryLevel) {
     std::uint64_t not_the_image = 0;
     const auto square_digits = [&](std::uint32_t v) {
         const nile::fixed2 square = nile::element::start{}.sample(v, c);
-        if (nile::element::disc{}.sample(v, c) != nile::element::concentric_disc(square)) ++not_the_image;
+        if (nile::element::disc<>{}.sample(v, c) != nile::element::concentric_disc(square)) ++not_the_image;
         return nile::interleave(square);
     };
     EXPECT_EQ(nile::test::first_static_order_failure(square_digits), "");

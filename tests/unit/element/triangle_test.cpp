@@ -1,3 +1,4 @@
+#include "nile/element/cmj.hpp"
 #include "nile/element/triangle.hpp"
 
 #include "support/element_harness.hpp"
@@ -13,7 +14,7 @@
 
 namespace {
 
-static_assert(nile::dim_element<nile::element::triangle>);
+static_assert(nile::dim_element<nile::element::triangle<>>);
 
 constexpr int levels = 22; // the depth basu_owen_point follows
 
@@ -82,10 +83,13 @@ TEST(Triangle, TheBasuOwenPointFollowsItsSquarePointsPath) {
     }
 }
 
+/// The square points whose paths the triangle's samples of `vs` follow, found from the samples'
+/// geometry alone.
+template <class Triangle = nile::element::triangle<>>
 std::vector<std::array<std::uint32_t, 2>> path_points(const std::vector<std::uint32_t>& vs, const nile::element_context& c) {
     std::vector<std::array<std::uint32_t, 2>> points;
     for (std::uint32_t v : vs) {
-        const auto p = nile::deinterleave(path_word(nile::element::triangle{}.sample(v, c)));
+        const auto p = nile::deinterleave(path_word(Triangle{}.sample(v, c)));
         points.push_back({p.x, p.y});
     }
     return points;
@@ -100,10 +104,28 @@ TEST(Triangle, PixelsAndBlocksHitEverySubTriangleOfTheirLevel) {
     EXPECT_EQ(nile::test::first_block_failure({.z_seed = 6, .x0 = 0, .y0 = 8, .dim = 6}, holds), "");
 }
 
+// The CMJ base (DESIGN §4's `base`): a pixel's samples follow the paths of a (0,m,2)-net, so every
+// elementary box's image under the Basu–Owen map (its union of sub-triangles) holds one of them;
+// and the triangle is the map of the CMJ sample at the same dimension and seed.
+TEST(Triangle, ACmjBaseGivesThePixelTheImageOfANet) {
+    using cmj_triangle = nile::element::triangle<nile::element::cmj<>>;
+    static_assert(nile::pixel_sharing<cmj_triangle>);
+    for (int m : {0, 1, 2, 3, 4, 5, 6, 8}) {
+        const nile::zindex z{nile::image{8, 8}, std::uint64_t{1} << m, 4};
+        const nile::element_context c{m, nile::derive_seed(4, 5)};
+        for (std::uint32_t p = 0; p < 64; ++p) {
+            const auto vs = nile::test::pixel_v(z, p % 8, p / 8, 5);
+            for (std::uint32_t v : vs)
+                ASSERT_EQ(cmj_triangle{}.sample(v, c), nile::element::basu_owen_point(nile::element::cmj<>{}.sample(v, c)));
+            ASSERT_TRUE(nile::test::is_dyadic_02_net(path_points<cmj_triangle>(vs, c), m)) << "m " << m << ", pixel " << p;
+        }
+    }
+}
+
 // P5: through the geometric descent, the tree of V's intervals maps onto the tree of
 // sub-triangles (odd levels: pairs of children) at every level of the 16 digits.
 TEST(Triangle, StaticIntervalOrderAtEveryLevel) {
-    const nile::element::triangle e;
+    const nile::element::triangle<> e;
     const nile::element_context c{4, nile::derive_seed(8, 6)};
     EXPECT_EQ(nile::test::first_static_order_failure([&](std::uint32_t v) { return path_word(e.sample(v, c)); }), "");
 }
@@ -112,7 +134,7 @@ TEST(Triangle, StaticIntervalOrderAtEveryLevel) {
 // the sample lies strictly inside its sub-triangles (descend checks b0, b1 > 0, b0 + b1 < 1 and
 // every edge), and the third barycentric, computed in float, is positive.
 TEST(Triangle, SamplesStayInsideTheTriangle) {
-    const nile::element::triangle e;
+    const nile::element::triangle<> e;
     for (std::uint64_t seed = 0; seed < 32; ++seed) {
         const nile::element_context c{static_cast<int>(seed % 9), nile::derive_seed(seed, 6)};
         for (int level = 0; level <= 32; ++level) {

@@ -70,7 +70,12 @@ TEST(Check, EachErrorKindAtItsToken) {
         {"dim 7 = start as d2; dims 0..3 = start;", errc::duplicate_subspace, {2, 22}},
         {"pairs 0..3 = o2; dim 4 = start as d2;", errc::duplicate_subspace, {2, 35}},
         {"dim 0 = start as film;", errc::reserved_subspace, {2, 18}},
+        {"dim 0 = disc(base = bn);", errc::bad_value, {2, 21}},
+        {"dim 0 = triangle(base = 4);", errc::bad_value, {2, 25}},
+        {"dim 0 = disc(bias = cmj);", errc::unknown_parameter, {2, 14}},
         {"spp 1048576; dim 0 = cmj;", errc::bit_budget_exceeded, {2, 14}},
+        {"spp 1048576; dim 0 = disc(base = cmj);", errc::bit_budget_exceeded, {2, 14}},
+        {"spp 262144; dim 0 = triangle(base = cmj);", errc::bit_budget_exceeded, {2, 13}},
         {"spp 1048576; dim 0 = whitenet;", errc::bit_budget_exceeded, {2, 14}},
         {"spp 4096; dim 0 = bn(resolution = 16384) { jitter = bn(resolution = 256); };",
          errc::bit_budget_exceeded, {2, 11}},
@@ -87,6 +92,12 @@ TEST(Check, NamesThatAreNotErrors) {
     EXPECT_TRUE(first_error(with("dims 0..3 = start; dim 4 = start as d04;")).code == errc::none);
     EXPECT_TRUE(first_error(with("dim 0 = start as films; dim 1 = start as Film;")).code == errc::none);
     EXPECT_TRUE(first_error(with("dim 0 = o2; dims 2..5 = o2;")).code == errc::none); // o2 binds both ways
+}
+
+// A disc or triangle takes its base's bit budget: CMJ's code digits count, StART has none.
+TEST(Check, ABaseBringsItsDesignDigits) {
+    EXPECT_TRUE(first_error(with("spp 65536; dim 0 = disc(base = cmj); dim 1 = triangle(base = cmj);")).code == errc::none);
+    EXPECT_TRUE(first_error(with("spp 1048576; dim 0 = disc(base = start); dim 1 = triangle;")).code == errc::none);
 }
 
 TEST(Check, SamplerNamesThatAreCppKeywords) {
