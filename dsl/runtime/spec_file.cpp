@@ -14,14 +14,15 @@ std::string format_diagnostic(std::string_view file, std::string_view text, cons
 }
 
 std::string format_diagnostic(std::string_view file, std::string_view text, spec::location at,
-                              std::string_view message) {
+                              std::string_view message, severity level) {
+    const std::string_view label = level == severity::warning ? ": warning: " : ": error: ";
     std::ostringstream out;
     out << file;
     if (at.line == 0) {
-        out << ": error: " << message << '\n';
+        out << label << message << '\n';
         return out.str();
     }
-    out << ':' << at.line << ':' << at.column << ": error: " << message << '\n';
+    out << ':' << at.line << ':' << at.column << label << message << '\n';
     std::size_t start = 0;
     for (std::uint32_t line = 1; line < at.line && start < text.size(); ++line) {
         const std::size_t nl = text.find('\n', start);

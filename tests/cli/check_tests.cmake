@@ -37,3 +37,32 @@ nile_cli_test(check.missing_file EXIT 1
 nile_cli_test(check.no_files EXIT 2 STDERR "files is required" STDOUT "^$" ARGS check)
 nile_cli_test(check.unknown_option EXIT 2 STDERR "--bogus"
   ARGS check --bogus examples/specs/fig1.nile)
+
+# --lint (DESIGN §3, §8): a warning per two subspaces on a pair of dimensions with t >= m/2 at
+# m = max(log2 spp, 8), at the later binding; the exit status stays the check's.
+nile_cli_test(check.lint_cross_band EXIT 0
+  STDOUT "^tests/cli/specs/lint_cross_band\\.nile: ok\n$"
+  STDERR "^tests/cli/specs/lint_cross_band\\.nile:5:3: warning: subspaces 'bsdf' \\(SZ dimension 1\\) and 'light' \\(SZ dimension 17\\) form a 2D net with t = 7 at m = 8\n  dim 17 = start as light;\n  \\^\n$"
+  ARGS check --lint tests/cli/specs/lint_cross_band.nile)
+nile_cli_test(check.lint_array_across_bands EXIT 0
+  STDERR "^tests/cli/specs/lint_array_across_bands\\.nile:4:3: warning: subspaces 'path\\[0\\]' \\(SZ dimension 4\\) and 'path\\[16\\]' \\(SZ dimension 20\\) form a 2D net with t = 7 at m = 8\n  dims 4\\.\\.20 = start1 as path;\n  \\^\n$"
+  ARGS check --lint tests/cli/specs/lint_array_across_bands.nile)
+nile_cli_test(check.lint_one_band_is_silent EXIT 0
+  STDOUT "^tests/cli/specs/lint_one_band\\.nile: ok\n$" STDERR "^$"
+  ARGS check --lint tests/cli/specs/lint_one_band.nile)
+nile_cli_test(check.without_lint_is_silent EXIT 0
+  STDOUT "^tests/cli/specs/lint_cross_band\\.nile: ok\n$" STDERR "^$"
+  ARGS check tests/cli/specs/lint_cross_band.nile)
+# The lint never turns a valid spec into an error (fig1 alone draws 26 warnings), and it leaves
+# a bad spec's error and status as they were.
+nile_cli_test(check.lint_keeps_every_example_valid EXIT 0
+  STDOUT "examples/specs/tutorial\\.nile: ok\n" STDERR "examples/specs/fig1\\.nile:18:3: warning: " LINES ${check_example_count}
+  ARGS check --lint ${check_examples})
+nile_cli_test(check.lint_keeps_errors EXIT 1
+  STDOUT "^examples/specs/o2_pairs\\.nile: ok\n$"
+  STDERR "tests/specs/invalid/bad_value\\.nile:3:7: error: bad value\n"
+  ARGS check --lint tests/specs/invalid/bad_value.nile examples/specs/o2_pairs.nile)
+# With sequence sobol the lint reads the Sobol' matrices.
+nile_cli_test(check.lint_sobol EXIT 0
+  STDERR "^tests/cli/specs/lint_sobol\\.nile:6:3: warning: subspaces 'a' \\(Sobol' dimension 2\\) and 'b' \\(Sobol' dimension 8\\) form a 2D net with t = 4 at m = 8\n  dim 8 = start as b;\n  \\^\n$"
+  ARGS check --lint tests/cli/specs/lint_sobol.nile)

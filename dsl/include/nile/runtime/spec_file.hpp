@@ -1,5 +1,5 @@
 // Reading spec files with compiler-style diagnostics (DESIGN §6, §8): `FILE:LINE:COL: error:
-// MESSAGE`, then the source line and a caret under the offending byte.
+// MESSAGE` (or `warning:`), then the source line and a caret under the offending byte.
 #pragma once
 
 #include "nile/runtime/spec_error.hpp"
@@ -15,10 +15,13 @@ namespace nile::runtime {
 /// The three-line message for `err` in `text` (one line when err has no position).
 [[nodiscard]] std::string format_diagnostic(std::string_view file, std::string_view text, const spec::error& err);
 
+enum class severity { error, warning };
+
 /// The same for a message of the caller's at `at` (for problems outside the language, such as a
-/// sampler name that does not match the header `nile compile` is asked for).
+/// sampler name that does not match the header `nile compile` is asked for, and for the lint's
+/// warnings).
 [[nodiscard]] std::string format_diagnostic(std::string_view file, std::string_view text, spec::location at,
-                                            std::string_view message);
+                                            std::string_view message, severity level = severity::error);
 
 /// Parses `text` (named `file` in messages) with the X3 parser; throws spec_error on a bad spec.
 [[nodiscard]] spec::spec_ast parse_spec_or_throw(std::string_view text, const std::string& file);

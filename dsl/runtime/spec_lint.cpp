@@ -1,0 +1,89 @@
+// The lint of DESIGN §3: t-values of the spec's dimension pairs, from the sequence's matrices.
+#include "nile/runtime/spec_lint.hpp"
+
+#include "nile/core/gf2_pair_t_value.hpp"
+#include "nile/runtime/spec_file.hpp"
+#include "nile/sampler/dynamic_sampler.hpp"
+#include "nile/sampler/layout.hpp"
+#include "nile/sequence/sobol.hpp"
+#include "nile/sequence/sz.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+
+namespace nile::runtime {
+
+namespace {
+
+struct placed_subspace {
+    std::string label;
+    spec::location at;              // its binding's start
+    std::vector<std::uint64_t> dims; // one, or two for a pair element
+};
+
+std::vector<placed_subspace> placed_subspaces(const spec::spec_ast& ast) {
+    std::vector<placed_subspace> out;
+    for (const subspace_entry& s : list_subspaces(ast)) {
+        const spec::binding& b = ast.bindings[static_cast<std::size_t>(s.binding)];
+        const std::uint64_t first = element_dimension(b, s.index);
+        std::vector<std::uint64_t> dims{first};
+        if (s.pair) dims.push_back(first + 1);
+        out.push_back({s.label, b.at, std::move(dims)});
+    }
+    return out;
+}
+
+} // namespace
+
+int lint_m(const spec::spec_ast& ast) {
+    return std::max(std::countr_zero(settings_of(ast).spp), 8);
+}
+
+std::vector<lint_warning> lint_spec(const spec::spec_ast& ast) {
+    const bool sobol = settings_of(ast).sequence == sequence_kind::sobol;
+    const auto matrix = [sobol](std::uint64_t d) -> const gf2_matrix64& {
+        return sobol ? sobol_matrix(static_cast<int>(d)) : sz_matrix(static_cast<int>(d));
+    };
+    const std::string_view sequence = sobol ? "Sobol'" : "SZ";
+    const int m = lint_m(ast);
+    const std::vector<placed_subspace> subspaces = placed_subspaces(ast);
+    std::vector<lint_warning> out;
+    for (std::size_t i = 0; i < subspaces.size(); ++i)
+        for (std::size_t j = i + 1; j < subspaces.size(); ++j) {
+            // The worst pair of dimensions, one from each subspace (both pairs of two pair elements).
+            int t = -1;
+            std::uint64_t di = 0, dj = 0;
+            for (const std::uint64_t a : subspaces[i].dims)
+                for (const std::uint64_t b : subspaces[j].dims)
+                    if (const int pair_t = gf2_pair_t_value(matrix(a), matrix(b), m); pair_t > t) {
+                        t = pair_t;
+                        di = a;
+                        dj = b;
+                    }
+            if (2 * t < m) continue;
+            const bool i_first = di < dj;
+            const placed_subspace& low = i_first ? subspaces[i] : subspaces[j];
+            const placed_subspace& high = i_first ? subspaces[j] : subspaces[i];
+            const auto dimension = [sequence](std::uint64_t d) {
+                return std::string{sequence} + " dimension " + std::to_string(d);
+            };
+            out.push_back({high.at, "subspaces '" + low.label + "' (" + dimension(std::min(di, dj)) + ") and '" +
+                                        high.label + "' (" + dimension(std::max(di, dj)) +
+                                        ") form a 2D net with t = " + std::to_string(t) + " at m = " +
+                                        std::to_string(m)});
+        }
+    std::stable_sort(out.begin(), out.end(), [](const lint_warning& x, const lint_warning& y) {
+        return x.at.line != y.at.line ? x.at.line < y.at.line : x.at.column < y.at.column;
+    });
+    return out;
+}
+
+std::string format_lint(std::string_view file, std::string_view text, const spec::spec_ast& ast) {
+    std::string out;
+    for (const lint_warning& w : lint_spec(ast))
+        out += format_diagnostic(file, text, w.at, w.message, severity::warning);
+    return out;
+}
+
+} // namespace nile::runtime
