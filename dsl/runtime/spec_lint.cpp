@@ -11,6 +11,9 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace nile::runtime {
 
@@ -18,7 +21,7 @@ namespace {
 
 struct placed_subspace {
     std::string label;
-    spec::location at;              // its binding's start
+    spec::location at;               // its binding's start, where its warnings go
     std::vector<std::uint64_t> dims; // one, or two for a pair element
 };
 
@@ -45,13 +48,15 @@ std::vector<lint_warning> lint_spec(const spec::spec_ast& ast) {
     const auto matrix = [sobol](std::uint64_t d) -> const gf2_matrix64& {
         return sobol ? sobol_matrix(static_cast<int>(d)) : sz_matrix(static_cast<int>(d));
     };
-    const std::string_view sequence = sobol ? "Sobol'" : "SZ";
+    const auto named = [sobol](const placed_subspace& s, std::uint64_t d) {
+        return "'" + s.label + "' (" + (sobol ? "Sobol'" : "SZ") + " dimension " + std::to_string(d) + ")";
+    };
     const int m = lint_m(ast);
     const std::vector<placed_subspace> subspaces = placed_subspaces(ast);
     std::vector<lint_warning> out;
     for (std::size_t i = 0; i < subspaces.size(); ++i)
         for (std::size_t j = i + 1; j < subspaces.size(); ++j) {
-            // The worst pair of dimensions, one from each subspace (both pairs of two pair elements).
+            // The worst pair of dimensions, one of each subspace (four pairs for two pair elements).
             int t = -1;
             std::uint64_t di = 0, dj = 0;
             for (const std::uint64_t a : subspaces[i].dims)
@@ -62,16 +67,12 @@ std::vector<lint_warning> lint_spec(const spec::spec_ast& ast) {
                         dj = b;
                     }
             if (2 * t < m) continue;
-            const bool i_first = di < dj;
-            const placed_subspace& low = i_first ? subspaces[i] : subspaces[j];
-            const placed_subspace& high = i_first ? subspaces[j] : subspaces[i];
-            const auto dimension = [sequence](std::uint64_t d) {
-                return std::string{sequence} + " dimension " + std::to_string(d);
-            };
-            out.push_back({high.at, "subspaces '" + low.label + "' (" + dimension(std::min(di, dj)) + ") and '" +
-                                        high.label + "' (" + dimension(std::max(di, dj)) +
-                                        ") form a 2D net with t = " + std::to_string(t) + " at m = " +
-                                        std::to_string(m)});
+            const bool i_lower = di < dj;
+            const placed_subspace& lower = i_lower ? subspaces[i] : subspaces[j];
+            const placed_subspace& higher = i_lower ? subspaces[j] : subspaces[i];
+            out.push_back({higher.at, "subspaces " + named(lower, std::min(di, dj)) + " and " +
+                                          named(higher, std::max(di, dj)) + " form a 2D net with t = " +
+                                          std::to_string(t) + " at m = " + std::to_string(m)});
         }
     std::stable_sort(out.begin(), out.end(), [](const lint_warning& x, const lint_warning& y) {
         return x.at.line != y.at.line ? x.at.line < y.at.line : x.at.column < y.at.column;
