@@ -1,9 +1,13 @@
 // Scenes for the evaluation (docs/SCENES.md): a small line-based file format that lists geometry,
 // materials and effects. Each effect requests named subspaces from the sampler; the simulator
 // (eval/simulator.hpp) asks for exactly those and nothing else. Parse errors throw scene_error,
-// whose message reads `FILE:LINE:COL: error: MESSAGE` at the offending token.
+// whose message reads `FILE:LINE:COL: error: MESSAGE` at the offending token. A scene the
+// evaluation's generated specs cannot hold (a light named like a keyword, too many subspaces) is
+// such an error too, at the scene's own statement.
 #pragma once
 
+#include "nile/sequence/sz_matrices.hpp"
+#include "nile/spec/ast.hpp"
 #include "nile/spec/lexical.hpp"
 
 #include <charconv>
@@ -135,7 +139,49 @@ struct scene {
 
 inline constexpr int max_bounces = 64;
 
+/// The largest magnitude of a scene's numbers. The simulator multiplies radiance by areas (squares
+/// of lengths) and divides by squared distances: a bound far below the double range keeps those
+/// products finite, where 1.7e308 or an edge of 1e200 gave inf and NaN pixels.
+inline constexpr double max_magnitude = 1e9;
+
+/// The longest scene name: it names the scene's output folder, a single file name.
+inline constexpr std::size_t max_scene_name_length = 255;
+
+/// What the evaluation's generated specs hold (eval/sources.hpp binds one subspace per binding,
+/// one SZ dimension per array element, and names each binding after its subspace).
+inline constexpr std::size_t max_subspaces = spec::capacity::bindings;
+inline constexpr int max_subspace_dimensions = sz_dimensions;
+inline constexpr std::size_t max_light_name_length = spec::capacity::name_length;
+
 namespace detail {
+
+/// `text` in single quotes for a message: bytes outside printable ASCII as \xHH, and cut after
+/// 40 bytes, so a binary file or a long line gives a short one-line message.
+inline std::string quoted(std::string_view text) {
+    constexpr std::size_t shown = 40;
+    constexpr char hex[] = "0123456789abcdef";
+    std::string out = "'";
+    for (const char c : text.substr(0, shown)) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte >= 0x20 && byte < 0x7f) {
+            out += c;
+        } else {
+            out += "\\x";
+            out += hex[byte >> 4];
+            out += hex[byte & 0xf];
+        }
+    }
+    return out + (text.size() > shown ? "'..." : "'");
+}
+
+/// `name` with every byte that cannot be in an identifier replaced by '_' (and '_' before a leading
+/// digit): a file stem as a scene name.
+inline std::string identifier_from(std::string_view name) {
+    std::string out;
+    if (name.empty() || spec::is_digit(name.front())) out += '_';
+    for (const char c : name) out += spec::is_ident_char(c) ? c : '_';
+    return out;
+}
 
 struct token {
     std::string_view text;
@@ -154,7 +200,7 @@ public:
     }
     std::size_t size() const noexcept { return tokens_.size(); }
     std::string_view at(std::size_t i) const {
-        if (i >= tokens_.size()) fail(i, "'" + std::string{tokens_[0].text} + "' needs more arguments");
+        if (i >= tokens_.size()) fail(i, quoted(tokens_[0].text) + " needs more arguments");
         return tokens_[i].text;
     }
     double number(std::size_t i) const {
@@ -162,12 +208,13 @@ public:
         double v = 0;
         const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
         if (ec != std::errc{} || end != t.data() + t.size() || !std::isfinite(v))
-            fail(i, "expected a number, found '" + std::string{t} + "'");
+            fail(i, "expected a number, found " + quoted(t));
+        if (std::abs(v) > max_magnitude) fail(i, quoted(t) + " is out of range: a scene's numbers are at most 1e9 in magnitude");
         return v;
     }
     double positive(std::size_t i) const {
         const double v = number(i);
-        if (!(v > 0)) fail(i, "expected a positive number, found '" + std::string{at(i)} + "'");
+        if (!(v > 0)) fail(i, "expected a positive number, found " + quoted(at(i)));
         return v;
     }
     double radiance(std::size_t i) const {
@@ -177,13 +224,13 @@ public:
     }
     double unit(std::size_t i) const {
         const double v = number(i);
-        if (v < 0 || v > 1) fail(i, "expected a number in [0, 1], found '" + std::string{at(i)} + "'");
+        if (v < 0 || v > 1) fail(i, "expected a number in [0, 1], found " + quoted(at(i)));
         return v;
     }
     vec3 point(std::size_t i) const { return {number(i), number(i + 1), number(i + 2)}; }
     void end(std::size_t n) const {
-        if (tokens_.size() > n) fail(n, "unexpected '" + std::string{tokens_[n].text} + "' after '" + std::string{tokens_[0].text} + "'");
-        if (tokens_.size() < n) fail(tokens_.size(), "'" + std::string{tokens_[0].text} + "' needs " + std::to_string(n - 1) + " arguments");
+        if (tokens_.size() > n) fail(n, "unexpected " + quoted(tokens_[n].text) + " after " + quoted(tokens_[0].text));
+        if (tokens_.size() < n) fail(tokens_.size(), quoted(tokens_[0].text) + " needs " + std::to_string(n - 1) + " arguments");
     }
 
 private:
@@ -194,11 +241,14 @@ private:
 
 } // namespace detail
 
-/// Parses a scene file's text; `file` names it in messages and `default_name` is the scene's name
-/// unless a `scene NAME` line gives one.
+/// Parses a scene file's text; `file` names it in messages and `default_name` (made an identifier)
+/// is the scene's name unless a `scene NAME` line gives one. A UTF-8 byte order mark before the
+/// first line is skipped, as in spec files, so positions are the ones an editor shows.
 inline scene parse_scene(std::string_view text, const std::string& file, const std::string& default_name) {
+    if (constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF"; text.starts_with(byte_order_mark))
+        text.remove_prefix(byte_order_mark.size());
     scene sc;
-    sc.name = default_name;
+    sc.name = detail::identifier_from(default_name);
     sc.text = std::string{text};
     bool have_camera = false, have_scene = false, have_bounces = false;
     int film_line = 0, lens_line = 0, motion_line = 0;
@@ -206,6 +256,14 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
         int line, column;
     };
     std::vector<pending_velocity> velocities;
+    // The statements that request subspaces, in file order, for the limits of the generated specs.
+    enum class request_kind { single, per_vertex, per_bounce };
+    struct subspace_request {
+        int line;
+        std::string what;
+        request_kind kind;
+    };
+    std::vector<subspace_request> requests;
 
     int line_number = 0;
     std::size_t pos = 0;
@@ -234,7 +292,7 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             const std::string_view name = p.at(i);
             for (std::size_t k = 0; k < sc.materials.size(); ++k)
                 if (sc.materials[k].name == name) return static_cast<int>(k);
-            p.fail(i, "unknown material '" + std::string{name} + "' (define it with a 'material' line first)");
+            p.fail(i, "unknown material " + detail::quoted(name) + " (define it with a 'material' line first)");
         };
         // A quad (corner, then two edges) or a triangle (three vertices) from the three points that
         // start at token `first`; `what` names it in the error when it is degenerate.
@@ -250,13 +308,15 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
         // An effect given twice points back at its first line.
         auto first_time = [&](int& first_line) {
             if (first_line)
-                p.fail(0, "duplicate effect '" + std::string{key} + "' (first on line " + std::to_string(first_line) + ")");
+                p.fail(0, "duplicate effect " + detail::quoted(key) + " (first on line " + std::to_string(first_line) + ")");
             first_line = line_number;
         };
 
         if (key == "scene") {
             if (have_scene) p.fail(0, "duplicate 'scene' line");
             if (!spec::is_identifier(p.at(1))) p.fail(1, "a scene name is an identifier");
+            if (p.at(1).size() > max_scene_name_length)
+                p.fail(1, "a scene's name has at most " + std::to_string(max_scene_name_length) + " characters (it names the scene's output folder)");
             p.end(2);
             sc.name = std::string{p.at(1)};
             have_scene = true;
@@ -276,7 +336,7 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             const std::string_view name = p.at(1);
             if (!spec::is_identifier(name)) p.fail(1, "a material name is an identifier");
             for (const auto& m : sc.materials)
-                if (m.name == name) p.fail(1, "duplicate material '" + std::string{name} + "'");
+                if (m.name == name) p.fail(1, "duplicate material " + detail::quoted(name));
             material m;
             m.name = std::string{name};
             const std::string_view kind = p.at(2);
@@ -306,7 +366,7 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
                 m.albedo2 = p.unit(4);
                 m.size = p.positive(5);
             } else {
-                p.fail(2, "unknown material kind '" + std::string{kind} + "' (diffuse, glossy, emit, checker, emitchecker)");
+                p.fail(2, "unknown material kind " + detail::quoted(kind) + " (diffuse, glossy, emit, checker, emitchecker)");
             }
             sc.materials.push_back(m);
         } else if (key == "sphere") {
@@ -316,7 +376,7 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             s.radius = p.positive(4);
             s.material = find_material(5);
             if (p.size() > 6) {
-                if (p.at(6) != "velocity") p.fail(6, "unexpected '" + std::string{p.at(6)} + "' (did you mean 'velocity'?)");
+                if (p.at(6) != "velocity") p.fail(6, "unexpected " + detail::quoted(p.at(6)) + " (did you mean 'velocity'?)");
                 p.end(10);
                 s.velocity = p.point(7);
                 velocities.push_back({line_number, tokens[6].column});
@@ -342,17 +402,19 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             p.end(2);
             if (p.at(1) == "box") sc.film = film_filter::box;
             else if (p.at(1) == "tent") sc.film = film_filter::tent;
-            else p.fail(1, "unknown pixel filter '" + std::string{p.at(1)} + "' (box, tent)");
+            else p.fail(1, "unknown pixel filter " + detail::quoted(p.at(1)) + " (box, tent)");
         } else if (key == "lens") {
             first_time(lens_line);
             p.end(3);
             sc.lens = true;
             sc.lens_radius = p.positive(1);
             sc.focus_distance = p.positive(2);
+            requests.push_back({line_number, "'lens'", request_kind::single});
         } else if (key == "motion") {
             first_time(motion_line);
             p.end(1);
             sc.motion = true;
+            requests.push_back({line_number, "'motion'", request_kind::single});
         } else if (key == "bounces") {
             if (have_bounces) p.fail(0, "duplicate effect 'bounces'");
             p.end(2);
@@ -361,15 +423,19 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
                 p.fail(1, "bounces must be an integer in [1, " + std::to_string(max_bounces) + "]");
             sc.bounces = static_cast<int>(n);
             have_bounces = true;
+            requests.push_back({line_number, "'bounces'", request_kind::per_bounce});
         } else if (key == "light") {
             const std::string_view name = p.at(1);
             if (!spec::is_identifier(name)) p.fail(1, "a light's subspace name is an identifier");
+            if (spec::is_keyword(name)) p.fail(1, "a light's name cannot be " + detail::quoted(name) + ", a keyword of the spec language");
+            if (name.size() > max_light_name_length)
+                p.fail(1, "a light's name has at most " + std::to_string(max_light_name_length) + " characters");
             if (name == "film" || name == "lens" || name == "time" || name == "bounce")
-                p.fail(1, "'" + std::string{name} + "' is the subspace of another effect");
+                p.fail(1, detail::quoted(name) + " is the subspace of another effect");
             for (const auto& l : sc.lights)
-                if (l.name == name) p.fail(1, "duplicate light '" + std::string{name} + "'");
+                if (l.name == name) p.fail(1, "duplicate light " + detail::quoted(name));
             const std::string_view kind = p.at(2);
-            if (kind != "quad" && kind != "triangle") p.fail(2, "a light is a quad or a triangle, not '" + std::string{kind} + "'");
+            if (kind != "quad" && kind != "triangle") p.fail(2, "a light is a quad or a triangle, not " + detail::quoted(kind));
             p.end(13);
             shape s = flat_shape(kind, 3, "light " + std::string{kind});
             area_light l;
@@ -385,15 +451,29 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             l.shape = static_cast<int>(sc.shapes.size());
             sc.shapes.push_back(s);
             sc.lights.push_back(l);
+            requests.push_back({line_number, "light " + detail::quoted(name), request_kind::per_vertex});
         } else {
-            p.fail(0, "unknown keyword '" + std::string{key} +
-                          "' (scene, camera, sky, material, sphere, plane, quad, triangle, film, lens, motion, light, bounces)");
+            p.fail(0, "unknown keyword " + detail::quoted(key) +
+                          " (scene, camera, sky, material, sphere, plane, quad, triangle, film, lens, motion, light, bounces)");
         }
     }
     if (!have_camera) throw scene_error(file, 1, 1, "the scene has no 'camera' line");
     if (!sc.motion && !velocities.empty())
         throw scene_error(file, velocities.front().line, velocities.front().column,
                           "a moving sphere needs the 'motion' effect (nothing the scene does not ask for is simulated)");
+    // Each request is one binding of the generated specs and takes one SZ dimension per element;
+    // the statement (in file order) past either limit is the error.
+    std::size_t subspaces = 0;
+    int dimensions = 0;
+    for (const subspace_request& r : requests) {
+        if (++subspaces > max_subspaces)
+            throw scene_error(file, r.line, 1, r.what + " makes " + std::to_string(subspaces) + " subspaces, more than the samplers' " +
+                                                   std::to_string(max_subspaces));
+        dimensions += r.kind == request_kind::single ? 1 : r.kind == request_kind::per_vertex ? sc.vertices() : sc.bounces;
+        if (dimensions > max_subspace_dimensions)
+            throw scene_error(file, r.line, 1, "the scene's subspaces need " + std::to_string(dimensions) +
+                                                   " SZ dimensions, more than the samplers' " + std::to_string(max_subspace_dimensions));
+    }
 
     // The subspaces, in the order the samplers lay them out.
     if (sc.lens) {

@@ -157,9 +157,16 @@ inline void basis(vec3 n, vec3& t, vec3& b) noexcept {
     b = {c, sign + n.y * n.y * a, -n.y};
 }
 
+/// Whether p lies in an odd cell of the checkerboard: the sum of its cell indices is odd. The
+/// parities are taken in floating point, since a tiny cell size numbers cells past every integer
+/// type (a cast would be undefined); past 2^53 every double is even, and an infinite index counts
+/// as even too.
 inline bool checker_odd(const material& m, vec3 p) noexcept {
-    const auto cell = [&](double v) { return static_cast<long long>(std::floor(v / m.size)); };
-    return ((cell(p.x) + cell(p.y) + cell(p.z)) & 1) != 0;
+    const auto odd = [&](double v) {
+        const double cell = std::floor(v / m.size);
+        return std::isfinite(cell) && std::fmod(cell, 2.0) != 0;
+    };
+    return odd(p.x) != (odd(p.y) != odd(p.z));
 }
 inline double albedo_at(const material& m, vec3 p) noexcept {
     if (m.kind != material_kind::checker) return m.albedo;

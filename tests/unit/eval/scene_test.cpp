@@ -120,4 +120,27 @@ TEST(SceneErrors, MissingCamera) {
     EXPECT_EQ(error_of("motion\n").substr(0, 19), "t.scene:1:1: error:");
 }
 
+TEST(SceneErrors, AQuotedTokenIsCutShortAndItsUnprintableBytesEscaped) {
+    // A scene file of binary bytes, or one long line, gives a one-line message of bounded length.
+    const std::string e = error_of(std::string{camera_line} + "\x01" + std::string(100000, 'x') + "\x7f\n");
+    EXPECT_EQ(e.substr(0, 41), "t.scene:2:1: error: unknown keyword '\\x01") << e.substr(0, 200);
+    EXPECT_LT(e.size(), 300u);
+    EXPECT_EQ(e.find('\x01'), std::string::npos);
+    EXPECT_EQ(e.find('\n'), std::string::npos);
+}
+
+TEST(Scene, AByteOrderMarkBeforeTheFirstLineIsSkipped) {
+    // Positions are those an editor shows: the mark takes no column.
+    EXPECT_EQ(error_of("\xEF\xBB\xBFmotion 1\n").substr(0, 19), "t.scene:1:8: error:");
+    EXPECT_EQ(parse(std::string{"\xEF\xBB\xBF"} + camera_line).fov_degrees, 40);
+}
+
+TEST(Scene, TheDefaultNameIsTheFileStemMadeAnIdentifier) {
+    // The name labels results.csv rows, names the scene's output folder and goes into the specs.
+    EXPECT_EQ(parse_scene(camera_line, "o'brien.scene", "o'brien").name, "o_brien");
+    EXPECT_EQ(parse_scene(camera_line, "...scene", "..").name, "__");
+    EXPECT_EQ(parse_scene(camera_line, "2.scene", "2").name, "_2");
+    EXPECT_EQ(parse_scene(camera_line, "tiny.scene", "tiny").name, "tiny");
+}
+
 } // namespace

@@ -168,6 +168,21 @@ TEST(SimulatorAnalytic, DiffuseAndGlossyBouncesUnderAUniformSky) {
     EXPECT_DOUBLE_EQ(estimate(parse(base + "material d diffuse 0.5\nplane 0 0 0 0 1 0 d\nplane 0 2 0 0 -1 0 d\nbounces 8\n"), 16), 0.0);
 }
 
+TEST(Simulator, CheckerCellsPastEveryIntegerTypeStillHaveAColour) {
+    // A cell size of 1e-300 numbers the cells beyond 2^63: the cell index must not go through an
+    // integer (undefined behaviour, caught by the sanitizer run). Past 2^53 every double is even.
+    material m;
+    m.kind = material_kind::checker;
+    m.albedo = 0.8;
+    m.albedo2 = 0.2;
+    m.size = 1e-300;
+    EXPECT_EQ(albedo_at(m, {0.5, 0.25, -0.75}), 0.8);
+    m.size = 1;
+    EXPECT_EQ(albedo_at(m, {1e300, -1e300, 1.5}), 0.2);
+    EXPECT_EQ(albedo_at(m, {-0.5, 0.5, 0.5}), 0.2);
+    EXPECT_EQ(albedo_at(m, {0.5, 0.5, 0.5}), 0.8);
+}
+
 TEST(Sources, NileSpecsBindOneDimensionPerSubspaceAndArraysAsRanges) {
     const scene sc = parse("camera 0 0 0 0 0 -1 40\nmotion\nlens 0.1 4\nlight k triangle 0 2 0 1 2 0 0 2 1 1\nbounces 2\n");
     EXPECT_EQ(nile_spec_text(sc, "nile-cmj", 64),

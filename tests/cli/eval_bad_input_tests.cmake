@@ -1,0 +1,45 @@
+# nile eval on hostile and careless input (docs/BAD_INPUT.md, "nile eval"): scene files the
+# generated specs cannot hold and numbers out of range.
+set(eval_bad_dir ${CMAKE_CURRENT_BINARY_DIR}/eval-bad-input)
+set(eval_scene_head "camera 0 1.5 4   0 0.4 0   40\nmaterial floor diffuse 0.8\nplane 0 0 0   0 1 0   floor\n")
+set(eval_light "quad -0.5 2 -0.5   1 0 0   0 0 1   4")
+
+# nile_eval_scene_error(<name> <scene text after its first three lines> <LINE:COL: error: regex>):
+# `nile eval` on the scene exits 1 with that error at the scene file's own line and column, first
+# thing on stderr (never in a generated spec file that does not exist).
+function(nile_eval_scene_error name body expected)
+  file(WRITE ${eval_bad_dir}/${name}.scene "${eval_scene_head}${body}")
+  nile_cli_test(bad.eval_${name} EXIT 1 STDOUT "^$" STDERR "^${eval_bad_dir}/${name}.scene:${expected}"
+    ARGS eval --quick --scene ${eval_bad_dir}/${name}.scene --out ${eval_bad_dir}/out-${name})
+endfunction()
+
+# Names and counts the generated specs cannot hold.
+foreach(keyword dim dims as pairs sampler)
+  nile_eval_scene_error(light_named_${keyword} "light ${keyword} ${eval_light}\n"
+    "4:7: error: a light's name cannot be '${keyword}', a keyword of the spec language")
+endforeach()
+nile_eval_scene_error(light_name_of_33_characters "light abcdefghijklmnopqrstuvwxyz0123456 ${eval_light}\n"
+  "4:7: error: a light's name has at most 32 characters")
+set(many_lights "")
+foreach(i RANGE 69)
+  string(APPEND many_lights "light l${i} ${eval_light}\n")
+endforeach()
+nile_eval_scene_error(seventy_lights "${many_lights}"
+  "68:1: error: light 'l64' makes 65 subspaces, more than the samplers' 64")
+nile_eval_scene_error(three_lights_with_64_bounces
+  "light a ${eval_light}\nlight b ${eval_light}\nlight c ${eval_light}\nbounces 64\n"
+  "7:1: error: the scene's subspaces need 259 SZ dimensions, more than the samplers' 256")
+
+# Numbers: beyond the magnitude the simulator can multiply without overflow.
+nile_eval_scene_error(emit_1e308 "material hot emit 1.7e308\n"
+  "4:19: error: '1.7e308' is out of range: a scene's numbers are at most 1e9 in magnitude")
+nile_eval_scene_error(light_edge_1e200 "light sun quad -0.5 2 -0.5   1e200 0 0   0 0 1   4\n"
+  "4:30: error: '1e200' is out of range: a scene's numbers are at most 1e9 in magnitude")
+
+# A UTF-8 byte order mark before the first line is skipped (as in spec files): the error below is
+# on line 4, not an unknown keyword at 1:1.
+string(ASCII 239 187 191 byte_order_mark)
+file(WRITE ${eval_bad_dir}/byte_order_mark.scene "${byte_order_mark}${eval_scene_head}film gauss\n")
+nile_cli_test(bad.eval_scene_byte_order_mark EXIT 1 STDOUT "^$"
+  STDERR "^${eval_bad_dir}/byte_order_mark.scene:4:6: error: unknown pixel filter 'gauss'"
+  ARGS eval --quick --scene ${eval_bad_dir}/byte_order_mark.scene --out ${eval_bad_dir}/out-byte_order_mark)
