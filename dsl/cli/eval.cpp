@@ -462,6 +462,9 @@ std::string fmt(double v, int precision = 3) {
     return o.str();
 }
 
+/// The largest scene file nile eval reads (docs/SCENES.md).
+constexpr std::size_t max_scene_file_bytes = std::size_t{16} << 20;
+
 struct options {
     std::string scene;
     std::string out = "nile-eval";
@@ -490,9 +493,15 @@ std::vector<scene> select_scenes(const options& opt) {
         for (const auto& [name, text] : eval_scenes::all) known += (known.empty() ? "" : ", ") + std::string{name};
         throw std::runtime_error("no built-in scene '" + opt.scene + "' (built in: " + known + ") and no such file");
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    out.push_back(eval::parse_scene(text.str(), file.string(), file.stem().string()));
+    // Read up to the limit: a device (/dev/urandom) or a pipe may never end.
+    std::string text, chunk(std::size_t{1} << 16, '\0');
+    while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0) {
+        text.append(chunk, 0, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > max_scene_file_bytes)
+            throw std::runtime_error("the scene file " + file.string() + " is larger than 16 MiB, the limit of a scene file");
+    }
+    if (in.bad()) throw std::runtime_error("cannot read the scene file " + file.string());
+    out.push_back(eval::parse_scene(text, file.string(), file.stem().string()));
     return out;
 }
 
@@ -773,12 +782,14 @@ int run_eval(const options& opt) {
 action add_eval_command(CLI::App& app) {
     auto opt = std::make_shared<options>();
     auto* cmd = app.add_subcommand("eval", "Accuracy versus time: render scenes with every sampler and write a report");
-    cmd->add_option("--scene", opt->scene, "a built-in scene name or a .scene file (default: every built-in scene)");
+    // An empty value would read as the option's absence (every scene, the current folder).
+    const CLI::Validator not_empty{[](const std::string& value) { return value.empty() ? std::string{"must not be empty"} : std::string{}; }, ""};
+    cmd->add_option("--scene", opt->scene, "a built-in scene name or a .scene file (default: every built-in scene)")->check(not_empty);
     auto* quick = cmd->add_flag("--quick", opt->quick, "a small run: " + describe(plan_for(true, false)) +
                                                            " (default: " + describe(plan_for(false, false)) + ")");
     auto* full = cmd->add_flag("--full", opt->full, "a large run: " + describe(plan_for(false, true)));
     quick->excludes(full);
-    cmd->add_option("--out", opt->out, "the output folder (default nile-eval)");
+    cmd->add_option("--out", opt->out, "the output folder (default nile-eval)")->check(not_empty);
     return [opt] { return run_eval(*opt); };
 }
 

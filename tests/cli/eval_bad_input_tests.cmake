@@ -1,5 +1,5 @@
 # nile eval on hostile and careless input (docs/BAD_INPUT.md, "nile eval"): scene files the
-# generated specs cannot hold and numbers out of range.
+# generated specs cannot hold, numbers out of range, unbounded input and empty paths.
 set(eval_bad_dir ${CMAKE_CURRENT_BINARY_DIR}/eval-bad-input)
 set(eval_scene_head "camera 0 1.5 4   0 0.4 0   40\nmaterial floor diffuse 0.8\nplane 0 0 0   0 1 0   floor\n")
 set(eval_light "quad -0.5 2 -0.5   1 0 0   0 0 1   4")
@@ -43,3 +43,19 @@ file(WRITE ${eval_bad_dir}/byte_order_mark.scene "${byte_order_mark}${eval_scene
 nile_cli_test(bad.eval_scene_byte_order_mark EXIT 1 STDOUT "^$"
   STDERR "^${eval_bad_dir}/byte_order_mark.scene:4:6: error: unknown pixel filter 'gauss'"
   ARGS eval --quick --scene ${eval_bad_dir}/byte_order_mark.scene --out ${eval_bad_dir}/out-byte_order_mark)
+
+# Unbounded input: a scene file is read up to 16 MiB.
+nile_cli_test(bad.eval_scene_unbounded EXIT 1 STDOUT "^$"
+  STDERR "^nile: error: the scene file /dev/urandom is larger than 16 MiB"
+  ARGS eval --quick --scene /dev/urandom --out ${eval_bad_dir}/out-unbounded)
+set_tests_properties(cli.bad.eval_scene_unbounded PROPERTIES TIMEOUT 60)
+
+# Command lines and output folders. nile_eval_script_test(<script>) runs tests/cli/<script>.cmake,
+# which says what it checks, with NILE, SCENE (the tiny scene) and BASE (a scratch folder of its own).
+function(nile_eval_script_test script)
+  add_test(NAME cli.bad.${script}
+    COMMAND ${CMAKE_COMMAND} -DNILE=$<TARGET_FILE:nile_cli> -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/scenes/tiny.scene
+      -DBASE=${eval_bad_dir}/${script} -P ${CMAKE_CURRENT_SOURCE_DIR}/${script}.cmake
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+nile_eval_script_test(eval_empty_paths)
