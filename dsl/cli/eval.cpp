@@ -4,6 +4,7 @@
 // the sampler alone and the whole render, and writes DIR/results.csv, gnuplot plots (when gnuplot
 // is on PATH) and DIR/report.md.
 #include "commands.hpp"
+#include "external_program.hpp"
 
 #include "nile/eval/scene.hpp"
 #include "nile/eval/simulator.hpp"
@@ -16,8 +17,6 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -27,6 +26,7 @@
 #include <memory>
 #include <numbers>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -439,11 +439,14 @@ std::vector<double> pixel_discrepancy(const std::string& name, std::uint64_t spp
 
 // ---- plots and report ----------------------------------------------------------------------------
 
-bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
-
-bool run_gnuplot(const fs::path& script) {
-    const std::string cmd = "gnuplot '" + script.string() + "' 2>'" + script.string() + ".log'";
-    return std::system(cmd.c_str()) == 0;
+/// Runs a gnuplot script, its output in SCRIPT.log. Its folder and its scene's name reach it as
+/// data (`gnuplot -c SCRIPT ARG1 ARG2`: the script reads ARG1 and ARG2), never as gnuplot text, so
+/// any path and any name work: a quote in a path ended the string it was written into and lost
+/// every plot.
+bool run_gnuplot(const fs::path& gnuplot, const fs::path& script, const std::vector<std::string>& script_arguments) {
+    std::vector<std::string> arguments{"-c", script.string()};
+    arguments.insert(arguments.end(), script_arguments.begin(), script_arguments.end());
+    return run_program(gnuplot, arguments, fs::path{script} += ".log");
 }
 
 struct scene_outcome {
@@ -620,7 +623,8 @@ int run_eval(const options& opt) {
     }
 
     // Plots.
-    const bool plots = have_gnuplot();
+    const std::optional<fs::path> gnuplot = find_on_path("gnuplot");
+    const bool plots = gnuplot.has_value();
     if (plots) {
         for (const auto& o : outcomes) {
             const fs::path sd = dir / o.name;
@@ -643,12 +647,12 @@ int run_eval(const options& opt) {
             }
             const std::string floor = fmt(o.floor_rmse, 6);
             std::ofstream g{sd / "plots.gp"};
-            g << "cd '" << sd.string() << "'\n"
+            g << "cd ARG1\n"
               << "set terminal pngcairo size 900,600 noenhanced\nset logscale xy\nset grid\nset key outside right\n"
-              << "set output 'rmse_vs_spp.png'\nset title '" << o.name << ": RMSE vs spp (reference noise floor dashed)'\n"
+              << "set output 'rmse_vs_spp.png'\nset title ARG2.': RMSE vs spp (reference noise floor dashed)'\n"
               << "set xlabel 'samples per pixel'\nset ylabel 'RMSE (reference variance subtracted)'\n"
               << "plot " << curves_spp << floor << " with lines dt 3 lw 2 lc rgb 'black' title 'noise floor'\n"
-              << "set output 'rmse_vs_time.png'\nset title '" << o.name << ": RMSE vs time'\nset xlabel 'seconds per image (wall, "
+              << "set output 'rmse_vs_time.png'\nset title ARG2.': RMSE vs time'\nset xlabel 'seconds per image (wall, "
               << thread_count() << " threads)'\n"
               << "plot " << curves_time << floor << " with lines dt 3 lw 2 lc rgb 'black' title 'noise floor'\n"
               << "unset logscale\nunset grid\nunset key\nunset xlabel\nunset ylabel\nset size ratio -1\nunset xtics\nunset ytics\n"
@@ -681,11 +685,11 @@ int run_eval(const options& opt) {
             }
             g << "unset multiplot\n";
             g.close();
-            if (!run_gnuplot(sd / "plots.gp")) std::cerr << "nile eval: gnuplot failed on " << (sd / "plots.gp").string() << " (see its .log)\n";
+            if (!run_gnuplot(*gnuplot, sd / "plots.gp", {sd.string(), o.name})) std::cerr << "nile eval: gnuplot failed on " << (sd / "plots.gp").string() << " (see its .log)\n";
         }
         // Discrepancy plot.
         std::ofstream g{dir / "discrepancy.gp"};
-        g << "cd '" << dir.string() << "'\nset terminal pngcairo size 900,600 noenhanced\nset output 'discrepancy.png'\nset logscale y\nset grid\n"
+        g << "cd ARG1\nset terminal pngcairo size 900,600 noenhanced\nset output 'discrepancy.png'\nset logscale y\nset grid\n"
           << "set key outside right\nset datafile separator ','\nset title 'generalised L2 discrepancy of per-pixel sets, " << disc_spp
           << " spp'\nset xlabel 'dimensions (film, then 2D subspaces)'\nset ylabel 'GL2'\nplot ";
         int style = 1;
@@ -695,7 +699,8 @@ int run_eval(const options& opt) {
         }
         g << "\n";
         g.close();
-        run_gnuplot(dir / "discrepancy.gp");
+        if (!run_gnuplot(*gnuplot, dir / "discrepancy.gp", {dir.string()}))
+            std::cerr << "nile eval: gnuplot failed on " << (dir / "discrepancy.gp").string() << " (see its .log)\n";
     } else {
         std::cerr << "nile eval: gnuplot not found: no plots (install gnuplot-nox; scripts/install-deps does)\n";
     }
