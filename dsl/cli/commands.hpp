@@ -24,6 +24,18 @@ struct usage_error : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// A command's output that could not be written: reported as `nile: error writing WHAT: REASON`,
+/// exit 1.
+class write_error : public std::runtime_error {
+public:
+    write_error(const std::string& what, const std::string& reason)
+        : std::runtime_error("error writing " + what + ": " + reason), reason_{reason} {}
+    [[nodiscard]] const std::string& reason() const noexcept { return reason_; }
+
+private:
+    std::string reason_;
+};
+
 using action = std::function<int()>;
 
 /// The library's messages begin with "nile: ", as the tool's own do: the tool prints them without it.

@@ -2,9 +2,11 @@
 // seed it renders the scene with the simulator (include/nile/eval/), measures the RMSE over the
 // image against a cached high-spp reference with the reference's own variance subtracted, times
 // the sampler alone and the whole render, and writes DIR/results.csv, gnuplot plots (when gnuplot
-// is on PATH) and DIR/report.md.
+// is on PATH) and DIR/report.md. The output folder is held by one run at a time and its files
+// are replaced only once a run has computed everything (output_folder.hpp).
 #include "commands.hpp"
 #include "external_program.hpp"
+#include "output_folder.hpp"
 
 #include "nile/eval/scene.hpp"
 #include "nile/eval/simulator.hpp"
@@ -17,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -108,7 +111,10 @@ class prepared_sampler {
 public:
     prepared_sampler(const scene& sc, const std::string& name, std::uint64_t spp, image img)
         : sc_{&sc}, name_{name}, spp_{spp}, img_{img}, layout_{eval::layout_for_baselines(sc)} {
-        if (eval::is_nile_config(name)) spec_ = std::make_unique<dynamic_spec>(load_text(eval::nile_spec_text(sc, name, spp), name + ".nile"));
+        // The scene parser keeps every scene within what these specs hold; were one not, the
+        // error must not name a file that does not exist.
+        if (eval::is_nile_config(name))
+            spec_ = std::make_unique<dynamic_spec>(load_text(eval::nile_spec_text(sc, name, spp), "(the " + name + " spec generated for scene " + sc.name + ")"));
     }
 
     /// The per-pixel estimates of seed `seed`, rendered on all threads; `on_pixel`, when given,
@@ -122,6 +128,7 @@ public:
             out[static_cast<std::size_t>(y) * img_.width + x] = sum / static_cast<double>(spp_);
             if (on_pixel) on_pixel();
         }, true);
+        require_finite(out);
         return out;
     }
 
@@ -164,6 +171,16 @@ public:
     }
 
 private:
+    // A pixel of inf or NaN makes the image's MSE NaN, which the noise-floor subtraction turned
+    // into an RMSE of 0, a perfect score: an error naming the scene instead.
+    void require_finite(const image_buffer& out) const {
+        for (std::size_t i = 0; i < out.size(); ++i)
+            if (!std::isfinite(out[i]))
+                throw std::runtime_error("scene " + sc_->name + ": " + name_ + " at " + std::to_string(spp_) + " spp renders pixel (" +
+                                         std::to_string(i % img_.width) + ", " + std::to_string(i / img_.width) + ") as " +
+                                         std::to_string(out[i]) + ": the scene's values overflow the simulator");
+    }
+
     // Calls body(x, y, make_source) for every pixel (in parallel when `parallel`), where
     // make_source(s) gives the sample_source of sample s of that pixel.
     template <class Body>
@@ -210,10 +227,71 @@ struct reference {
     double seconds = 0;
 };
 
-std::uint64_t fnv1a(const std::string& text) {
+std::uint64_t fnv1a(std::string_view bytes) {
     std::uint64_t h = 1469598103934665603ull;
-    for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
     return h;
+}
+
+/// A cache entry starts with this header; the mean image and the variance image follow (doubles,
+/// this machine's byte order). An entry whose header or checksum does not match is damaged: a
+/// file of the right size with garbage inside was once used as it was.
+struct cache_header {
+    char magic[8] = {'n', 'i', 'l', 'e', '-', 'r', 'e', 'f'};
+    std::uint32_t format_version = 1;
+    std::uint32_t width = 0, height = 0, seeds = 0;
+    std::uint64_t spp = 0;
+    std::uint64_t scene_hash = 0; // of the scene's text and the plan's sizes
+    std::uint64_t checksum = 0;   // of the two images' bytes
+};
+static_assert(sizeof(cache_header) == 48, "the header has no padding: its bytes are the file's");
+
+/// The cached reference in `file`, or nothing: none cached, or a damaged entry (with a warning).
+std::optional<reference> read_cached_reference(const fs::path& file, const cache_header& expected, std::size_t pixels) {
+    std::ifstream in{file, std::ios::binary};
+    if (!in) return std::nullopt;
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    const std::string entry = bytes.str();
+    const auto damaged = [&file](const std::string& why) {
+        std::cerr << "nile eval: warning: the cached reference " << file.string() << " is damaged (" << why << "): rendering it again\n";
+        return std::nullopt;
+    };
+    const std::size_t image_bytes = pixels * sizeof(double);
+    if (entry.size() != sizeof(cache_header) + 2 * image_bytes)
+        return damaged(std::to_string(entry.size()) + " bytes, expected " + std::to_string(sizeof(cache_header) + 2 * image_bytes));
+    cache_header h;
+    std::memcpy(&h, entry.data(), sizeof h);
+    const std::string_view images = std::string_view{entry}.substr(sizeof h);
+    if (std::memcmp(h.magic, expected.magic, sizeof h.magic) != 0) return damaged("no nile reference header");
+    if (h.format_version != expected.format_version)
+        return damaged("format version " + std::to_string(h.format_version) + ", expected " + std::to_string(expected.format_version));
+    if (h.width != expected.width || h.height != expected.height || h.seeds != expected.seeds || h.spp != expected.spp ||
+        h.scene_hash != expected.scene_hash)
+        return damaged("the header is another scene's or another plan's");
+    if (h.checksum != fnv1a(images)) return damaged("checksum mismatch");
+    reference ref;
+    ref.mean.resize(pixels);
+    ref.variance.resize(pixels);
+    std::memcpy(ref.mean.data(), images.data(), image_bytes);
+    std::memcpy(ref.variance.data(), images.data() + image_bytes, image_bytes);
+    ref.cached = true;
+    return ref;
+}
+
+/// Caches a reference; a cache that cannot be written is a warning, not the run's failure.
+void write_cached_reference(const fs::path& file, cache_header header, const reference& ref, const std::string& scene_name) {
+    std::string images(2 * ref.mean.size() * sizeof(double), '\0');
+    std::memcpy(images.data(), ref.mean.data(), ref.mean.size() * sizeof(double));
+    std::memcpy(images.data() + ref.mean.size() * sizeof(double), ref.variance.data(), ref.variance.size() * sizeof(double));
+    header.checksum = fnv1a(images);
+    std::string entry(sizeof header, '\0');
+    std::memcpy(entry.data(), &header, sizeof header);
+    try {
+        write_file_atomically(file, entry + images);
+    } catch (const write_error& e) {
+        std::cerr << "nile eval: warning: cannot cache the reference of " << scene_name << " in " << file.string() << ": " << e.reason() << '\n';
+    }
 }
 
 class progress_bar {
@@ -248,28 +326,27 @@ private:
 };
 
 /// The reference of a scene: nile-start (the paper's reference sampler) at plan.reference_spp over
-/// plan.reference_seeds seeds of its own, cached under DIR/cache.
+/// plan.reference_seeds seeds of its own, cached under DIR/cache in a file named by the hash of
+/// the scene and the plan (a scene's name can be as long as a file name may be).
 reference make_reference(const scene& sc, const plan& p, const fs::path& cache_dir) {
     const image img{p.width, p.height};
     const std::size_t n = static_cast<std::size_t>(p.width) * p.height;
     const std::string key = sc.text + "|" + std::to_string(p.width) + "x" + std::to_string(p.height) + "|" +
                             std::to_string(p.reference_spp) + "x" + std::to_string(p.reference_seeds) + "|simulator-1";
+    cache_header header;
+    header.width = p.width;
+    header.height = p.height;
+    header.seeds = static_cast<std::uint32_t>(p.reference_seeds);
+    header.spp = p.reference_spp;
+    header.scene_hash = fnv1a(key);
     std::ostringstream name;
-    name << sc.name << '-' << p.width << 'x' << p.height << '-' << p.reference_spp << "spp-" << p.reference_seeds << "seeds-"
-         << std::hex << fnv1a(key) << ".ref";
+    name << "reference-" << std::hex << header.scene_hash << ".ref";
     const fs::path file = cache_dir / name.str();
-    reference ref;
-    if (std::ifstream in{file, std::ios::binary}) {
-        ref.mean.resize(n);
-        ref.variance.resize(n);
-        in.read(reinterpret_cast<char*>(ref.mean.data()), static_cast<std::streamsize>(n * sizeof(double)));
-        in.read(reinterpret_cast<char*>(ref.variance.data()), static_cast<std::streamsize>(n * sizeof(double)));
-        if (in) {
-            ref.cached = true;
-            ref.floor = std::accumulate(ref.variance.begin(), ref.variance.end(), 0.0) / static_cast<double>(n);
-            return ref;
-        }
+    if (std::optional<reference> cached = read_cached_reference(file, header, n)) {
+        cached->floor = std::accumulate(cached->variance.begin(), cached->variance.end(), 0.0) / static_cast<double>(n);
+        return *cached;
     }
+    reference ref;
 
     const auto t0 = clock_type::now();
     const int seeds = p.reference_seeds;
@@ -295,10 +372,7 @@ reference make_reference(const scene& sc, const plan& p, const fs::path& cache_d
     }
     ref.floor = std::accumulate(ref.variance.begin(), ref.variance.end(), 0.0) / static_cast<double>(n);
     ref.seconds = seconds_since(t0);
-    fs::create_directories(cache_dir);
-    std::ofstream out{file, std::ios::binary};
-    out.write(reinterpret_cast<const char*>(ref.mean.data()), static_cast<std::streamsize>(n * sizeof(double)));
-    out.write(reinterpret_cast<const char*>(ref.variance.data()), static_cast<std::streamsize>(n * sizeof(double)));
+    write_cached_reference(file, header, ref, sc.name);
     return ref;
 }
 
@@ -355,13 +429,15 @@ double low_band_ratio(const image_buffer& spectrum, std::uint32_t w, std::uint32
     return nlow && all > 0 ? (low / nlow) / (all / nall) : 0;
 }
 
-void write_matrix(const fs::path& file, const image_buffer& m, std::uint32_t w, std::uint32_t h) {
-    std::ofstream out{file};
+/// A W × H image as gnuplot's matrix data: a line per row.
+std::string matrix_text(const image_buffer& m, std::uint32_t w, std::uint32_t h) {
+    std::ostringstream out;
     out << std::setprecision(7);
     for (std::uint32_t y = 0; y < h; ++y) {
         for (std::uint32_t x = 0; x < w; ++x) out << (x ? " " : "") << m[static_cast<std::size_t>(y) * w + x];
         out << '\n';
     }
+    return out.str();
 }
 
 // ---- discrepancy ---------------------------------------------------------------------------------
@@ -439,15 +515,14 @@ std::vector<double> pixel_discrepancy(const std::string& name, std::uint64_t spp
 
 // ---- plots and report ----------------------------------------------------------------------------
 
-/// Runs a gnuplot script, its output in SCRIPT.log. Its folder and its scene's name reach it as
-/// data (`gnuplot -c SCRIPT ARG1 ARG2`: the script reads ARG1 and ARG2), never as gnuplot text, so
-/// any path and any name work: a quote in a path ended the string it was written into and lost
-/// every plot.
-bool run_gnuplot(const fs::path& gnuplot, const fs::path& script, const std::vector<std::string>& script_arguments) {
-    std::vector<std::string> arguments{"-c", script.string()};
-    arguments.insert(arguments.end(), script_arguments.begin(), script_arguments.end());
-    return run_program(gnuplot, arguments, fs::path{script} += ".log");
-}
+/// A gnuplot script to run once the data it plots is in place. Its folder and its scene's name
+/// reach it as data (`gnuplot -c SCRIPT ARG1 ARG2`: the script reads ARG1 and ARG2), never as
+/// gnuplot text, so any path and any name work: a quote in a path ended the string it was written
+/// into and lost every plot.
+struct gnuplot_job {
+    fs::path script;
+    std::vector<std::string> arguments;
+};
 
 struct scene_outcome {
     std::string name, effects, subspaces;
@@ -511,16 +586,11 @@ std::vector<scene> select_scenes(const options& opt) {
 int run_eval(const options& opt) {
     const plan p = plan_for(opt.quick, opt.full);
     const std::vector<scene> scenes = select_scenes(opt);
-    const fs::path dir{opt.out};
+    // The output folder is made and locked before any work, so one that cannot be written or is
+    // in use fails now, naming --out, rather than after the first reference.
+    output_folder folder{opt.out};
+    const fs::path& dir = folder.path();
     const fs::path cache = dir / "cache";
-    // The output folder is made and opened before any work, so one that cannot be written fails
-    // now, naming --out, rather than after the first reference.
-    std::error_code made;
-    fs::create_directories(cache, made);
-    std::ofstream csv{dir / "results.csv"};
-    if (made || !csv)
-        throw std::runtime_error("cannot write the output folder " + dir.string() + " (--out)" +
-                                 (made ? ": " + made.message() : std::string{}));
     const image img{p.width, p.height};
     const auto t_all = clock_type::now();
     const std::vector<std::string> samplers = eval::sampler_names();
@@ -529,6 +599,7 @@ int run_eval(const options& opt) {
               << (1u << p.max_log2_spp) << ", " << p.seeds << " seeds, " << p.width << "x" << p.height << " pixels, "
               << thread_count() << " thread(s); output in " << dir.string() << "\n";
 
+    std::ostringstream csv;
     csv << "scene,sampler,spp,rmse,rmse_stderr,sampler_ns_per_sample,total_seconds,seconds_per_image,rmse_uncorrected,"
            "noise_floor_rmse,seeds,width,height,reference_spp\n";
     std::vector<result_row> rows;
@@ -547,9 +618,8 @@ int run_eval(const options& opt) {
         outcome.reference_seconds = ref.seconds;
         outcome.reference_cached = ref.cached;
         outcome.reference_max = *std::max_element(ref.mean.begin(), ref.mean.end());
-        const fs::path scene_dir = dir / sc.name;
-        fs::create_directories(scene_dir);
-        write_matrix(scene_dir / "reference.dat", ref.mean, p.width, p.height);
+        const fs::path scene_dir = sc.name; // in the output folder; a scene's name is an identifier
+        folder.stage(scene_dir / "reference.dat", matrix_text(ref.mean, p.width, p.height));
 
         const auto t_scene = clock_type::now();
         for (const std::string& name : samplers) {
@@ -578,8 +648,8 @@ int run_eval(const options& opt) {
                         for (std::size_t i = 0; i < spec.size(); ++i) spectrum_sum[i] += spec[i] / p.seeds;
                         if (seed == 0) {
                             for (double v : err) outcome.max_error = std::max(outcome.max_error, std::abs(v));
-                            write_matrix(scene_dir / (name + "-error.dat"), err, p.width, p.height);
-                            write_matrix(scene_dir / (name + "-image.dat"), est, p.width, p.height);
+                            folder.stage(scene_dir / (name + "-error.dat"), matrix_text(err, p.width, p.height));
+                            folder.stage(scene_dir / (name + "-image.dat"), matrix_text(est, p.width, p.height));
                         }
                     }
                 }
@@ -595,9 +665,8 @@ int run_eval(const options& opt) {
                     << row.rmse_stderr << ',' << row.sampler_ns << ',' << row.total_seconds << ',' << row.total_seconds / row.seeds << ','
                     << row.rmse_uncorrected << ',' << row.floor_rmse << ',' << row.seeds << ',' << p.width << ',' << p.height << ','
                     << p.reference_spp << '\n';
-                csv.flush();
             }
-            write_matrix(scene_dir / (name + "-spectrum.dat"), spectrum_sum, p.width, p.height);
+            folder.stage(scene_dir / (name + "-spectrum.dat"), matrix_text(spectrum_sum, p.width, p.height));
             outcome.low_band[name] = low_band_ratio(spectrum_sum, p.width, p.height);
             std::cerr << "  " << sc.name << ": " << std::left << std::setw(14) << name << std::right << " " << std::fixed
                       << std::setprecision(1) << seconds_since(t_sampler) << " s\n"
@@ -613,26 +682,31 @@ int run_eval(const options& opt) {
     const int disc_pairs = opt.quick ? 3 : 7;
     std::map<std::string, std::vector<double>> discrepancy;
     {
-        std::ofstream dcsv{dir / "discrepancy.csv"};
+        std::ostringstream dcsv;
         dcsv << "sampler,spp,dimensions,gl2\n";
         for (const auto& name : samplers) {
             discrepancy[name] = pixel_discrepancy(name, disc_spp, disc_pairs, opt.quick ? 4 : 16, opt.quick ? 2 : 4);
             for (int k = 0; k <= disc_pairs; ++k)
                 dcsv << name << ',' << disc_spp << ',' << 2 + 2 * k << ',' << std::setprecision(6) << discrepancy[name][static_cast<std::size_t>(k)] << '\n';
         }
+        folder.stage("discrepancy.csv", dcsv.str());
     }
 
     // Plots.
     const std::optional<fs::path> gnuplot = find_on_path("gnuplot");
     const bool plots = gnuplot.has_value();
+    std::vector<gnuplot_job> plot_jobs;
     if (plots) {
         for (const auto& o : outcomes) {
-            const fs::path sd = dir / o.name;
+            const fs::path sd = o.name;
+            const auto rendered = [&o](const std::string& name) {
+                return std::find(o.skipped.begin(), o.skipped.end(), name) == o.skipped.end();
+            };
             // One data file per sampler: spp rmse stderr seconds_per_image.
             std::string curves_spp, curves_time;
             int style = 1;
             for (const auto& name : samplers) {
-                std::ofstream d{sd / (name + ".dat")};
+                std::ostringstream d;
                 bool any = false;
                 for (const auto& r : rows)
                     if (r.scene == o.name && r.sampler == name) {
@@ -640,13 +714,14 @@ int run_eval(const options& opt) {
                         any = true;
                     }
                 if (!any) continue;
+                folder.stage(sd / (name + ".dat"), d.str());
                 const std::string dash = eval::is_nile_config(name) ? "1" : "2";
                 curves_spp += "'" + name + ".dat' using 1:2 with linespoints lw 1.5 dt " + dash + " lc " + std::to_string(style) + " title '" + name + "', ";
                 curves_time += "'" + name + ".dat' using 4:2 with linespoints lw 1.5 dt " + dash + " lc " + std::to_string(style) + " title '" + name + "', ";
                 ++style;
             }
             const std::string floor = fmt(o.floor_rmse, 6);
-            std::ofstream g{sd / "plots.gp"};
+            std::ostringstream g;
             g << "cd ARG1\n"
               << "set terminal pngcairo size 900,600 noenhanced\nset logscale xy\nset grid\nset key outside right\n"
               << "set output 'rmse_vs_spp.png'\nset title ARG2.': RMSE vs spp (reference noise floor dashed)'\n"
@@ -666,29 +741,29 @@ int run_eval(const options& opt) {
               << "set output 'errors.png'\nset multiplot layout " << rowsn << "," << cols << " title 'error (estimate - reference) at "
               << p.image_spp << " spp, seed 0'\nset yrange [*:*] reverse\n";
             for (const auto& name : samplers) {
-                if (!fs::exists(sd / (name + "-error.dat"))) continue;
+                if (!rendered(name)) continue;
                 g << "set title '" << name << "'\nset cbrange [-" << err_range << ":" << err_range << "]\nplot '" << name << "-error.dat' matrix with image\n";
             }
             g << "unset multiplot\nset output 'spectra.png'\nset multiplot layout " << rowsn << "," << cols
               << " title 'error power spectrum (log10, DC centred), " << p.image_spp << " spp, mean of seeds'\n"
               << "set palette grey\nset cbrange [*:*]\n";
             for (const auto& name : samplers) {
-                if (!fs::exists(sd / (name + "-spectrum.dat"))) continue;
+                if (!rendered(name)) continue;
                 g << "set title '" << name << "'\nplot '" << name << "-spectrum.dat' matrix using 1:2:(log10($3+1e-12)) with image\n";
             }
             g << "unset multiplot\nset output 'images.png'\nset multiplot layout " << (count + 4) / 4 << "," << cols << " title '"
               << p.image_spp << " spp images next to the reference'\nset palette grey\nset cbrange [0:" << ref_range << "]\n"
               << "set title 'reference'\nplot 'reference.dat' matrix with image\n";
             for (const auto& name : samplers) {
-                if (!fs::exists(sd / (name + "-image.dat"))) continue;
+                if (!rendered(name)) continue;
                 g << "set title '" << name << "'\nplot '" << name << "-image.dat' matrix with image\n";
             }
             g << "unset multiplot\n";
-            g.close();
-            if (!run_gnuplot(*gnuplot, sd / "plots.gp", {sd.string(), o.name})) std::cerr << "nile eval: gnuplot failed on " << (sd / "plots.gp").string() << " (see its .log)\n";
+            folder.stage(sd / "plots.gp", g.str());
+            plot_jobs.push_back({dir / sd / "plots.gp", {(dir / sd).string(), o.name}});
         }
         // Discrepancy plot.
-        std::ofstream g{dir / "discrepancy.gp"};
+        std::ostringstream g;
         g << "cd ARG1\nset terminal pngcairo size 900,600 noenhanced\nset output 'discrepancy.png'\nset logscale y\nset grid\n"
           << "set key outside right\nset datafile separator ','\nset title 'generalised L2 discrepancy of per-pixel sets, " << disc_spp
           << " spp'\nset xlabel 'dimensions (film, then 2D subspaces)'\nset ylabel 'GL2'\nplot ";
@@ -698,15 +773,14 @@ int run_eval(const options& opt) {
               << (eval::is_nile_config(name) ? 1 : 2) << " lc " << style++ << " title '" << name << "', ";
         }
         g << "\n";
-        g.close();
-        if (!run_gnuplot(*gnuplot, dir / "discrepancy.gp", {dir.string()}))
-            std::cerr << "nile eval: gnuplot failed on " << (dir / "discrepancy.gp").string() << " (see its .log)\n";
+        folder.stage("discrepancy.gp", g.str());
+        plot_jobs.push_back({dir / "discrepancy.gp", {dir.string()}});
     } else {
         std::cerr << "nile eval: gnuplot not found: no plots (install gnuplot-nox; scripts/install-deps does)\n";
     }
 
     // The report.
-    std::ofstream md{dir / "report.md"};
+    std::ostringstream md;
     md << "# nile eval report (" << p.mode << ")\n\n"
        << "Command: `nile eval" << (opt.scene.empty() ? "" : " --scene " + opt.scene) << (opt.quick ? " --quick" : "")
        << (opt.full ? " --full" : "") << " --out " << opt.out << "`; " << p.width << "x" << p.height << " pixels, spp 1.."
@@ -773,9 +847,16 @@ int run_eval(const options& opt) {
         md << '\n';
     }
     if (plots) md << "\n![discrepancy](discrepancy.png)\n";
-    md.close();
-    csv.close();
-    if (!md || !csv) throw std::runtime_error("writing " + dir.string() + "/results.csv or report.md failed");
+    folder.stage("results.csv", csv.str());
+    folder.stage("report.md", md.str());
+    folder.commit();
+
+    for (const gnuplot_job& job : plot_jobs) {
+        std::vector<std::string> arguments{"-c", job.script.string()};
+        arguments.insert(arguments.end(), job.arguments.begin(), job.arguments.end());
+        if (!run_program(*gnuplot, arguments, fs::path{job.script} += ".log"))
+            std::cerr << "nile eval: gnuplot failed on " << job.script.string() << " (see its .log)\n";
+    }
 
     std::cout << "nile eval: " << rows.size() << " rows in " << (dir / "results.csv").string() << "; report: "
               << (dir / "report.md").string() << " (" << fmt(seconds_since(t_all), 4) << " s)\n";

@@ -71,6 +71,9 @@ int main(int argc, char** argv) {
         } catch (const nile::eval::scene_error& e) {
             std::cerr << e.what() << '\n'; // FILE:LINE:COL: error: MESSAGE
             return nile::cli::exit_input_error;
+        } catch (const nile::cli::write_error& e) {
+            std::cerr << "nile: " << e.what() << '\n';
+            return nile::cli::exit_input_error;
         } catch (const std::exception& e) {
             std::cerr << "nile: error: " << nile::cli::without_tool_prefix(e.what()) << '\n';
             return nile::cli::exit_input_error;

@@ -1,6 +1,6 @@
 # nile eval on hostile and careless input (docs/BAD_INPUT.md, "nile eval"): scene files the
-# generated specs cannot hold, numbers out of range, unbounded input, empty paths and paths that
-# are shell or gnuplot syntax.
+# generated specs cannot hold, numbers out of range, unbounded input, paths that are shell or
+# gnuplot syntax, and output folders that are shared, damaged or cannot be written.
 set(eval_bad_dir ${CMAKE_CURRENT_BINARY_DIR}/eval-bad-input)
 set(eval_scene_head "camera 0 1.5 4   0 0.4 0   40\nmaterial floor diffuse 0.8\nplane 0 0 0   0 1 0   floor\n")
 set(eval_light "quad -0.5 2 -0.5   1 0 0   0 0 1   4")
@@ -59,6 +59,7 @@ function(nile_eval_script_test script)
       -DBASE=${eval_bad_dir}/${script} -P ${CMAKE_CURRENT_SOURCE_DIR}/${script}.cmake
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
-foreach(script eval_empty_paths eval_hostile_paths)
+foreach(script eval_empty_paths eval_hostile_paths eval_output_folder eval_concurrent_runs eval_long_scene_name
+               eval_write_errors)
   nile_eval_script_test(${script})
 endforeach()
