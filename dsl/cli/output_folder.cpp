@@ -134,7 +134,9 @@ output_folder::output_folder(fs::path dir) : dir_{std::move(dir)}, lock_file_{di
 
 output_folder::~output_folder() {
     for (const fs::path& file : staged_) ::unlink(temporary_for(file).c_str());
-    ::unlink(lock_file_.c_str()); // before the flock is released, so no run locks the removed file
+    // Removed while still locked: a run that locks the removed file after this sees that it is
+    // gone and locks a new one (the constructor's loop).
+    ::unlink(lock_file_.c_str());
     ::close(lock_);
 }
 
