@@ -50,6 +50,10 @@ struct parse_state {
 
 struct state_tag;
 
+/// Thrown by the semantic action that opens an element nested too deep, so that the parse stops
+/// there rather than recurse further (the builder holds the error).
+struct nested_too_deep {};
+
 parse_state& state(const auto& ctx) { return x3::get<state_tag>(ctx).get(); }
 spec::lexeme token(const auto& ctx) { return state(ctx).lexeme_of(x3::_attr(ctx)); }
 
@@ -110,7 +114,7 @@ const x3::rule<struct provider_tag> provider = "provider";
 const auto element_def =
     ident[([](auto& ctx) {
         parse_state& s = state(ctx);
-        s.build.open_element(x3::_attr(ctx), s.role);
+        if (!s.build.open_element(x3::_attr(ctx), s.role)) throw nested_too_deep{};
     })] >
     -('(' > param > *(',' > param) > ')') > -('{' > *provider > '}') >
     x3::eps[([](auto& ctx) { state(ctx).build.close_element(); })];
@@ -155,6 +159,9 @@ spec::spec_ast parse_spec(std::string_view text) {
         failed_at = static_cast<std::size_t>(first - text.begin());
     } catch (const x3::expectation_failure<iterator>& e) {
         failed_at = static_cast<std::size_t>(e.where() - text.begin());
+    } catch (const nested_too_deep&) {
+        ast.err = st.build.overflow();
+        return ast;
     }
     if (!ok) {
         // Since Boost 1.77 where() sits before the blanks that precede the offending token.

@@ -1,10 +1,12 @@
 # Command-line tests: run the nile tool, check its exit code and what it prints.
 # Each *_tests.cmake file in this folder registers tests with nile_cli_test().
 #
-# nile_cli_test(<name> EXIT <code> [STDOUT <regex>] [STDERR <regex>] [LINES <n>] ARGS <args>...)
-#   LINES: the exact number of lines stdout must have.
+# nile_cli_test(<name> EXIT <code> [STDOUT <regex>] [STDERR <regex>] [LINES <n>] [STDOUT_FILE <path>]
+#               [TIMEOUT <seconds>] ARGS <args>...)
+#   LINES: the exact number of lines stdout must have; STDOUT_FILE: where stdout goes instead;
+#   TIMEOUT: how long the command may run.
 function(nile_cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDOUT;STDERR;LINES" "ARGS")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDOUT;STDERR;LINES;STDOUT_FILE;TIMEOUT" "ARGS")
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND}
       -DNILE=$<TARGET_FILE:nile_cli>
@@ -13,6 +15,8 @@ function(nile_cli_test name)
       "-DEXPECT_STDOUT=${arg_STDOUT}"
       "-DEXPECT_STDERR=${arg_STDERR}"
       "-DEXPECT_LINES=${arg_LINES}"
+      "-DSTDOUT_FILE=${arg_STDOUT_FILE}"
+      "-DTIMEOUT=${arg_TIMEOUT}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()

@@ -1,5 +1,14 @@
 # Runs ${NILE} ${ARGS} and checks the exit code, stdout/stderr regexes and stdout's line count.
-execute_process(COMMAND ${NILE} ${ARGS}
+# STDOUT_FILE: where stdout goes instead (e.g. /dev/full; stdout then reads as empty). TIMEOUT: the
+# seconds it may take, so a test of a command that must stop cannot hang.
+set(options "")
+if(STDOUT_FILE)
+  list(APPEND options OUTPUT_FILE ${STDOUT_FILE})
+endif()
+if(TIMEOUT)
+  list(APPEND options TIMEOUT ${TIMEOUT})
+endif()
+execute_process(COMMAND ${NILE} ${ARGS} ${options}
   RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(failures "")
 if(NOT code STREQUAL EXPECT_EXIT)

@@ -18,6 +18,14 @@ struct capacity {
     static constexpr std::size_t bindings = 64;
     static constexpr std::size_t elements = 128;
     static constexpr std::size_t params = 64;
+    /// How deep elements nest: a binding's element is level 1, its providers level 2, and so on.
+    /// Both parsers recurse once per level and stop at the first element past it, so this bounds
+    /// their stack whatever the input (ast_builder::open_element). Real specs nest two or three
+    /// levels. The smallest thread stacks that parse 16 levels (gcc 12, measured): X3 67 KiB,
+    /// the constexpr parser at run time 67 KiB, load_text 96 KiB in a release build; 113, 115
+    /// and 142 KiB under ASan + UBSan, whose frames cost 2 to 5 KiB a level. So a 256 KiB stack
+    /// holds the limit in every build, and twice the limit would not leave it that margin.
+    static constexpr std::size_t nesting = 16;
 };
 
 /// An identifier, stored inline.

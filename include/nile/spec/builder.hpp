@@ -62,31 +62,38 @@ public:
         ast_.bindings[ast_.binding_count++] = b;
     }
 
-    /// Opens an element: the binding's own (no role yet seen) or a provider under `role`.
-    constexpr void open_element(lexeme kind, lexeme role) noexcept {
-        if (overflow_ || full(ast_.element_count, capacity::elements, kind.at))
-            return;
+    /// Opens an element: the binding's own (no role yet seen) or a provider under `role`. False,
+    /// with a capacity error at `kind`, when it would nest deeper than capacity::nesting: the front
+    /// end must stop parsing there, which bounds its recursion, and report overflow() (this error,
+    /// or an earlier capacity error, which comes first in the text).
+    [[nodiscard]] constexpr bool open_element(lexeme kind, lexeme role) noexcept {
+        if (depth_ == capacity::nesting) {
+            if (!overflow_)
+                overflow_ = {errc::capacity_exceeded, kind.at};
+            return false;
+        }
+        const std::size_t level = depth_++;
+        if (full(ast_.element_count, capacity::elements, kind.at))
+            return true;
         element e;
         e.at = kind.at;
         if (!store(e.kind, kind))
-            return;
-        if (depth_ > 0) {
-            e.parent = stack_[depth_ - 1];
+            return true;
+        if (level > 0) {
+            e.parent = stack_[level - 1];
             e.role_at = role.at;
             if (!store(e.role, role))
-                return;
+                return true;
         } else {
             ast_.bindings[current_binding_].root = ast_.element_count;
         }
         e.first_param = ast_.param_count;
-        stack_[depth_++] = ast_.element_count;
+        stack_[level] = ast_.element_count;
         ast_.elements[ast_.element_count++] = e;
+        return true;
     }
 
-    constexpr void close_element() noexcept {
-        if (!overflow_)
-            --depth_;
-    }
+    constexpr void close_element() noexcept { --depth_; }
 
     constexpr void add_param(lexeme key, literal v) noexcept {
         if (overflow_ || full(ast_.param_count, capacity::params, key.at))
@@ -151,7 +158,9 @@ private:
     spec_ast& ast_;
     error overflow_{};
     std::uint16_t current_binding_ = 0;
-    std::uint16_t stack_[capacity::elements]{};
+    // The open elements, outermost first; meaningful only while there is no overflow (depth_ is
+    // counted regardless, since the nesting limit holds after any other capacity error too).
+    std::uint16_t stack_[capacity::nesting]{};
     std::size_t depth_ = 0;
 };
 

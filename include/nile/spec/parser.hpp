@@ -19,7 +19,8 @@ public:
         tok_ = lex_.next();
     }
 
-    /// The first syntax error, else the first capacity overflow, else none.
+    /// The first syntax error, else the first capacity overflow, else none; parsing stops at an
+    /// element nested too deep, so a syntax error after it is not looked for.
     [[nodiscard]] constexpr error run() noexcept {
         if (!spec())
             return failure_;
@@ -98,7 +99,10 @@ private:
         lexeme kind;
         if (!expect(token_kind::identifier, &kind))
             return false;
-        build_.open_element(kind, role);
+        if (!build_.open_element(kind, role)) {
+            failure_ = build_.overflow(); // nested too deep: stop before recursing any further
+            return false;
+        }
         if (accept(token_kind::lparen)) {
             do {
                 lexeme key;

@@ -1,6 +1,9 @@
 #include "nile/element/catalogue_order.hpp"
+#include "nile/load.hpp"
 #include "nile/runtime/spec_parser.hpp"
 #include "nile/spec/parse.hpp"
+
+#include "support/small_stack.hpp"
 
 #include <gtest/gtest.h>
 
@@ -130,6 +133,65 @@ TEST(SpecParsers, AgreeOnAwkwardInputs) {
                               << x3.err.at.column << ", constexpr " << code_name(ce.err.code) << ' ' << ce.err.at.line
                               << ':' << ce.err.at.column;
     }
+}
+
+// `levels` elements, each the order provider of the one before: `sampler s { dim 0 = jg { order =
+// jg { order = ... start ...`, closed when `balanced`, else cut off after the innermost element.
+std::string nested(std::size_t levels, bool balanced) {
+    std::string text = "sampler s { dim 0 = ";
+    for (std::size_t k = 1; k < levels; ++k) text += "jg { order = ";
+    text += "start";
+    if (balanced)
+        for (std::size_t k = 1; k < levels; ++k) text += "; }";
+    return text + "; }";
+}
+
+// Where the element at level capacity::nesting + 1 starts: after the 20 characters before the
+// first element and 13 per level.
+constexpr location first_too_deep{1, 21 + 13 * capacity::nesting};
+
+// Neither parser recurses past capacity::nesting whatever the input: the first element deeper is
+// a capacity error at its name, and parsing stops there (it used to go on to the end, 40,000
+// levels deep, and overflow the stack: SIGSEGV). A host's worker thread with a 256 KiB stack
+// parses a spec nested to the limit, and is told of one nested 40,000 levels.
+TEST(SpecParsers, NestingPastTheLimitIsACapacityErrorAtTheFirstElementTooDeepOnASmallStack) {
+    constexpr std::size_t small_stack = 256 * 1024;
+    nile::test::run_with_stack(small_stack, [] {
+        const std::string at_limit = nested(capacity::nesting, true);
+        const spec_ast ok = nile::runtime::parse_spec(at_limit);
+        EXPECT_TRUE(ok.ok()) << code_name(ok.err.code) << " at " << ok.err.at.line << ':' << ok.err.at.column;
+        EXPECT_EQ(ok.element_count, capacity::nesting);
+        EXPECT_TRUE(ok == parse_checked(at_limit));
+        EXPECT_NO_THROW((void)nile::load_text(at_limit));
+
+        for (const std::string& deep : {nested(capacity::nesting + 1, true), nested(30'000, true), nested(40'000, false)}) {
+            for (const spec_ast& ast : {nile::runtime::parse_spec(deep), parse_checked(deep)}) {
+                EXPECT_EQ(ast.err.code, errc::capacity_exceeded);
+                EXPECT_EQ(ast.err.at, first_too_deep);
+            }
+            try {
+                (void)nile::load_text(deep, "deep.nile");
+                ADD_FAILURE() << "no exception";
+            } catch (const nile::spec_error& e) {
+                EXPECT_EQ(e.code(), errc::capacity_exceeded);
+                EXPECT_EQ(e.column(), first_too_deep.column);
+            }
+        }
+    });
+}
+
+// An element past the nesting limit stops the parse, so it is the error even when a syntax error
+// follows; an earlier capacity error (here a name too long) still comes first.
+TEST(SpecParsers, NestingPastTheLimitStopsTheParseAndKeepsAnEarlierCapacityError) {
+    const std::string deep = nested(capacity::nesting + 1, false) + " ) ";
+    const std::string long_name = "sampler s { dim 1 = a_very_long_element_name_beyond_32_chars; " + deep.substr(12);
+    for (const std::string& text : {deep, long_name}) {
+        const spec_ast x3 = nile::runtime::parse_spec(text);
+        EXPECT_TRUE(x3 == parse_checked(text)) << text;
+        EXPECT_EQ(x3.err.code, errc::capacity_exceeded) << text;
+    }
+    EXPECT_EQ(nile::runtime::parse_spec(deep).err.at, first_too_deep);
+    EXPECT_EQ(nile::runtime::parse_spec(long_name).err.at, (location{1, 21}));
 }
 
 } // namespace
