@@ -37,3 +37,19 @@ nile_cli_test(check.missing_file EXIT 1
 nile_cli_test(check.no_files EXIT 2 STDERR "files is required" STDOUT "^$" ARGS check)
 nile_cli_test(check.unknown_option EXIT 2 STDERR "--bogus"
   ARGS check --bogus examples/specs/fig1.nile)
+# A long line is cut around the caret (60 columns either side, "..." where cut), so an error at the
+# end of a huge line prints a few hundred bytes, not the line twice; bytes that are no printable
+# text are shown as \xNN. The specs are written here, at configure time.
+set(diagnostics_dir ${CMAKE_CURRENT_BINARY_DIR}/diagnostics)
+file(MAKE_DIRECTORY ${diagnostics_dir})
+string(REPEAT " " 500000 spaces) # the line just under the 1 MiB a spec file holds
+file(WRITE ${diagnostics_dir}/long_line.nile "sampler long_line {${spaces}?${spaces}}\n")
+string(REPEAT " " 59 window) # CMake's regular expressions have no {n}
+nile_cli_test(check.long_line_is_cut_around_the_caret EXIT 1
+  STDERR "^[^\n]*/long_line\\.nile:1:500020: error: syntax error\n\\.\\.\\. ${window}\\?${window}\\.\\.\\.\n    ${window}\\^\n$"
+  ARGS check ${diagnostics_dir}/long_line.nile)
+string(ASCII 1 127 255 binary)
+file(WRITE ${diagnostics_dir}/binary_bytes.nile "sampler binary_bytes {\n  spp ${binary};\n}\n")
+nile_cli_test(check.non_printable_bytes_are_escaped EXIT 1
+  STDERR "^[^\n]*/binary_bytes\\.nile:2:7: error: syntax error\n  spp \\\\x01\\\\x7f\\\\xff;\n      \\^\n$"
+  ARGS check ${diagnostics_dir}/binary_bytes.nile)
