@@ -1,5 +1,6 @@
 // nile: check, sample and inspect NILE samplers from the command line (DESIGN §8).
 #include "commands.hpp"
+#include "output.hpp"
 
 #include "nile/eval/scene.hpp"
 #include "nile/runtime/spec_error.hpp"
@@ -18,9 +19,13 @@ int usage_failure(const CLI::App& app, std::string_view message) {
     return nile::cli::exit_usage;
 }
 
-} // namespace
+// --help and --version take no other arguments: CLI11 acts on them before it looks for words left
+// over, which would otherwise be ignored.
+void refuse_extra_arguments(const CLI::App& app) {
+    if (app.remaining_size(true) > 0) throw CLI::ExtrasError(app.remaining(true));
+}
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
     CLI::App app{"nile: NILE samplers, spec files and baselines", "nile"};
     app.set_version_flag("--version", std::string{"nile "} + NILE_VERSION);
     app.require_subcommand(1);
@@ -38,16 +43,21 @@ int main(int argc, char** argv) {
     }
 
     try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-        std::cout << app.help();
-        return nile::cli::exit_ok;
-    } catch (const CLI::CallForAllHelp&) {
-        std::cout << app.help("", CLI::AppFormatMode::All);
-        return nile::cli::exit_ok;
-    } catch (const CLI::CallForVersion&) {
-        std::cout << app.version() << '\n';
-        return nile::cli::exit_ok;
+        try {
+            app.parse(argc, argv);
+        } catch (const CLI::CallForHelp&) {
+            refuse_extra_arguments(app);
+            std::cout << app.help();
+            return nile::cli::exit_ok;
+        } catch (const CLI::CallForAllHelp&) {
+            refuse_extra_arguments(app);
+            std::cout << app.help("", CLI::AppFormatMode::All);
+            return nile::cli::exit_ok;
+        } catch (const CLI::CallForVersion&) {
+            refuse_extra_arguments(app);
+            std::cout << app.version() << '\n';
+            return nile::cli::exit_ok;
+        }
     } catch (const CLI::ParseError& e) {
         // A first word that is no option and no command: CLI11 only says a command is required.
         if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty())
@@ -77,4 +87,19 @@ int main(int argc, char** argv) {
         }
     }
     return usage_failure(app, "no command given");
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const int status = run(argc, argv);
+        nile::cli::finish_stdout();
+        return status;
+    } catch (const nile::cli::output_closed&) {
+        return nile::cli::exit_output_closed;
+    } catch (const nile::cli::write_error& e) {
+        std::cerr << "nile: " << e.message << '\n';
+        return nile::cli::exit_input_error;
+    }
 }

@@ -1,5 +1,6 @@
 // nile matrices: prints the generator matrices of SZ or Sobol' as column words (DESIGN §8).
 #include "commands.hpp"
+#include "output.hpp"
 
 #include "nile/sequence/sobol.hpp"
 #include "nile/sequence/sz.hpp"
@@ -37,10 +38,13 @@ action add_matrices_command(CLI::App& app) {
                               " has " + std::to_string(available) + " dimensions");
         for (int d = 0; d < opt->dims; ++d) {
             const auto& m = sz ? sz_matrix(d) : sobol_matrix(d);
-            std::printf("%d:", d);
-            for (int j = 0; j < opt->index_bits; ++j)
-                std::printf(" %08x", static_cast<unsigned>(m.columns[static_cast<std::size_t>(j)]));
-            std::printf("\n");
+            std::string line = std::to_string(d) + ':';
+            for (int j = 0; j < opt->index_bits; ++j) {
+                char word[16];
+                std::snprintf(word, sizeof word, " %08x", static_cast<unsigned>(m.columns[static_cast<std::size_t>(j)]));
+                line += word;
+            }
+            write_stdout(line + '\n');
         }
         return exit_ok;
     };

@@ -2,6 +2,7 @@
 // one row per (pixel, sample), pixels in scanline order, each value as printf("%.9g") of exactly
 // the float the C++ API returns.
 #include "commands.hpp"
+#include "output.hpp"
 
 #include "nile/baseline/by_name.hpp"
 #include "nile/core/fixed_point.hpp"
@@ -74,7 +75,8 @@ std::uint64_t checked_samples(std::uint64_t spp, std::uint64_t passes) {
     return spp * passes;
 }
 
-/// Rows for every sample of the region; `row_values(x, y, s, row)` appends a row's values.
+/// Rows for every sample of the region; `row_values(x, y, s, row)` appends a row's values. Each
+/// row is written as it is made, so a reader that goes away stops the rows (output.hpp).
 template <class Values>
 void print_rows(const region& r, std::uint64_t samples, Values&& row_values) {
     std::string row;
@@ -84,7 +86,7 @@ void print_rows(const region& r, std::uint64_t samples, Values&& row_values) {
                 row = std::to_string(x) + ',' + std::to_string(y) + ',' + std::to_string(s);
                 row_values(x, y, s, row);
                 row += '\n';
-                std::fwrite(row.data(), 1, row.size(), stdout);
+                write_stdout(row);
             }
 }
 
@@ -138,7 +140,7 @@ int sample_spec(const options& opt) {
         const std::size_t arity = last.get(entry).index() + 1;
         for (std::size_t a = 0; a < arity; ++a) header += "," + entry.label + axes[a];
     }
-    std::puts(header.c_str());
+    write_stdout(header + '\n');
     print_rows(r, samples, [&](std::uint32_t x, std::uint32_t y, std::uint64_t s, std::string& row) {
         const auto smp = sampler.pixel(x, y).sample(s);
         const value2 film = smp.film();
@@ -166,7 +168,7 @@ int sample_baseline(const options& opt) {
     for (int d = 0; d < opt.dims; ++d) header += ",d" + std::to_string(d);
     std::visit([&](const auto& b) {
         (void)before_any_row(opt.passes, [&] { return b.film(r.x0, r.y0, samples - 1); });
-        std::puts(header.c_str());
+        write_stdout(header + '\n');
         print_rows(r, samples, [&](std::uint32_t x, std::uint32_t y, std::uint64_t s, std::string& row) {
             const film_fixed f = b.film(x, y, s);
             append(row, to_unit_float(f.x));
