@@ -31,7 +31,17 @@ nile_cli_test(compile.missing_file EXIT 1
   STDERR "^tests/specs/no_such_file\\.nile: error: cannot read the file\n$"
   ARGS compile tests/specs/no_such_file.nile -o /dev/stdout)
 nile_cli_test(compile.unwritable_output EXIT 1
-  STDERR "^nile: error: cannot write tests/no_such_folder/fig1\\.hpp\n$"
+  STDERR "^nile: error writing tests/no_such_folder/fig1\\.hpp: No such file or directory\n$"
   ARGS compile examples/specs/fig1.nile -o tests/no_such_folder/fig1.hpp)
 nile_cli_test(compile.no_output EXIT 2 STDERR "--output is required"
   ARGS compile examples/specs/fig1.nile)
+
+# An output that is the input, by any path, is refused (it used to replace the spec with its header).
+add_test(NAME cli.compile.output_is_the_input
+  COMMAND ${CMAKE_COMMAND} -DNILE=$<TARGET_FILE:nile_cli> -DSPEC=${PROJECT_SOURCE_DIR}/examples/specs/fig1.nile
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/output_is_the_input -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_output_is_input.cmake)
+
+# The spec file's name is escaped in the header's comment (printable.hpp).
+add_test(NAME cli.compile.file_name_is_escaped_in_the_header
+  COMMAND ${CMAKE_COMMAND} -DNILE=$<TARGET_FILE:nile_cli> -DSPEC=${PROJECT_SOURCE_DIR}/examples/specs/fig1.nile
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/file_name_is_escaped -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_file_name_escaped.cmake)
