@@ -26,7 +26,14 @@ foreach(file IN LISTS cli_test_files)
   include(${file})
 endforeach()
 
-# A generated header that must compile: building it is the test.
+# Generated headers that must compile (under -std=gnu++20, CMake's default, where `linux` is a
+# macro): building them is the test. Their samplers have names close to the ones nile refuses
+# (the library's namespace, std, a type of std, a predefined macro in another case or with more).
 nile_add_sampler(nile_named_spec SPEC specs/nile.nile)
+set(generated_header_specs nile_named_spec)
+foreach(name std size_t Linux unix_time)
+  nile_add_sampler(nile_${name}_named_spec SPEC specs/names/${name}.nile)
+  list(APPEND generated_header_specs nile_${name}_named_spec)
+endforeach()
 add_library(nile_generated_header_test OBJECT generated_header.cpp)
-target_link_libraries(nile_generated_header_test PRIVATE nile_named_spec nile_warnings)
+target_link_libraries(nile_generated_header_test PRIVATE ${generated_header_specs} nile_warnings)

@@ -41,7 +41,30 @@ add_test(NAME cli.compile.output_is_the_input
   COMMAND ${CMAKE_COMMAND} -DNILE=$<TARGET_FILE:nile_cli> -DSPEC=${PROJECT_SOURCE_DIR}/examples/specs/fig1.nile
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/output_is_the_input -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_output_is_input.cmake)
 
-# The spec file's name is escaped in the header's comment (printable.hpp).
+# A sampler name becomes a C++ identifier in the header (nile_specs::NAME, NAME_text, NAME_with):
+# names that a compiler or a standard header defines as macros, and identifiers reserved to the
+# implementation, are spec errors at the name, so a bad name stops the build before any C++ is
+# compiled (`linux` and `unix` under -std=gnu++20 used to pass, then break the header). The
+# compiler's own predefined macros are asked of the compiler that builds these tests.
+execute_process(COMMAND ${CMAKE_CXX_COMPILER} -std=gnu++20 -dM -E -x c++ /dev/null
+  OUTPUT_VARIABLE predefined RESULT_VARIABLE predefined_status)
+if(NOT predefined_status EQUAL 0)
+  message(FATAL_ERROR "${CMAKE_CXX_COMPILER} -dM -E failed: the predefined-macro tests need it")
+endif()
+string(REGEX MATCHALL "#define [A-Za-z][A-Za-z0-9_]*[ (]" predefined "${predefined}")
+list(TRANSFORM predefined REPLACE "^#define ([A-Za-z0-9_]*).$" "\\1")
+set(reserved_names_dir ${CMAKE_CURRENT_BINARY_DIR}/reserved_names)
+file(MAKE_DIRECTORY ${reserved_names_dir})
+set(reserved_names linux unix i386 NULL errno EOF assert offsetof setjmp va_arg stdin stdout stderr
+  EXIT_SUCCESS RAND_MAX INT_MAX UINT64_C SIGINT LC_ALL math_errhandling _Upper double__underscore
+  trailing_ ${predefined})
+list(REMOVE_DUPLICATES reserved_names)
+foreach(name IN LISTS reserved_names)
+  file(WRITE ${reserved_names_dir}/${name}.nile "sampler ${name} {\n  dim 0 = start;\n}\n")
+  nile_cli_test(compile.reserved_sampler_name_${name} EXIT 1 STDOUT "^$"
+    STDERR "^[^\n]*/${name}\\.nile:1:9: error: sampler name is a C\\+\\+ macro or reserved identifier\nsampler ${name} {\n        \\^\n$"
+    ARGS compile ${reserved_names_dir}/${name}.nile -o /dev/stdout)
+endforeach()
 add_test(NAME cli.compile.file_name_is_escaped_in_the_header
   COMMAND ${CMAKE_COMMAND} -DNILE=$<TARGET_FILE:nile_cli> -DSPEC=${PROJECT_SOURCE_DIR}/examples/specs/fig1.nile
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/file_name_is_escaped -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_file_name_escaped.cmake)

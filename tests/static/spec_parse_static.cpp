@@ -40,6 +40,7 @@ static_assert(fails_with<"sampler s { pairs 0..3 = jg; }">(errc::binding_kind_mi
 static_assert(fails_with<"sampler s { dim 0 = start as a; dim 1 = start as a; }">(errc::duplicate_subspace, 1, 50));
 static_assert(fails_with<"sampler s { dim 0 = start as film; }">(errc::reserved_subspace, 1, 30));
 static_assert(fails_with<"sampler int { }">(errc::keyword_sampler_name, 1, 9));
+static_assert(fails_with<"sampler unix { }">(errc::reserved_sampler_name, 1, 9));
 static_assert(fails_with<"sampler s { dim 0 = bn { order = start; }; }">(errc::role_not_accepted, 1, 26));
 static_assert(fails_with<"sampler s { dim 0 = jg { order = o2; }; }">(errc::invalid_provider, 1, 34));
 static_assert(fails_with<"sampler s { spp 1048576; dim 0 = cmj; }">(errc::bit_budget_exceeded, 1, 26));

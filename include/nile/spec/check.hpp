@@ -6,6 +6,7 @@
 
 #include "nile/spec/ast.hpp"
 #include "nile/spec/cpp_keywords.hpp"
+#include "nile/spec/cpp_reserved_names.hpp"
 #include "nile/spec/errors.hpp"
 #include "nile/spec/lexical.hpp"
 #include "nile/spec/registry.hpp"
@@ -268,6 +269,8 @@ template <class StaticOrder = static_order_unchecked>
 [[nodiscard]] constexpr error check(const spec_ast& ast, std::uint64_t spp = 0) noexcept {
     if (is_cpp_keyword(ast.sampler.view()))
         return {errc::keyword_sampler_name, ast.sampler_at};
+    if (is_reserved_cpp_name(ast.sampler.view()))
+        return {errc::reserved_sampler_name, ast.sampler_at};
     for (std::size_t i = 0; i < ast.setting_count; ++i) {
         const setting& s = ast.settings[i];
         const parameter_info* info = find_by_name(settings, s.key.view());

@@ -27,6 +27,7 @@ namespace nile::spec {
     X(duplicate_subspace, "subspace name given twice")                                             \
     X(reserved_subspace, "subspace name is reserved")                                              \
     X(keyword_sampler_name, "sampler name is a C++ keyword")                                       \
+    X(reserved_sampler_name, "sampler name is a C++ macro or reserved identifier")                 \
     X(role_not_accepted, "element does not accept this provider role")                             \
     X(invalid_provider, "element cannot be a provider here (it must have static interval order, "  \
                         "the host's digit base and a unit-square domain)")                         \

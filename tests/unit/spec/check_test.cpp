@@ -95,6 +95,23 @@ TEST(Check, SamplerNamesThatAreCppKeywords) {
     EXPECT_TRUE(parse(std::string_view("sampler structure {}")).ok());
 }
 
+// Names that are macros or reserved identifiers would break the generated header (nile compile):
+// one of each list and rule of cpp_reserved_names.hpp, and names close to them that are fine.
+TEST(Check, SamplerNamesThatAreCppMacrosOrReserved) {
+    for (const char* name : {"linux", "unix", "NULL", "errno", "assert", "stdout", "va_arg", "alloca", "EOF",
+                             "EXIT_FAILURE", "E2BIG", "SIGINT", "SIG_IGN", "LC_ALL", "FE_ALL_EXCEPT", "TIME_UTC",
+                             "FLT_MAX", "FP_NAN", "PRId64", "SCNxPTR", "INT_MAX", "UINT64_C", "INTPTR_WIDTH",
+                             "si_pid", "_Upper", "a__b", "__x", "trailing_"}) {
+        const std::string spec = std::string("sampler ") + name + " {}";
+        EXPECT_EQ(first_error(spec), (error{errc::reserved_sampler_name, {1, 9}})) << name;
+    }
+    for (const char* name : {"Linux", "unix2", "nullptr_like", "Errno", "Eof", "Signal", "PRIME", "INT",
+                             "INTERIOR", "_lower", "a_b", "std", "size_t", "main", "fig1"}) {
+        const std::string spec = std::string("sampler ") + name + " {}";
+        EXPECT_TRUE(parse(std::string_view(spec)).ok()) << name;
+    }
+}
+
 TEST(Check, SobolHasItsTableSizeAndOnlyThePairZeroOne) {
     EXPECT_TRUE(parse(with("sequence sobol; dims 0, 1 = o2; dim 3666 = start;")).ok());
     EXPECT_EQ(first_error(with("sequence sobol; dim 3667 = start;")).code, errc::dimension_out_of_range);

@@ -1,0 +1,15 @@
+// NILE_EXPECT: spec_error_at<nile::spec::errc::reserved_sampler_name, 1, 9>
+// A sampler named like a macro (here `linux`, which gcc and clang predefine under -std=gnu++20)
+// must not compile, as `nile compile` refuses it: its header would not compile.
+#include "nile/spec/diagnose.hpp"
+
+#ifdef NILE_COMPILE_FAIL_CONTROL
+constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler linux_sampler {
+  dim 0 = start;
+})nile">;
+#else
+constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler linux {
+  dim 0 = start;
+})nile">;
+#endif
+static_assert(spec.binding_count > 0);
