@@ -1,77 +1,15 @@
-// NILE_EXPECT: spec_error_at<nile::spec::errc::capacity_exceeded, 18, 27>
+// NILE_EXPECT: spec_error_at<nile::spec::errc::capacity_exceeded, 2, 219>
 // Elements nest at most 16 levels (capacity::nesting): the constexpr parser stops at the 17th,
 // a capacity error at its name, rather than recurse on (past the compiler's constexpr depth).
 #include "nile/spec/diagnose.hpp"
 
 #ifdef NILE_COMPILE_FAIL_CONTROL
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
-  dim 0 = jg {
-   order = jg {
-    order = jg {
-     order = jg {
-      order = jg {
-       order = jg {
-        order = jg {
-         order = jg {
-          order = jg {
-           order = jg {
-            order = jg {
-             order = jg {
-              order = jg {
-               order = jg {
-                order = jg {
-                 order = start;
-                };
-               };
-              };
-             };
-            };
-           };
-          };
-         };
-        };
-       };
-      };
-     };
-    };
-   };
-  };
+  dim 0 = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = start; }; }; }; }; }; }; }; }; }; }; }; }; }; }; };
 })nile">;
 #else
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
-  dim 0 = jg {
-   order = jg {
-    order = jg {
-     order = jg {
-      order = jg {
-       order = jg {
-        order = jg {
-         order = jg {
-          order = jg {
-           order = jg {
-            order = jg {
-             order = jg {
-              order = jg {
-               order = jg {
-                order = jg {
-                 order = jg {
-                  order = start;
-                 };
-                };
-               };
-              };
-             };
-            };
-           };
-          };
-         };
-        };
-       };
-      };
-     };
-    };
-   };
-  };
+  dim 0 = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = start; }; }; }; }; }; }; }; }; }; }; }; }; }; }; }; };
 })nile">;
 #endif
 static_assert(spec.binding_count > 0);
