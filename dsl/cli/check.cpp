@@ -1,6 +1,7 @@
 // `nile check FILE...` (DESIGN §8): parse each spec file with the X3 front end and the shared
 // checks; "FILE: ok" on stdout per good file, the diagnostic on stderr per bad one.
 #include "commands.hpp"
+#include "output.hpp"
 
 #include "nile/runtime/spec_error.hpp"
 #include "nile/runtime/spec_file.hpp"
@@ -21,7 +22,7 @@ action add_check_command(CLI::App& app) {
         for (const std::string& file : *files) {
             try {
                 (void)runtime::read_spec_file(file);
-                std::cout << file << ": ok\n";
+                write_stdout(file + ": ok\n");
             } catch (const spec_error& e) {
                 std::cerr << e.what();
                 status = exit_input_error;
