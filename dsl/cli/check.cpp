@@ -2,6 +2,7 @@
 // shared checks; "FILE: ok" on stdout per good file, the diagnostic on stderr per bad one. --lint
 // adds warnings for subspaces on poorly paired dimensions (DESIGN §3); they leave the status alone.
 #include "commands.hpp"
+#include "output.hpp"
 
 #include "nile/runtime/spec_error.hpp"
 #include "nile/runtime/spec_file.hpp"
@@ -29,7 +30,7 @@ action add_check_command(CLI::App& app) {
                 const std::string text = runtime::read_spec_text(file);
                 const spec::spec_ast ast = runtime::parse_spec_or_throw(text, file);
                 if (*lint) std::cerr << runtime::format_lint(file, text, ast);
-                std::cout << file << ": ok\n";
+                write_stdout(file + ": ok\n");
             } catch (const spec_error& e) {
                 std::cerr << e.what();
                 status = exit_input_error;

@@ -6,6 +6,7 @@
 // are replaced only once a run has computed everything (output_folder.hpp).
 #include "commands.hpp"
 #include "external_program.hpp"
+#include "output.hpp"
 #include "output_folder.hpp"
 
 #include "nile/eval/scene.hpp"
@@ -290,7 +291,7 @@ void write_cached_reference(const fs::path& file, cache_header header, const ref
     try {
         write_file_atomically(file, entry + images);
     } catch (const write_error& e) {
-        std::cerr << "nile eval: warning: cannot cache the reference of " << scene_name << " in " << file.string() << ": " << e.reason() << '\n';
+        std::cerr << "nile eval: warning: cannot cache the reference of " << scene_name << " in " << file.string() << ": " << e.reason << '\n';
     }
 }
 

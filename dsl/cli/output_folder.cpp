@@ -2,6 +2,9 @@
 #include "output_folder.hpp"
 
 #include "commands.hpp"
+#include "output.hpp"
+
+#include "nile/runtime/printable.hpp"
 
 #include <cerrno>
 #include <chrono>
@@ -32,10 +35,10 @@ std::string last_error() { return std::strerror(errno); }
 void write_temporary(const fs::path& file, std::string_view content) {
     std::error_code made;
     fs::create_directories(file.parent_path(), made);
-    if (made) throw write_error(file.string(), made.message());
+    if (made) throw write_error{runtime::printable(file.string()), made.message()};
     const fs::path temporary = temporary_for(file);
     const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) throw write_error(file.string(), last_error());
+    if (fd < 0) throw write_error{runtime::printable(file.string()), last_error()};
     while (!content.empty()) {
         const ssize_t written = ::write(fd, content.data(), content.size());
         if (written < 0 && errno == EINTR) continue;
@@ -43,7 +46,7 @@ void write_temporary(const fs::path& file, std::string_view content) {
             const std::string reason = last_error();
             ::close(fd);
             ::unlink(temporary.c_str());
-            throw write_error(file.string(), reason);
+            throw write_error{runtime::printable(file.string()), reason};
         }
         content.remove_prefix(static_cast<std::size_t>(written));
     }
@@ -51,7 +54,7 @@ void write_temporary(const fs::path& file, std::string_view content) {
     if (::close(fd) != 0) {
         const std::string reason = last_error();
         ::unlink(temporary.c_str());
-        throw write_error(file.string(), reason);
+        throw write_error{runtime::printable(file.string()), reason};
     }
 }
 
@@ -59,7 +62,7 @@ void put_in_place(const fs::path& file) {
     if (std::rename(temporary_for(file).c_str(), file.c_str()) != 0) {
         const std::string reason = last_error();
         ::unlink(temporary_for(file).c_str());
-        throw write_error(file.string(), reason);
+        throw write_error{runtime::printable(file.string()), reason};
     }
 }
 

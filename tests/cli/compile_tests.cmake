@@ -31,7 +31,40 @@ nile_cli_test(compile.missing_file EXIT 1
   STDERR "^tests/specs/no_such_file\\.nile: error: cannot read the file\n$"
   ARGS compile tests/specs/no_such_file.nile -o /dev/stdout)
 nile_cli_test(compile.unwritable_output EXIT 1
-  STDERR "^nile: error: cannot write tests/no_such_folder/fig1\\.hpp\n$"
+  STDERR "^nile: error writing tests/no_such_folder/fig1\\.hpp: No such file or directory\n$"
   ARGS compile examples/specs/fig1.nile -o tests/no_such_folder/fig1.hpp)
 nile_cli_test(compile.no_output EXIT 2 STDERR "--output is required"
   ARGS compile examples/specs/fig1.nile)
+
+# An output that is the input, by any path, is refused (it used to replace the spec with its header).
+add_test(NAME cli.compile.output_is_the_input
+  COMMAND ${CMAKE_COMMAND} -DNILE=$<TARGET_FILE:nile_cli> -DSPEC=${PROJECT_SOURCE_DIR}/examples/specs/fig1.nile
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/output_is_the_input -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_output_is_input.cmake)
+
+# A sampler name becomes a C++ identifier in the header (nile_specs::NAME, NAME_text, NAME_with):
+# names that a compiler or a standard header defines as macros, and identifiers reserved to the
+# implementation, are spec errors at the name, so a bad name stops the build before any C++ is
+# compiled (`linux` and `unix` under -std=gnu++20 used to pass, then break the header). The
+# compiler's own predefined macros are asked of the compiler that builds these tests.
+execute_process(COMMAND ${CMAKE_CXX_COMPILER} -std=gnu++20 -dM -E -x c++ /dev/null
+  OUTPUT_VARIABLE predefined RESULT_VARIABLE predefined_status)
+if(NOT predefined_status EQUAL 0)
+  message(FATAL_ERROR "${CMAKE_CXX_COMPILER} -dM -E failed: the predefined-macro tests need it")
+endif()
+string(REGEX MATCHALL "#define [A-Za-z][A-Za-z0-9_]*[ (]" predefined "${predefined}")
+list(TRANSFORM predefined REPLACE "^#define ([A-Za-z0-9_]*).$" "\\1")
+set(reserved_names_dir ${CMAKE_CURRENT_BINARY_DIR}/reserved_names)
+file(MAKE_DIRECTORY ${reserved_names_dir})
+set(reserved_names linux unix i386 NULL errno EOF assert offsetof setjmp va_arg stdin stdout stderr
+  EXIT_SUCCESS RAND_MAX INT_MAX UINT64_C SIGINT LC_ALL math_errhandling _Upper double__underscore
+  trailing_ ${predefined})
+list(REMOVE_DUPLICATES reserved_names)
+foreach(name IN LISTS reserved_names)
+  file(WRITE ${reserved_names_dir}/${name}.nile "sampler ${name} {\n  dim 0 = start;\n}\n")
+  nile_cli_test(compile.reserved_sampler_name_${name} EXIT 1 STDOUT "^$"
+    STDERR "^[^\n]*/${name}\\.nile:1:9: error: sampler name is a C\\+\\+ macro or reserved identifier\nsampler ${name} {\n        \\^\n$"
+    ARGS compile ${reserved_names_dir}/${name}.nile -o /dev/stdout)
+endforeach()
+add_test(NAME cli.compile.file_name_is_escaped_in_the_header
+  COMMAND ${CMAKE_COMMAND} -DNILE=$<TARGET_FILE:nile_cli> -DSPEC=${PROJECT_SOURCE_DIR}/examples/specs/fig1.nile
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/file_name_is_escaped -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_file_name_escaped.cmake)

@@ -11,6 +11,7 @@
 // without -mfma -ffp-contract=fast, give the same bits).
 #pragma once
 
+#include "nile/element/cmj.hpp"
 #include "nile/element/element.hpp"
 #include "nile/element/square_map.hpp"
 #include "nile/element/start.hpp"
@@ -88,9 +89,9 @@ constexpr value2 concentric_disc(fixed2 p) noexcept {
     return {p.x >= half ? fx : -fx, p.y >= half ? fy : -fy};
 }
 
-/// A square sample from its base (DESIGN §4's `base`: StART, 16 scrambled base-4 digits with a
-/// hashed jitter below them, or CMJ, a (0,m,2)-net per pixel), then the concentric map.
-template <class Base = start>
+/// A square sample from its base (DESIGN §4's `base`: CMJ by default, a (0,m,2)-net per pixel, or
+/// StART, 16 scrambled base-4 digits with a hashed jitter below them), then the concentric map.
+template <class Base = cmj<>>
 using disc = square_map<Base, concentric_disc>;
 
 } // namespace nile::element

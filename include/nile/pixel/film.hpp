@@ -13,11 +13,12 @@
 //
 // Each axis then gets a nested (Owen-type) scramble, seeded per pixel and pass: the flip of every
 // digit below the cell is a hash of all the digits above it, so the net property survives and the
-// digits below m are hashed. The scramble's flips on the cell's own digits are left out: the cell
-// is fixed by s, and a nested scramble keeps the length of every two points' common prefix per
-// axis, on which a scrambled net's variance and mean discrepancy depend. Measured (GL2 at 64 spp,
-// mean over 400 nets): 0.01325 with these flips left out, 0.01327 with them drawn by a hash and
-// 0.01327 for an exact Owen scramble of every digit, against 0.0312 for a jittered grid.
+// digits below m are hashed. The scramble's flips on the cell's own digits are left out (the cell
+// is fixed by s): two hashes and four small reversals fewer, and measured better where a film's
+// error comes from, edges. Mean GL2 at 64 spp is the same (0.01325; 0.01327 for an exact Owen
+// scramble of every digit; 0.0312 for a jittered grid); the box-filtered error of hard edges is
+// 4–6 % lower and nile eval's pixel_filter scene 8 % lower than with the cell digits scrambled too,
+// but that of a smooth integrand 15 % (64 spp) to 34 % (256 spp) higher (docs/RESULTS.md).
 #pragma once
 
 #include "nile/core/bits.hpp"

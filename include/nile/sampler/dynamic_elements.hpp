@@ -81,7 +81,7 @@ auto visit_dynamic_element(const spec::spec_ast& ast, std::uint16_t node, F&& f)
     if (kind == "triangle" || kind == "disc") {
         const bool cmj_base = spec::detail::choice_parameter(ast, node, "base") == "cmj";
         if (kind == "triangle") return cmj_base ? f(element::triangle<element::cmj<>>{}) : f(element::triangle<>{});
-        return cmj_base ? f(element::disc<element::cmj<>>{}) : f(element::disc<>{});
+        return cmj_base ? f(element::disc<element::cmj<>>{}) : f(element::disc<element::start>{});
     }
     if (kind == "o2") return f(element::o2{parameter("seed")});
     if (kind == "sobol2") return f(element::sobol2{});

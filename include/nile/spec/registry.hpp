@@ -93,8 +93,10 @@ inline constexpr std::uint8_t roles(std::initializer_list<role> rs) noexcept {
     return m;
 }
 inline constexpr parameter_info seed_param{"seed", value_type::integer, 0, ~std::uint64_t{0}, 0, false, {}};
-/// The square element a disc or triangle maps (fallback: the index of the default choice).
-inline constexpr parameter_info base_param{"base", value_type::choice, 0, 0, 0, false, {"start", "cmj"}};
+/// The square element a disc or triangle maps, defaulting to choice `fallback` (0 start, 1 cmj).
+constexpr parameter_info base_param(std::uint64_t fallback) noexcept {
+    return {"base", value_type::choice, 0, 0, fallback, false, {"start", "cmj"}};
+}
 } // namespace detail
 
 // The catalogue of DESIGN §4. o2 and sobol2 may not act as providers: o2 needs V unscrambled and
@@ -110,8 +112,10 @@ inline constexpr element_info elements[] = {
      {{"resolution", value_type::power_of_four, 4, std::uint64_t{1} << 16, 16, false, {}}}, 1},
     {"whitenet", binds::dim, 4, 16, design_rule::log4_of_param, 0, detail::roles({role::jitter}), true,
      {{"points", value_type::power_of_four, 1, max_spp, 0, true, {}}, detail::seed_param}, 2},
-    {"triangle", binds::dim, 4, 16, design_rule::of_base, 0, 0, true, {detail::base_param}, 1, false},
-    {"disc", binds::dim, 4, 16, design_rule::of_base, 0, 0, true, {detail::base_param}, 1, false},
+    // The default bases are the ones measured better (docs/RESULTS.md): CMJ for the lens's disc
+    // (defocus 6 % lower), StART for the triangle (the triangle light 1–3 % lower, within errors).
+    {"triangle", binds::dim, 4, 16, design_rule::of_base, 0, 0, true, {detail::base_param(0)}, 1, false},
+    {"disc", binds::dim, 4, 16, design_rule::of_base, 0, 0, true, {detail::base_param(1)}, 1, false},
     {"o2", binds::both, 2, 32, design_rule::none, 0, 0, false, {detail::seed_param}, 1},
     {"sobol2", binds::dim, 4, 16, design_rule::none, 0, 0, false, {}, 0},
 };

@@ -15,8 +15,8 @@
 namespace {
 
 static_assert(nile::dim_element<nile::element::disc<>>);
-static_assert(nile::pixel_sharing<nile::element::disc<nile::element::cmj<>>>); // CMJ's code, once per pixel
-static_assert(!nile::pixel_sharing<nile::element::disc<>>);
+static_assert(nile::pixel_sharing<nile::element::disc<>>); // the default base, CMJ: its code once per pixel
+static_assert(!nile::pixel_sharing<nile::element::disc<nile::element::start>>);
 
 constexpr std::uint32_t half = 0x80000000u;
 
@@ -97,7 +97,7 @@ TEST(Disc, PixelsAndBlocksHitEverySquareCellOfTheirLevel) {
             std::array<std::size_t, 4> quarters{};
             for (std::uint32_t v : nile::test::block_v(z, 8, 8, side, 7)) {
                 const auto square = nile::element::start{}.sample(v, c);
-                const auto d = nile::element::disc<>{}.sample(v, c);
+                const auto d = nile::element::disc<nile::element::start>{}.sample(v, c);
                 ASSERT_EQ(d, nile::element::concentric_disc(square));
                 cells.push_back({square.x, square.y});
                 ++quarters[(d.x < 0.0f ? 0u : 2u) + (d.y < 0.0f ? 0u : 1u)];
@@ -114,7 +114,7 @@ TEST(Disc, PixelsAndBlocksHitEverySquareCellOfTheirLevel) {
 // dimension and seed, with the pixel's code shared or not, and a pixel's CMJ squares form a
 // (0,m,2)-net, so every elementary box's image holds one of the pixel's disc samples.
 TEST(Disc, ACmjBaseGivesThePixelTheImageOfANet) {
-    const nile::element::disc<nile::element::cmj<>> disc{};
+    const nile::element::disc<> disc{}; // the default base, CMJ
     const nile::element::cmj<> cmj{};
     for (int m : {0, 1, 2, 3, 4, 5, 6, 8}) {
         const nile::zindex z{nile::image{8, 8}, std::uint64_t{1} << m, 3};
@@ -141,7 +141,7 @@ TEST(Disc, StaticIntervalOrderAtEveryLevel) {
     std::uint64_t not_the_image = 0;
     const auto square_digits = [&](std::uint32_t v) {
         const nile::fixed2 square = nile::element::start{}.sample(v, c);
-        if (nile::element::disc<>{}.sample(v, c) != nile::element::concentric_disc(square)) ++not_the_image;
+        if (nile::element::disc<nile::element::start>{}.sample(v, c) != nile::element::concentric_disc(square)) ++not_the_image;
         return nile::interleave(square);
     };
     EXPECT_EQ(nile::test::first_static_order_failure(square_digits), "");

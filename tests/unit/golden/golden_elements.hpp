@@ -90,8 +90,8 @@ inline std::vector<element_values> all_element_values() {
         detail::dim_values("cmj", cmj{}),
         detail::dim_values("bn", bn{}),
         detail::dim_values("whitenet", whitenet{std::uint32_t{1} << element_log2_spp}),
-        detail::dim_values("triangle", triangle{}),
-        detail::dim_values("disc", disc{}),
+        detail::dim_values("triangle", triangle<>{}),
+        detail::dim_values("disc", disc<>{}),
         detail::dim_values("o2", o2{}),
         detail::pair_values("o2_pair", o2{}),
     };

@@ -75,6 +75,7 @@ TEST(Check, EachErrorKindAtItsToken) {
         {"dim 0 = disc(bias = cmj);", errc::unknown_parameter, {2, 14}},
         {"spp 1048576; dim 0 = cmj;", errc::bit_budget_exceeded, {2, 14}},
         {"spp 1048576; dim 0 = disc(base = cmj);", errc::bit_budget_exceeded, {2, 14}},
+        {"spp 131072; dim 0 = disc;", errc::bit_budget_exceeded, {2, 13}}, // the default base is CMJ
         {"spp 262144; dim 0 = triangle(base = cmj);", errc::bit_budget_exceeded, {2, 13}},
         {"spp 1048576; dim 0 = whitenet;", errc::bit_budget_exceeded, {2, 14}},
         {"spp 4096; dim 0 = bn(resolution = 16384) { jitter = bn(resolution = 256); };",
@@ -104,6 +105,23 @@ TEST(Check, SamplerNamesThatAreCppKeywords) {
     EXPECT_EQ(first_error("sampler struct {}"), (error{errc::keyword_sampler_name, {1, 9}}));
     EXPECT_EQ(first_error("sampler co_await {}"), (error{errc::keyword_sampler_name, {1, 9}}));
     EXPECT_TRUE(parse(std::string_view("sampler structure {}")).ok());
+}
+
+// Names that are macros or reserved identifiers would break the generated header (nile compile):
+// one of each list and rule of cpp_reserved_names.hpp, and names close to them that are fine.
+TEST(Check, SamplerNamesThatAreCppMacrosOrReserved) {
+    for (const char* name : {"linux", "unix", "NULL", "errno", "assert", "stdout", "va_arg", "alloca", "EOF",
+                             "EXIT_FAILURE", "E2BIG", "SIGINT", "SIG_IGN", "LC_ALL", "FE_ALL_EXCEPT", "TIME_UTC",
+                             "FLT_MAX", "FP_NAN", "PRId64", "SCNxPTR", "INT_MAX", "UINT64_C", "INTPTR_WIDTH",
+                             "si_pid", "_Upper", "a__b", "__x", "trailing_"}) {
+        const std::string spec = std::string("sampler ") + name + " {}";
+        EXPECT_EQ(first_error(spec), (error{errc::reserved_sampler_name, {1, 9}})) << name;
+    }
+    for (const char* name : {"Linux", "unix2", "nullptr_like", "Errno", "Eof", "Signal", "PRIME", "INT",
+                             "INTERIOR", "_lower", "a_b", "std", "size_t", "main", "fig1"}) {
+        const std::string spec = std::string("sampler ") + name + " {}";
+        EXPECT_TRUE(parse(std::string_view(spec)).ok()) << name;
+    }
 }
 
 TEST(Check, SobolHasItsTableSizeAndOnlyThePairZeroOne) {
