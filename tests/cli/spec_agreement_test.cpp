@@ -120,6 +120,7 @@ TEST(SpecAgreement, TypedDynamicAndCliAgreeBitForBitOnEveryExampleSpec) {
     expect_agreement<examples::defaults>(examples::defaults_path);
     expect_agreement<examples::o2_pairs>(examples::o2_pairs_path);
     expect_agreement<examples::one_d_heavy>(examples::one_d_heavy_path);
+    expect_agreement<examples::bases>(examples::bases_path);
     expect_agreement<examples::second_band>(examples::second_band_path);
     expect_agreement<examples::sobol>(examples::sobol_path);
     expect_agreement<examples::tutorial>(examples::tutorial_path);
@@ -130,7 +131,7 @@ TEST(SpecAgreement, EveryExampleSpecIsCompared) {
     std::size_t specs = 0;
     for (const auto& file : std::filesystem::directory_iterator{std::filesystem::path{examples::fig1_path}.parent_path()})
         specs += file.path().extension() == ".nile";
-    EXPECT_EQ(specs, 8u);
+    EXPECT_EQ(specs, 9u);
 }
 
 } // namespace

@@ -34,32 +34,6 @@ TEST(DynamicSampler, EqualsTheTypedSamplerBitForBit) {
             }
 }
 
-constexpr char bases_text[] = R"nile(sampler bases {
-  spp 16; seed 4;
-  dim 0 = disc(base = cmj) as lens;
-  dim 1 = triangle(base = cmj) as light;
-  dim 2 = disc(base = start) as aperture;
-  dim 3 = triangle as area;
-})nile";
-using bases = nile::sampler<bases_text>;
-
-// disc and triangle on either base (DESIGN §4), the CMJ one sharing its code per pixel.
-TEST(DynamicSampler, DiscAndTriangleBasesEqualTheTypedSamplerBitForBit) {
-    const nile::image img{4, 4};
-    const bases typed{img, 9};
-    const nile::dynamic_sampler dynamic{nile::load_text(bases_text), img, 9};
-    for (std::uint32_t y = 0; y < 4; ++y)
-        for (std::uint32_t x = 0; x < 4; ++x)
-            for (std::uint64_t s = 0; s < 40; ++s) {
-                const auto a = typed.pixel(x, y).sample(s);
-                const auto b = dynamic.pixel(x, y).sample(s);
-                ASSERT_EQ(value_bits(nile::any_value{a.get<"lens">()}), value_bits(b.get("lens")));
-                ASSERT_EQ(value_bits(nile::any_value{a.get<"light">()}), value_bits(b.get("light")));
-                ASSERT_EQ(value_bits(nile::any_value{a.get<"aperture">()}), value_bits(b.get("aperture")));
-                ASSERT_EQ(value_bits(nile::any_value{a.get<"area">()}), value_bits(b.get("area")));
-            }
-}
-
 TEST(DynamicSampler, SettingsAndOverridesMatchTheTypedSampler) {
     const nile::dynamic_sampler d{nile::load_text(demo_text), nile::image{4, 4}};
     EXPECT_EQ(d.spp(), 16u);

@@ -37,6 +37,7 @@ TEST(Examples, TypedAndDynamicSamplersAgreeOnEveryExampleSpec) {
     expect_typed_equals_dynamic<examples::defaults>(examples::defaults_path);
     expect_typed_equals_dynamic<examples::o2_pairs>(examples::o2_pairs_path);
     expect_typed_equals_dynamic<examples::one_d_heavy>(examples::one_d_heavy_path);
+    expect_typed_equals_dynamic<examples::bases>(examples::bases_path);
     expect_typed_equals_dynamic<examples::second_band>(examples::second_band_path);
     expect_typed_equals_dynamic<examples::sobol>(examples::sobol_path);
     expect_typed_equals_dynamic<examples::tutorial>(examples::tutorial_path);
