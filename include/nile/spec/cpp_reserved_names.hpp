@@ -3,7 +3,8 @@
 // defines as a macro, or one the C++ standard reserves to the implementation, breaks it or is
 // undefined behaviour. The lists follow the C++20 standard library's macros (the C library's,
 // [headers] and C17 7.31's reserved prefixes), the compilers' own predefined names in GNU modes,
-// and glibc's lower-case macros that <nile/nile.hpp> brings in.
+// glibc's lower-case macros that <nile/nile.hpp> brings in, and every name with no lower-case
+// letter (the shape of a macro).
 #pragma once
 
 #include "nile/spec/lexical.hpp"
@@ -62,6 +63,10 @@ namespace detail {
 /// underscore, which makes the header's NAME_text and NAME_with hold a double underscore.
 [[nodiscard]] constexpr bool is_reserved_cpp_name(std::string_view word) noexcept {
     if (word.empty()) return false;
+    // A name without a lower-case letter has the shape of a macro: the headers <nile/nile.hpp>
+    // brings in define some 800 of them (POSIX's PATH_MAX, glibc's BIG_ENDIAN, Boost's BOOST_*),
+    // which no list can follow, so every such name is refused.
+    if (word.find_first_of("abcdefghijklmnopqrstuvwxyz") == std::string_view::npos) return true;
     if ((word[0] == '_' && word.size() > 1 && detail::is_upper(word[1])) || word.find("__") != std::string_view::npos ||
         word.back() == '_')
         return true;

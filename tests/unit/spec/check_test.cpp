@@ -113,12 +113,13 @@ TEST(Check, SamplerNamesThatAreCppMacrosOrReserved) {
     for (const char* name : {"linux", "unix", "NULL", "errno", "assert", "stdout", "va_arg", "alloca", "EOF",
                              "EXIT_FAILURE", "E2BIG", "SIGINT", "SIG_IGN", "LC_ALL", "FE_ALL_EXCEPT", "TIME_UTC",
                              "FLT_MAX", "FP_NAN", "PRId64", "SCNxPTR", "INT_MAX", "UINT64_C", "INTPTR_WIDTH",
-                             "si_pid", "_Upper", "a__b", "__x", "trailing_"}) {
+                             "si_pid", "_Upper", "a__b", "__x", "trailing_", "BIG_ENDIAN", "PATH_MAX", "SCHED_RR",
+                             "BOOST_JOIN", "PRIME", "FIG1", "A"}) {
         const std::string spec = std::string("sampler ") + name + " {}";
         EXPECT_EQ(first_error(spec), (error{errc::reserved_sampler_name, {1, 9}})) << name;
     }
-    for (const char* name : {"Linux", "unix2", "nullptr_like", "Errno", "Eof", "Signal", "PRIME", "INT",
-                             "INTERIOR", "_lower", "a_b", "std", "size_t", "main", "fig1"}) {
+    for (const char* name : {"Linux", "unix2", "nullptr_like", "Errno", "Eof", "Signal", "Prime", "Int",
+                             "INTERIOr", "_lower", "a_b", "std", "size_t", "main", "fig1", "Fig1"}) {
         const std::string spec = std::string("sampler ") + name + " {}";
         EXPECT_TRUE(parse(std::string_view(spec)).ok()) << name;
     }
