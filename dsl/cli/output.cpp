@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <unistd.h>
+#include <utility>
 
 namespace nile::cli {
 
@@ -16,10 +17,14 @@ constexpr std::string_view standard_output = "standard output";
 
 [[noreturn]] void fail(std::string_view what, int error) {
     if (error == EPIPE && what == standard_output) throw output_closed{};
-    throw write_error{runtime::printable(what), std::strerror(error != 0 ? error : EIO)};
+    throw write_failure(what, std::strerror(error != 0 ? error : EIO));
 }
 
 } // namespace
+
+write_error write_failure(std::string_view what, std::string reason) {
+    return {runtime::printable(what), std::move(reason)};
+}
 
 void write_stdout(std::string_view bytes) {
     errno = 0;

@@ -21,6 +21,10 @@ struct write_error {
     [[nodiscard]] std::string message() const { return "error writing " + what + ": " + reason; }
 };
 
+/// The write_error for `what` (a file name or "standard output", shown escaped: printable.hpp)
+/// failing for `reason`.
+write_error write_failure(std::string_view what, std::string reason);
+
 /// The reader of standard output went away (EPIPE): main ends the command with exit_output_closed.
 struct output_closed {};
 

@@ -4,8 +4,6 @@
 #include "commands.hpp"
 #include "output.hpp"
 
-#include "nile/runtime/printable.hpp"
-
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -35,10 +33,10 @@ std::string last_error() { return std::strerror(errno); }
 void write_temporary(const fs::path& file, std::string_view content) {
     std::error_code made;
     fs::create_directories(file.parent_path(), made);
-    if (made) throw write_error{runtime::printable(file.string()), made.message()};
+    if (made) throw write_failure(file.string(), made.message());
     const fs::path temporary = temporary_for(file);
     const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) throw write_error{runtime::printable(file.string()), last_error()};
+    if (fd < 0) throw write_failure(file.string(), last_error());
     while (!content.empty()) {
         const ssize_t written = ::write(fd, content.data(), content.size());
         if (written < 0 && errno == EINTR) continue;
@@ -46,7 +44,7 @@ void write_temporary(const fs::path& file, std::string_view content) {
             const std::string reason = last_error();
             ::close(fd);
             ::unlink(temporary.c_str());
-            throw write_error{runtime::printable(file.string()), reason};
+            throw write_failure(file.string(), reason);
         }
         content.remove_prefix(static_cast<std::size_t>(written));
     }
@@ -54,7 +52,7 @@ void write_temporary(const fs::path& file, std::string_view content) {
     if (::close(fd) != 0) {
         const std::string reason = last_error();
         ::unlink(temporary.c_str());
-        throw write_error{runtime::printable(file.string()), reason};
+        throw write_failure(file.string(), reason);
     }
 }
 
@@ -62,7 +60,7 @@ void put_in_place(const fs::path& file) {
     if (std::rename(temporary_for(file).c_str(), file.c_str()) != 0) {
         const std::string reason = last_error();
         ::unlink(temporary_for(file).c_str());
-        throw write_error{runtime::printable(file.string()), reason};
+        throw write_failure(file.string(), reason);
     }
 }
 
