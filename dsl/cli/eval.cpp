@@ -214,7 +214,7 @@ private:
     std::string name_;
     std::uint64_t spp_;
     image img_;
-    eval::baseline_layout layout_;
+    eval::dimension_layout layout_;
     std::unique_ptr<dynamic_spec> spec_;
 };
 

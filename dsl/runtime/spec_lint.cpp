@@ -66,13 +66,14 @@ std::vector<lint_warning> lint_spec(const spec::spec_ast& ast) {
                         di = a;
                         dj = b;
                     }
-            if (2 * t < m) continue;
+            if (!poor_pair(t, m)) continue;
             const bool i_lower = di < dj;
             const placed_subspace& lower = i_lower ? subspaces[i] : subspaces[j];
             const placed_subspace& higher = i_lower ? subspaces[j] : subspaces[i];
             out.push_back({higher.at, "subspaces " + named(lower, std::min(di, dj)) + " and " +
                                           named(higher, std::max(di, dj)) + " form a 2D net with t = " +
-                                          std::to_string(t) + " at m = " + std::to_string(m)});
+                                          std::to_string(t) + " at m = " + std::to_string(m),
+                           lower.label, higher.label});
         }
     std::stable_sort(out.begin(), out.end(), [](const lint_warning& x, const lint_warning& y) {
         return x.at.line != y.at.line ? x.at.line < y.at.line : x.at.column < y.at.column;

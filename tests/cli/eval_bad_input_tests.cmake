@@ -19,17 +19,17 @@ foreach(keyword dim dims as pairs sampler)
   nile_eval_scene_error(light_named_${keyword} "light ${keyword} ${eval_light}\n"
     "4:7: error: a light's name cannot be '${keyword}', a keyword of the spec language")
 endforeach()
-nile_eval_scene_error(light_name_of_33_characters "light abcdefghijklmnopqrstuvwxyz0123456 ${eval_light}\n"
-  "4:7: error: a light's name has at most 32 characters")
+nile_eval_scene_error(light_name_of_30_characters "light abcdefghijklmnopqrstuvwxyz0123 ${eval_light}\n"
+  "4:7: error: a light's name has at most 29 characters")
 set(many_lights "")
 foreach(i RANGE 69)
   string(APPEND many_lights "light l${i} ${eval_light}\n")
 endforeach()
 nile_eval_scene_error(seventy_lights "${many_lights}"
-  "68:1: error: light 'l64' makes 65 subspaces, more than the samplers' 64")
+  "68:1: error: light 'l64' makes 65 elements, more than the 64 bindings of a generated spec")
 nile_eval_scene_error(three_lights_with_64_bounces
   "light a ${eval_light}\nlight b ${eval_light}\nlight c ${eval_light}\nbounces 64\n"
-  "7:1: error: the scene's subspaces need 259 SZ dimensions, more than the samplers' 256")
+  "4:1: error: light 'a' makes 65 elements, more than the 64 bindings of a generated spec")
 
 # Numbers: beyond the magnitude the simulator can multiply without overflow.
 nile_eval_scene_error(emit_1e308 "material hot emit 1.7e308\n"

@@ -147,11 +147,13 @@ inline constexpr double max_magnitude = 1e9;
 /// The longest scene name: it names the scene's output folder, a single file name.
 inline constexpr std::size_t max_scene_name_length = 255;
 
-/// What the evaluation's generated specs hold (eval/sources.hpp binds one subspace per binding,
-/// one SZ dimension per array element, and names each binding after its subspace).
-inline constexpr std::size_t max_subspaces = spec::capacity::bindings;
-inline constexpr int max_subspace_dimensions = sz_dimensions;
-inline constexpr std::size_t max_light_name_length = spec::capacity::name_length;
+/// What the evaluation's generated specs hold (eval/sources.hpp): one binding and one SZ dimension
+/// per element (lens 1, time 1, each light one per path vertex, bounce one per bounce), laid out by
+/// path vertex with gaps that keep the total below 3 dimensions per element (so within SZ's 256),
+/// and element k of light NAME named `NAME_k` (k < 64: three characters more than the light's name).
+inline constexpr int max_elements = static_cast<int>(spec::capacity::bindings);
+inline constexpr std::size_t max_light_name_length = spec::capacity::name_length - 3;
+static_assert(3 * max_elements <= sz_dimensions, "the vertex layout of a largest scene must fit SZ");
 
 namespace detail {
 
@@ -461,18 +463,14 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
     if (!sc.motion && !velocities.empty())
         throw scene_error(file, velocities.front().line, velocities.front().column,
                           "a moving sphere needs the 'motion' effect (nothing the scene does not ask for is simulated)");
-    // Each request is one binding of the generated specs and takes one SZ dimension per element;
-    // the statement (in file order) past either limit is the error.
-    std::size_t subspaces = 0;
-    int dimensions = 0;
+    // Each element is one binding of the generated specs: the statement (in file order) whose
+    // elements pass the limit is the error.
+    int elements = 0;
     for (const subspace_request& r : requests) {
-        if (++subspaces > max_subspaces)
-            throw scene_error(file, r.line, 1, r.what + " makes " + std::to_string(subspaces) + " subspaces, more than the samplers' " +
-                                                   std::to_string(max_subspaces));
-        dimensions += r.kind == request_kind::single ? 1 : r.kind == request_kind::per_vertex ? sc.vertices() : sc.bounces;
-        if (dimensions > max_subspace_dimensions)
-            throw scene_error(file, r.line, 1, "the scene's subspaces need " + std::to_string(dimensions) +
-                                                   " SZ dimensions, more than the samplers' " + std::to_string(max_subspace_dimensions));
+        elements += r.kind == request_kind::single ? 1 : r.kind == request_kind::per_vertex ? sc.vertices() : sc.bounces;
+        if (elements > max_elements)
+            throw scene_error(file, r.line, 1, r.what + " makes " + std::to_string(elements) + " elements, more than the " +
+                                                   std::to_string(max_elements) + " bindings of a generated spec");
     }
 
     // The subspaces, in the order the samplers lay them out.

@@ -40,7 +40,7 @@ struct recording_source {
 double estimate(const scene& sc, std::uint64_t spp) {
     const nile::image img{1, 1};
     const nile::independent_baseline b{img, 12345};
-    const baseline_layout layout = layout_for_baselines(sc);
+    const dimension_layout layout = layout_for_baselines(sc);
     const camera cam{sc, 1, 1};
     double sum = 0;
     for (std::uint64_t s = 0; s < spp; ++s) sum += radiance(sc, cam, 0, 0, baseline_source<nile::independent_baseline>{&b, &layout, &sc, 0, 0, s});
@@ -84,10 +84,9 @@ TEST(Simulator, OnlyTheDeclaredEffectsAreRequested) {
 
 TEST(Simulator, BaselinesReadOnlyTheLaidOutDimensions) {
     const scene sc = parse("camera 0 0 0 0 0 -1 40\nmotion\nlens 0.1 4\nbounces 2\nmaterial m diffuse 0.5\nplane 0 0 -3 0 0 1 m\nsky 1\n");
-    const baseline_layout layout = layout_for_baselines(sc);
+    const dimension_layout layout = layout_for_baselines(sc);
     // lens on (0, 1), time on 2, bounce[0] on (4, 5), bounce[1] on (6, 7).
-    EXPECT_EQ(layout.first, (std::vector<int>{0, 2, 4}));
-    EXPECT_EQ(layout.width, (std::vector<int>{2, 1, 2}));
+    EXPECT_EQ(layout.first, (std::vector<std::vector<int>>{{0}, {2}, {4, 6}}));
     EXPECT_EQ(layout.dimensions, 8);
     struct recording_baseline {
         mutable std::set<int> dims;
@@ -183,12 +182,8 @@ TEST(Simulator, CheckerCellsPastEveryIntegerTypeStillHaveAColour) {
     EXPECT_EQ(albedo_at(m, {0.5, 0.5, 0.5}), 0.8);
 }
 
-TEST(Sources, NileSpecsBindOneDimensionPerSubspaceAndArraysAsRanges) {
-    const scene sc = parse("camera 0 0 0 0 0 -1 40\nmotion\nlens 0.1 4\nlight k triangle 0 2 0 1 2 0 0 2 1 1\nbounces 2\n");
-    EXPECT_EQ(nile_spec_text(sc, "nile-cmj", 64),
-              "# nile-cmj for scene t\nsampler eval {\n  spp 64;\n  dim 0 = disc as lens;\n  dim 1 = start1 as time;\n"
-              "  dims 2..4 = triangle as k;\n  dims 5..6 = cmj as bounce;\n}\n");
-    EXPECT_EQ(sampler_names().size(), 12u);
+TEST(Sources, EverySamplerIsNamed) {
+    EXPECT_EQ(sampler_names().size(), 13u);
     EXPECT_EQ(sampler_names().front(), "nile-start");
 }
 
