@@ -185,7 +185,7 @@ action add_sample_command(CLI::App& app) {
     auto opt = std::make_shared<options>();
     auto* cmd = app.add_subcommand("sample", "Print the samples of a spec file's sampler, or of a baseline, as CSV");
     auto* file = cmd->add_option("FILE", opt->file, "a .nile spec file");
-    auto* baseline = cmd->add_option("--baseline", opt->baseline, "independent, stratified, sobol, zsobol, paddedsobol or zsz")
+    auto* baseline = cmd->add_option("--baseline", opt->baseline, "independent, stratified, sobol, owensobol, zsobol, paddedsobol or zsz")
                          ->check(CLI::IsMember(std::vector<std::string>(baseline_names.begin(), baseline_names.end())));
     file->excludes(baseline);
     opt->dims_given = cmd->add_option("--dims", opt->dims, "baselines: dimensions per sample (columns d0..d<D-1>)")

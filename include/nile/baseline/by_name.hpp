@@ -20,8 +20,8 @@ namespace nile {
 using any_baseline = std::variant<independent_baseline, stratified_baseline, global_sobol_baseline,
                                   zsobol_baseline, padded_sobol_baseline, zsz_baseline>;
 
-inline constexpr std::array<std::string_view, 6> baseline_names{
-    "independent", "stratified", "sobol", "zsobol", "paddedsobol", "zsz"};
+inline constexpr std::array<std::string_view, 7> baseline_names{
+    "independent", "stratified", "sobol", "owensobol", "zsobol", "paddedsobol", "zsz"};
 
 /// Throws std::invalid_argument for an unknown name or a bad spp, like the baselines themselves.
 inline any_baseline make_baseline(std::string_view name, image img, std::uint64_t spp, std::uint64_t seed) {
@@ -31,6 +31,7 @@ inline any_baseline make_baseline(std::string_view name, image img, std::uint64_
     }
     if (name == "stratified") return stratified_baseline{img, spp, seed};
     if (name == "sobol") return global_sobol_baseline{img, spp, seed};
+    if (name == "owensobol") return global_sobol_baseline{img, spp, seed, film_scramble::owen};
     if (name == "zsobol") return zsobol_baseline{img, spp, seed};
     if (name == "paddedsobol") return padded_sobol_baseline{img, spp, seed};
     if (name == "zsz") return zsz_baseline{img, spp, seed};

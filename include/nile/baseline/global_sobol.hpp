@@ -3,6 +3,13 @@
 // (Grünschloß, Raab & Keller 2012), found by a fixed GF(2) solve; dimensions 0 and 1 give the film
 // position, dimension d of a request reads Sobol' dimension d + 2 with a global fast Owen scramble.
 // Only the pixel dimensions are per-pixel nets (paper Fig. 3).
+//
+// Baseline "owensobol" is the same sequence with its film randomised: the digits of dimensions 0
+// and 1 below the pixel's own r digits are Owen-scrambled per seed, keyed by the digits above them
+// (the pixel's column for dimension 0, its row for dimension 1), the top r digits left as they are.
+// That is an Owen scramble whose first r levels are the identity: every pixel keeps its indices
+// (the inversion still holds) and its film positions stay a net, but they vary with the seed,
+// where "sobol"'s film is the same for every seed.
 #pragma once
 
 #include "nile/baseline/baseline.hpp"
@@ -15,11 +22,14 @@
 
 namespace nile {
 
+/// Whether the film's digits below the pixel are Owen-scrambled per seed ("owensobol") or not ("sobol").
+enum class film_scramble { none, owen };
+
 class global_sobol_baseline {
 public:
-    global_sobol_baseline(image img, std::uint64_t spp, std::uint64_t seed)
+    global_sobol_baseline(image img, std::uint64_t spp, std::uint64_t seed, film_scramble film = film_scramble::none)
         : image_{img}, log2_resolution_{img.log2_padded_side()}, seed_key_{seed_key(seed)},
-          high_inverse_{pixel_solve_inverse(log2_resolution_)} {
+          high_inverse_{pixel_solve_inverse(log2_resolution_)}, film_scramble_{film} {
         (void)checked_log2_spp(spp); // the design spp does not change the global sequence, only its check
     }
 
@@ -45,7 +55,9 @@ public:
     film_fixed film(std::uint32_t x, std::uint32_t y, std::uint64_t s) const {
         const std::uint64_t i = index(x, y, s);
         // The digits after the pixel's own r digits are the position inside the pixel.
-        return {sobol_sample(i, 0) << log2_resolution_, sobol_sample(i, 1) << log2_resolution_};
+        const film_fixed f{sobol_sample(i, 0) << log2_resolution_, sobol_sample(i, 1) << log2_resolution_};
+        if (film_scramble_ == film_scramble::none) return f;
+        return {fast_owen_scrambler{film_seed(0, x)}(f.x), fast_owen_scrambler{film_seed(1, y)}(f.y)};
     }
 
     std::uint32_t value(std::uint32_t x, std::uint32_t y, std::uint64_t s, int d) const {
@@ -55,6 +67,11 @@ public:
     }
 
 private:
+    // The Owen seed of the film's axis `axis` below the pixel's digits `prefix` (its column or row).
+    std::uint32_t film_seed(std::uint64_t axis, std::uint32_t prefix) const noexcept {
+        return static_cast<std::uint32_t>(hash_words({seed_key_, axis, prefix}));
+    }
+
     // The inverse of the r×r block of Sobol' dimension 1 (rows 0..r-1, index bits r..2r-1),
     // embedded in a 32×32 identity. The block is invertible because the first 4^r points form a
     // (0, 2r, 2)-net.
@@ -71,6 +88,7 @@ private:
     int log2_resolution_;
     std::uint64_t seed_key_; // seed_key(seed): each value's Owen seed is one mix away
     gf2_matrix32 high_inverse_;
+    film_scramble film_scramble_;
 };
 
 } // namespace nile

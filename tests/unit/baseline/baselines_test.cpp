@@ -70,6 +70,12 @@ TEST_P(BaselineBySpp, GlobalSobolPixelDimensionsAreAPerPixelNet) {
         EXPECT_TRUE(nile::test::is_dyadic_02_net(pixel_film(b, x, y, spp()), m()));
 }
 
+TEST_P(BaselineBySpp, OwenSobolFilmIsStillAPerPixelNet) {
+    const nile::global_sobol_baseline b{img, spp(), 6, nile::film_scramble::owen};
+    for (auto [x, y] : probe_pixels)
+        EXPECT_TRUE(nile::test::is_dyadic_02_net(pixel_film(b, x, y, spp()), m()));
+}
+
 TEST_P(BaselineBySpp, StratifiedRequestsHitEveryCellOfTheirGrid) {
     const nile::stratified_baseline b{img, spp(), 7};
     for (auto [x, y] : probe_pixels) {
@@ -93,6 +99,25 @@ TEST(Baselines, GlobalSobolIndexLandsInItsPixelAndBlock) {
 }
 
 // Values are a pure function of (pixel, sample, dimension): any call order gives the same values.
+// owensobol randomises only the film's digits below the pixel: the same indices, so the same
+// values in every other dimension; a film that changes with the seed, where sobol's never does.
+TEST(Baselines, OwenSobolDiffersFromSobolInItsFilmAlone) {
+    const nile::image img{6, 5};
+    const nile::global_sobol_baseline plain7{img, 16, 7}, plain8{img, 16, 8};
+    const nile::global_sobol_baseline owen7{img, 16, 7, nile::film_scramble::owen}, owen8{img, 16, 8, nile::film_scramble::owen};
+    int films_differing = 0, plain_films_differing = 0;
+    for (auto [x, y] : probe_pixels)
+        for (std::uint64_t s = 0; s < 32; ++s) {
+            ASSERT_EQ(owen7.index(x, y, s), plain7.index(x, y, s));
+            for (int d : {0, 1, 5, 40}) ASSERT_EQ(owen7.value(x, y, s, d), plain7.value(x, y, s, d));
+            const auto a = owen7.film(x, y, s), b = owen8.film(x, y, s), p = plain7.film(x, y, s), q = plain8.film(x, y, s);
+            films_differing += a.x != b.x && a.y != b.y;
+            plain_films_differing += p.x != q.x || p.y != q.y;
+        }
+    EXPECT_EQ(plain_films_differing, 0);
+    EXPECT_GE(films_differing, 120); // of 128: a 32-bit scramble leaves an axis unchanged rarely
+}
+
 TEST(Baselines, ValuesDoNotDependOnCallOrder) {
     const nile::image img{5, 3};
     for (auto name : nile::baseline_names) {

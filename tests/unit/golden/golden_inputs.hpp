@@ -8,7 +8,7 @@
 namespace nile::golden {
 
 // Baselines: every pixel of a 2 x 2 image, 8 samples (two passes of spp 4), film then d0..d3.
-inline constexpr std::array<const char*, 6> baselines{"independent", "stratified", "sobol", "zsobol", "paddedsobol", "zsz"};
+inline constexpr std::array<const char*, 7> baselines{"independent", "stratified", "sobol", "owensobol", "zsobol", "paddedsobol", "zsz"};
 inline constexpr std::uint32_t width = 2, height = 2;
 inline constexpr std::uint64_t spp = 4, samples = 8, seed = 7;
 inline constexpr int dims = 4;

@@ -45,8 +45,8 @@ void expect_golden(const std::vector<T>& got, const std::array<T, N>& want, cons
 }
 
 const std::array<std::uint32_t, 192>& stored_baseline(std::size_t k) {
-    static const std::array<const std::array<std::uint32_t, 192>*, 6> all{
-        &g::baseline_independent, &g::baseline_stratified, &g::baseline_sobol,
+    static const std::array<const std::array<std::uint32_t, 192>*, 7> all{
+        &g::baseline_independent, &g::baseline_stratified,   &g::baseline_sobol, &g::baseline_owensobol,
         &g::baseline_zsobol,      &g::baseline_paddedsobol, &g::baseline_zsz};
     return *all[k];
 }
