@@ -26,6 +26,6 @@ if(NOT err MATCHES "nile: error: the output folder ${BASE}/out is in use by anot
 endif()
 file(STRINGS ${BASE}/out/results.csv csv)
 list(LENGTH csv count)
-if(NOT count EQUAL 85)
-  message(FATAL_ERROR "results.csv has ${count} lines, expected a header and 84 rows")
+if(NOT count EQUAL 92)
+  message(FATAL_ERROR "results.csv has ${count} lines, expected a header and 91 rows (13 samplers x 7 spp)")
 endif()

@@ -1,8 +1,8 @@
 # Runs `nile eval --quick --scene SCENE --out OUT` and checks DIR/results.csv (header and one row per
-# sampler and spp: 12 samplers x spp 1..64), report.md, and that a second run reuses the cached
+# sampler and spp: 13 samplers x spp 1..64), report.md, and that a second run reuses the cached
 # reference.
 include(${CMAKE_CURRENT_LIST_DIR}/eval_results.cmake)
-nile_run_quick_eval(${OUT} 84 --scene ${SCENE}) # 12 samplers x 7 spp
+nile_run_quick_eval(${OUT} 91 --scene ${SCENE}) # 13 samplers x 7 spp
 if(NOT err MATCHES "reference tiny \\[#+\\] 100%")
   message(FATAL_ERROR "no reference progress bar on stderr:\n${err}")
 endif()
