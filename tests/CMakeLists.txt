@@ -4,7 +4,7 @@ include(GoogleTest)
 # Tests mirror headers: tests/unit/<layer>/<idea>_test.cpp for include/nile/<layer>/<idea>.hpp,
 # and tests/properties/<claim>_test.cpp for the paper's claims. Each folder is one executable, so a
 # layer's tests build and run on their own; new files are picked up at the next configure.
-set(nile_runtime_test_folders nile_runtime_tests nile_sampler_tests nile_property_tests)
+set(nile_runtime_test_folders nile_runtime_tests nile_sampler_tests nile_property_tests nile_eval_tests)
 
 # The example specs as C++ string literals (and their paths), so that tests can compile each one
 # into a typed sampler and load the same file into a dynamic one.
@@ -44,6 +44,10 @@ foreach(layer_dir IN LISTS unit_layers)
   endif()
 endforeach()
 nile_add_test_folder(nile_property_tests ${CMAKE_CURRENT_SOURCE_DIR}/properties)
+# The evaluation's report logic lives beside the tool (dsl/eval), not in the installed headers.
+if(TARGET nile_eval_tests)
+  target_include_directories(nile_eval_tests PRIVATE ${PROJECT_SOURCE_DIR}/dsl/eval)
+endif()
 
 # A pixel's values are built without zeroing (sampler/sampler_core.hpp): under valgrind's memcheck,
 # any get that reads a value never set fails the sampler tests. Not in sanitized builds, whose

@@ -9,6 +9,7 @@
 #include "output.hpp"
 #include "output_folder.hpp"
 
+#include "headline.hpp" // dsl/eval/
 #include "nile/eval/scene.hpp"
 #include "nile/eval/simulator.hpp"
 #include "nile/eval/sources.hpp"
@@ -72,30 +73,44 @@ bool main_thread() {
 /// The sizes of one run.
 struct plan {
     std::string mode;
-    std::uint32_t width, height;
+    int image_shift; // each side of a scene's image (`image W H`, 32 × 32 unless it says) times 2^shift
     int max_log2_spp;
     int seeds;
     std::uint64_t reference_spp;
     int reference_seeds;
-    std::uint64_t image_spp; // the spp of the error images, spectra and low-spp images
+    std::uint64_t image_spp;             // the spp of the error images, spectra and low-spp images
+    std::uint32_t width = 0, height = 0; // the image of the scene at hand (sized_for)
 };
 
-plan plan_for(bool quick, bool full) {
-    // The default goes to 1024 spp with 4 seeds: about 6 minutes on 2 idle cores, where 8 seeds
-    // would take about 11, past the 10-minute budget of the README's main command
-    // (docs/RESULTS.md). Its references take 8192 spp, so the noise floor stays well below the
-    // error at 1024 spp.
-    if (quick) return {"quick", 16, 16, 6, 4, 1024, 4, 4};
-    if (full) return {"full", 64, 64, 12, 16, 1u << 16, 4, 16};
-    return {"default", 32, 32, 10, 4, 8192, 4, 16};
+/// The plan with the image of scene `sc`.
+plan sized_for(plan p, const scene& sc) {
+    const auto side = [&p](std::uint32_t s) { return p.image_shift >= 0 ? s << p.image_shift : std::max(1u, s >> -p.image_shift); };
+    p.width = side(sc.width);
+    p.height = side(sc.height);
+    return p;
 }
 
-/// "32x32 pixels, spp up to 1024, 4 seeds": a plan's sizes as --help states them.
+/// "each scene's image (32x32 unless it sets one) halved": a plan's image as --help and the report state it.
+std::string image_text(const plan& p) {
+    const std::string what = "each scene's image (32x32 unless it sets one)";
+    return p.image_shift < 0 ? what + " halved" : p.image_shift > 0 ? what + " doubled" : what;
+}
+
+plan plan_for(bool quick, bool full) {
+    // The default goes to 1024 spp with 8 seeds within the 12 minutes on 2 idle cores that
+    // docs/RESULTS.md measures, references included; for that the two eight-bounce scenes render a
+    // smaller image (their `image` lines). Its references take 8192 spp, so the noise floor stays
+    // below the error at 1024 spp.
+    if (quick) return {"quick", -1, 6, 4, 1024, 4, 4};
+    if (full) return {"full", 1, 12, 16, 1u << 16, 4, 16};
+    return {"default", 0, 10, 8, 8192, 4, 16};
+}
+
+/// "each scene's image (32x32 unless it sets one), spp up to 1024, 8 seeds": a plan's sizes as
+/// --help states them.
 std::string describe(const plan& p) {
-    std::string out = std::to_string(p.width);
-    out += 'x';
-    out += std::to_string(p.height);
-    out += " pixels, spp up to ";
+    std::string out = image_text(p);
+    out += ", spp up to ";
     out += std::to_string(std::uint64_t{1} << p.max_log2_spp);
     out += ", ";
     out += std::to_string(p.seeds);
@@ -527,6 +542,7 @@ struct gnuplot_job {
 
 struct scene_outcome {
     std::string name, effects, subspaces;
+    std::uint32_t width = 0, height = 0;
     double floor_rmse, reference_seconds;
     bool reference_cached;
     std::map<std::string, double> low_band; // sampler → low-band ratio of the error spectrum
@@ -539,6 +555,80 @@ std::string fmt(double v, int precision = 3) {
     std::ostringstream o;
     o << std::setprecision(precision) << v;
     return o.str();
+}
+
+// ---- headline -------------------------------------------------------------------------------------
+
+/// The baseline the headline does not count as a rival: `sobol`'s film is the same for every seed,
+/// so its standard error is not the spread of a randomised sampler (owensobol is its randomised twin).
+constexpr std::string_view deterministic_baseline = "sobol";
+
+/// Every sampler's measurement of one scene at one spp.
+std::vector<eval::measurement> measurements(const std::vector<result_row>& rows, const std::string& scene, std::uint64_t spp) {
+    std::vector<eval::measurement> out;
+    for (const result_row& r : rows)
+        if (r.scene == scene && r.spp == spp) out.push_back({r.sampler, r.rmse, r.rmse_stderr});
+    return out;
+}
+
+/// The best NILE configuration against the best randomised baseline at `spp`.
+eval::comparison best_against_best(const std::vector<result_row>& rows, const std::string& scene, std::uint64_t spp) {
+    std::vector<eval::measurement> nile, rivals;
+    for (eval::measurement& m : measurements(rows, scene, spp)) {
+        if (eval::is_nile_config(m.sampler)) nile.push_back(std::move(m));
+        else if (m.sampler != deterministic_baseline) rivals.push_back(std::move(m));
+    }
+    return eval::compare_best(nile, rivals);
+}
+
+std::string verdict_text(eval::comparison::verdict v) {
+    switch (v) {
+    case eval::comparison::verdict::nile_lower: return "NILE lower";
+    case eval::comparison::verdict::tie: return "tie";
+    default: return "**baseline lower**";
+    }
+}
+
+/// "## Headline": per scene, the best NILE configuration against the best randomised baseline at
+/// `low` and `top` spp, then where NILE loses and which configuration to use for each scene's effects.
+std::string headline_section(const std::vector<result_row>& rows, const std::vector<scene>& scenes, std::uint64_t low, std::uint64_t top, int seeds) {
+    const auto cell = [](const std::vector<eval::measurement>& best) {
+        return eval::tie_text(best) + " " + fmt(best.front().rmse) + " ± " + fmt(best.front().standard_error, 2);
+    };
+    std::ostringstream md;
+    md << "## Headline\n\nPer scene, the best NILE configuration against the best randomised baseline (every baseline but `"
+       << deterministic_baseline << "`, whose film does not vary with the seed), RMSE ± standard error over " << seeds
+       << " seeds. Two samplers **tie** when they differ by at most one standard error of their difference (the root sum "
+       << "of squares of their standard errors); a side's best lists what ties with it. Ratio: NILE over baseline.\n\n"
+       << "| scene | best NILE @ " << low << " | best baseline @ " << low << " | ratio | | best NILE @ " << top << " | best baseline @ "
+       << top << " | ratio | |\n|---|---|---|---|---|---|---|---|---|\n";
+    std::vector<std::string> losses, advice;
+    for (const scene& sc : scenes) {
+        md << "| " << sc.name;
+        for (const std::uint64_t spp : {low, top}) {
+            const eval::comparison c = best_against_best(rows, sc.name, spp);
+            md << " | " << cell(c.nile) << " | " << cell(c.baseline) << " | " << fmt(c.ratio()) << " | " << verdict_text(c.outcome);
+            if (c.outcome == eval::comparison::verdict::baseline_lower)
+                losses.push_back(sc.name + " at " + std::to_string(spp) + " spp (" + eval::tie_text(c.baseline) + ", ratio " + fmt(c.ratio()) + ")");
+            if (spp == top) {
+                std::string effects;
+                for (const auto& e : sc.effects()) effects += (effects.empty() ? "" : ", ") + e;
+                const bool all_tie = c.nile.size() == eval::nile_elements.size();
+                advice.push_back("- " + (effects.empty() ? std::string{"no effect"} : effects) + " (" + sc.name + "): " +
+                                 (all_tie ? std::string{"any; every configuration ties"} : eval::tie_text(c.nile) + (c.nile.size() > 1 ? " (a tie)" : "")));
+            }
+        }
+        md << " |\n";
+    }
+    md << "\nWhere NILE loses (baseline lower by more than one standard error): ";
+    if (losses.empty()) md << "nowhere.\n";
+    else {
+        for (std::size_t i = 0; i < losses.size(); ++i) md << (i ? "; " : "") << losses[i];
+        md << ".\n";
+    }
+    md << "\nWhich NILE configuration to use, by the effects of each scene (the best at " << top << " spp):\n\n";
+    for (const std::string& line : advice) md << line << "\n";
+    return md.str() + "\n";
 }
 
 /// The largest scene file nile eval reads (docs/SCENES.md).
@@ -585,19 +675,18 @@ std::vector<scene> select_scenes(const options& opt) {
 }
 
 int run_eval(const options& opt) {
-    const plan p = plan_for(opt.quick, opt.full);
+    const plan run = plan_for(opt.quick, opt.full);
     const std::vector<scene> scenes = select_scenes(opt);
     // The output folder is made and locked before any work, so one that cannot be written or is
     // in use fails now, naming --out, rather than after the first reference.
     output_folder folder{opt.out};
     const fs::path& dir = folder.path();
     const fs::path cache = dir / "cache";
-    const image img{p.width, p.height};
     const auto t_all = clock_type::now();
     const std::vector<std::string> samplers = eval::sampler_names();
 
-    std::cerr << "nile eval (" << p.mode << "): " << scenes.size() << " scene(s), " << samplers.size() << " samplers, spp 1.."
-              << (1u << p.max_log2_spp) << ", " << p.seeds << " seeds, " << p.width << "x" << p.height << " pixels, "
+    std::cerr << "nile eval (" << run.mode << "): " << scenes.size() << " scene(s), " << samplers.size() << " samplers, spp 1.."
+              << (1u << run.max_log2_spp) << ", " << run.seeds << " seeds, " << image_text(run) << ", "
               << thread_count() << " thread(s); output in " << dir.string() << "\n";
 
     std::ostringstream csv;
@@ -607,8 +696,12 @@ int run_eval(const options& opt) {
     std::vector<scene_outcome> outcomes;
 
     for (const scene& sc : scenes) {
+        const plan p = sized_for(run, sc);
+        const image img{p.width, p.height};
         scene_outcome outcome;
         outcome.name = sc.name;
+        outcome.width = p.width;
+        outcome.height = p.height;
         for (const auto& e : sc.effects()) outcome.effects += (outcome.effects.empty() ? "" : ", ") + e;
         if (sc.film != eval::film_filter::none) outcome.subspaces = "film";
         for (const auto& s : sc.subspaces)
@@ -740,20 +833,20 @@ int run_eval(const options& opt) {
             const int cols = 4, rowsn = static_cast<int>((count + 3) / 4);
             g << "set terminal pngcairo size " << 240 * cols << "," << 240 * rowsn << " noenhanced\n"
               << "set output 'errors.png'\nset multiplot layout " << rowsn << "," << cols << " title 'error (estimate - reference) at "
-              << p.image_spp << " spp, seed 0'\nset yrange [*:*] reverse\n";
+              << run.image_spp << " spp, seed 0'\nset yrange [*:*] reverse\n";
             for (const auto& name : samplers) {
                 if (!rendered(name)) continue;
                 g << "set title '" << name << "'\nset cbrange [-" << err_range << ":" << err_range << "]\nplot '" << name << "-error.dat' matrix with image\n";
             }
             g << "unset multiplot\nset output 'spectra.png'\nset multiplot layout " << rowsn << "," << cols
-              << " title 'error power spectrum (log10, DC centred), " << p.image_spp << " spp, mean of seeds'\n"
+              << " title 'error power spectrum (log10, DC centred), " << run.image_spp << " spp, mean of seeds'\n"
               << "set palette grey\nset cbrange [*:*]\n";
             for (const auto& name : samplers) {
                 if (!rendered(name)) continue;
                 g << "set title '" << name << "'\nplot '" << name << "-spectrum.dat' matrix using 1:2:(log10($3+1e-12)) with image\n";
             }
             g << "unset multiplot\nset output 'images.png'\nset multiplot layout " << (count + 4) / 4 << "," << cols << " title '"
-              << p.image_spp << " spp images next to the reference'\nset palette grey\nset cbrange [0:" << ref_range << "]\n"
+              << run.image_spp << " spp images next to the reference'\nset palette grey\nset cbrange [0:" << ref_range << "]\n"
               << "set title 'reference'\nplot 'reference.dat' matrix with image\n";
             for (const auto& name : samplers) {
                 if (!rendered(name)) continue;
@@ -782,30 +875,31 @@ int run_eval(const options& opt) {
 
     // The report.
     std::ostringstream md;
-    md << "# nile eval report (" << p.mode << ")\n\n"
+    md << "# nile eval report (" << run.mode << ")\n\n"
        << "Command: `nile eval" << (opt.scene.empty() ? "" : " --scene " + opt.scene) << (opt.quick ? " --quick" : "")
-       << (opt.full ? " --full" : "") << " --out " << opt.out << "`; " << p.width << "x" << p.height << " pixels, spp 1.."
-       << (1u << p.max_log2_spp) << " (powers of two), " << p.seeds << " seeds, " << thread_count()
+       << (opt.full ? " --full" : "") << " --out " << opt.out << "`; " << image_text(run) << ", spp 1.."
+       << (1u << run.max_log2_spp) << " (powers of two), " << run.seeds << " seeds, " << thread_count()
        << " thread(s); wall time " << fmt(seconds_since(t_all), 4) << " s.\n\n"
-       << "RMSE is over the image, against a reference rendered with nile-start at " << p.reference_spp << " spp over "
-       << p.reference_seeds << " seeds of its own; the reference's own variance (the noise floor) is subtracted from each "
+       << "RMSE is over the image, against a reference rendered with nile-start at " << run.reference_spp << " spp over "
+       << run.reference_seeds << " seeds of its own; the reference's own variance (the noise floor) is subtracted from each "
        << "seed's MSE before the square root, and the table gives the mean over seeds ± its standard error. "
        << "`sampler ns` is the sampler alone (film and every subspace of the scene, one thread); time is the wall time of "
        << "one image (sampler and simulator, all threads). Columns of results.csv: scene, sampler, spp, rmse, rmse_stderr, "
        << "sampler_ns_per_sample, total_seconds (all seeds), seconds_per_image, rmse_uncorrected, noise_floor_rmse, seeds, "
        << "width, height, reference_spp.\n\n";
-    const std::uint64_t top = std::uint64_t{1} << p.max_log2_spp;
+    const std::uint64_t top = std::uint64_t{1} << run.max_log2_spp;
+    md << headline_section(rows, scenes, std::min<std::uint64_t>(16, top), top, run.seeds);
     for (const auto& o : outcomes) {
-        md << "## " << o.name << "\n\nEffects: " << (o.effects.empty() ? "none" : o.effects) << ". Subspaces requested: " << o.subspaces
+        md << "## " << o.name << "\n\nImage: " << o.width << "x" << o.height << " pixels. Effects: " << (o.effects.empty() ? "none" : o.effects)
+           << ". Subspaces requested: " << o.subspaces
            << ". Reference noise floor (RMSE): " << fmt(o.floor_rmse) << (o.reference_cached ? " (cached reference)" : "") << ".\n\n";
         if (!o.skipped.empty()) {
             md << "Skipped (the baseline has fewer dimensions than the scene needs):";
             for (const auto& s : o.skipped) md << ' ' << s;
             md << "\n\n";
         }
-        md << "| sampler | RMSE @ " << p.image_spp << " spp | RMSE @ " << top << " spp | slope (log-log, last 4 spp) | sampler ns/sample | s/image @ " << top
-           << " | error low-band ratio @ " << p.image_spp << " spp |\n|---|---|---|---|---|---|---|\n";
-        std::vector<std::pair<double, std::string>> ranking;
+        md << "| sampler | RMSE @ " << run.image_spp << " spp | RMSE @ " << top << " spp | slope (log-log, last 4 spp) | sampler ns/sample | s/image @ " << top
+           << " | error low-band ratio @ " << run.image_spp << " spp |\n|---|---|---|---|---|---|---|\n";
         for (const auto& name : samplers) {
             std::vector<const result_row*> rs;
             for (const auto& r : rows)
@@ -813,7 +907,7 @@ int run_eval(const options& opt) {
             if (rs.empty()) continue;
             const result_row* low = nullptr;
             for (auto* r : rs)
-                if (r->spp == p.image_spp) low = r;
+                if (r->spp == run.image_spp) low = r;
             const result_row* hi = rs.back();
             double slope = 0;
             if (rs.size() >= 4) {
@@ -824,15 +918,12 @@ int run_eval(const options& opt) {
             md << "| " << name << " | " << (low ? fmt(low->rmse) + " ± " + fmt(low->rmse_stderr, 2) : "-") << " | " << fmt(hi->rmse)
                << " ± " << fmt(hi->rmse_stderr, 2) << " | " << fmt(slope, 2) << " | " << fmt(hi->sampler_ns, 3) << " | "
                << fmt(hi->total_seconds / hi->seeds, 3) << " | " << fmt(o.low_band.count(name) ? o.low_band.at(name) : 0, 2) << " |\n";
-            ranking.emplace_back(hi->rmse, name);
         }
-        std::sort(ranking.begin(), ranking.end());
-        md << "\nRanking at " << top << " spp (lowest RMSE first):";
-        for (const auto& [e, name] : ranking) md << ' ' << name;
-        md << ".\n\n";
+        md << "\nRanking at " << top << " spp (lowest RMSE first, ties joined by =): "
+           << eval::ranking_text(eval::ranked_with_ties(measurements(rows, o.name, top))) << ".\n\n";
         if (plots)
             md << "![RMSE vs spp](" << o.name << "/rmse_vs_spp.png)\n![RMSE vs time](" << o.name << "/rmse_vs_time.png)\n\n"
-               << "Error images, their power spectra and " << p.image_spp << "-spp images next to the reference: [errors](" << o.name
+               << "Error images, their power spectra and " << run.image_spp << "-spp images next to the reference: [errors](" << o.name
                << "/errors.png), [spectra](" << o.name << "/spectra.png), [images](" << o.name << "/images.png).\n\n";
     }
     md << "## Generalised L2 discrepancy of per-pixel sample sets\n\n" << disc_spp << " samples per pixel, the film then "

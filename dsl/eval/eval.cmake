@@ -10,7 +10,7 @@ foreach(file IN LISTS nile_eval_scene_files)
 endforeach()
 string(APPEND nile_eval_scenes_content "};\n\n} // namespace nile::cli::eval_scenes\n")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/nile_eval_scenes.hpp CONTENT "${nile_eval_scenes_content}" @ONLY)
-target_include_directories(nile_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(nile_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/eval)
 
 find_package(OpenMP)
 if(OpenMP_CXX_FOUND)

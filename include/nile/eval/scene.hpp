@@ -105,6 +105,7 @@ struct area_light {
 struct scene {
     std::string name;
     std::string text;       // the file's text (for cache keys)
+    std::uint32_t width = 32, height = 32; // the image of a default evaluation run, in pixels
     vec3 eye{0, 0, 0}, target{0, 0, -1};
     double fov_degrees = 40;
     double sky = 0;
@@ -138,6 +139,9 @@ struct scene {
 };
 
 inline constexpr int max_bounces = 64;
+
+/// The largest side of a scene's `image` (a `--full` run doubles it).
+inline constexpr int max_image_side = 1024;
 
 /// The largest magnitude of a scene's numbers. The simulator multiplies radiance by areas (squares
 /// of lengths) and divides by squared distances: a bound far below the double range keeps those
@@ -252,7 +256,7 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
     scene sc;
     sc.name = detail::identifier_from(default_name);
     sc.text = std::string{text};
-    bool have_camera = false, have_scene = false, have_bounces = false;
+    bool have_camera = false, have_scene = false, have_bounces = false, have_image = false;
     int film_line = 0, lens_line = 0, motion_line = 0;
     struct pending_velocity {
         int line, column;
@@ -417,6 +421,17 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             p.end(1);
             sc.motion = true;
             requests.push_back({line_number, "'motion'", request_kind::single});
+        } else if (key == "image") {
+            if (have_image) p.fail(0, "duplicate 'image' line");
+            p.end(3);
+            for (std::size_t i : {1u, 2u}) {
+                const double n = p.number(i);
+                if (n < 1 || n > max_image_side || n != std::floor(n))
+                    p.fail(i, "an image side must be an integer in [1, " + std::to_string(max_image_side) + "]");
+            }
+            sc.width = static_cast<std::uint32_t>(p.number(1));
+            sc.height = static_cast<std::uint32_t>(p.number(2));
+            have_image = true;
         } else if (key == "bounces") {
             if (have_bounces) p.fail(0, "duplicate effect 'bounces'");
             p.end(2);
@@ -456,7 +471,7 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
             requests.push_back({line_number, "light " + detail::quoted(name), request_kind::per_vertex});
         } else {
             p.fail(0, "unknown keyword " + detail::quoted(key) +
-                          " (scene, camera, sky, material, sphere, plane, quad, triangle, film, lens, motion, light, bounces)");
+                          " (scene, image, camera, sky, material, sphere, plane, quad, triangle, film, lens, motion, light, bounces)");
         }
     }
     if (!have_camera) throw scene_error(file, 1, 1, "the scene has no 'camera' line");

@@ -69,6 +69,26 @@ TEST(Scene, CrlfAndCommentsAreAccepted) {
     EXPECT_TRUE(sc.motion);
 }
 
+TEST(Scene, TheImageIs32By32UnlessTheSceneSaysOtherwise) {
+    const scene plain = parse(camera_line);
+    EXPECT_EQ(plain.width, 32u);
+    EXPECT_EQ(plain.height, 32u);
+    const scene wide = parse(std::string{"image 24 16\n"} + camera_line);
+    EXPECT_EQ(wide.width, 24u);
+    EXPECT_EQ(wide.height, 16u);
+}
+
+TEST(SceneErrors, ImageSidesAreIntegersUpTo1024GivenOnce) {
+    EXPECT_EQ(error_of(std::string{"image 0 16\n"} + camera_line),
+              "t.scene:1:7: error: an image side must be an integer in [1, 1024]");
+    EXPECT_EQ(error_of(std::string{"image 16 1025\n"} + camera_line),
+              "t.scene:1:10: error: an image side must be an integer in [1, 1024]");
+    EXPECT_EQ(error_of(std::string{"image 16 2.5\n"} + camera_line),
+              "t.scene:1:10: error: an image side must be an integer in [1, 1024]");
+    EXPECT_EQ(error_of(std::string{"image 16\n"} + camera_line).substr(0, 19), "t.scene:1:9: error:");
+    EXPECT_EQ(error_of(std::string{"image 16 16\nimage 8 8\n"} + camera_line), "t.scene:2:1: error: duplicate 'image' line");
+}
+
 TEST(SceneErrors, UnknownKeywordAtItsToken) {
     EXPECT_EQ(error_of(std::string{camera_line} + "\n  frobnicate 1\n").substr(0, 22), "t.scene:3:3: error: un");
 }
