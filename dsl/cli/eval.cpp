@@ -1,7 +1,7 @@
 // nile eval: accuracy versus time. For each scene × sampler × spp (powers of two) ×
 // seed it renders the scene with the simulator (include/nile/eval/), measures the RMSE over the
 // image against a cached high-spp reference with the reference's own variance subtracted, times
-// the sampler alone and the whole render, and writes DIR/results.csv, gnuplot plots (when gnuplot
+// the sampler alone and each image's render (wall and CPU time), and writes DIR/results.csv, gnuplot plots (when gnuplot
 // is on PATH) and DIR/report.md. The output folder is held by one run at a time and its files
 // are replaced only once a run has computed everything (output_folder.hpp).
 #include "commands.hpp"
@@ -21,6 +21,7 @@
 #include <cmath>
 #include <complex>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -51,6 +52,24 @@ using eval::scene;
 
 double seconds_since(clock_type::time_point t0) {
     return std::chrono::duration<double>(clock_type::now() - t0).count();
+}
+
+/// The CPU time of this process, all its threads summed. An image's CPU time follows its work,
+/// where its wall time also follows whatever else shares the cores.
+double process_cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
+/// The `q` quantile (0 to 1) of `values`, interpolating between the two nearest; 0 for none.
+double quantile(std::vector<double> values, double q) {
+    if (values.empty()) return 0;
+    std::sort(values.begin(), values.end());
+    const double position = q * static_cast<double>(values.size() - 1);
+    const auto below = static_cast<std::size_t>(position);
+    const std::size_t above = std::min(below + 1, values.size() - 1);
+    return values[below] + (position - static_cast<double>(below)) * (values[above] - values[below]);
 }
 
 int thread_count() {
@@ -384,6 +403,7 @@ struct result_row {
     std::uint64_t spp;
     double rmse, rmse_stderr, sampler_ns, total_seconds, rmse_uncorrected, floor_rmse;
     int seeds;
+    double cpu_seconds_per_image; // the median over the seeds
 };
 
 double mse(const image_buffer& a, const image_buffer& b) {
@@ -602,7 +622,7 @@ int run_eval(const options& opt) {
 
     std::ostringstream csv;
     csv << "scene,sampler,spp,rmse,rmse_stderr,sampler_ns_per_sample,total_seconds,seconds_per_image,rmse_uncorrected,"
-           "noise_floor_rmse,seeds,width,height,reference_spp\n";
+           "noise_floor_rmse,seeds,width,height,reference_spp,cpu_seconds_per_image\n";
     std::vector<result_row> rows;
     std::vector<scene_outcome> outcomes;
 
@@ -635,10 +655,12 @@ int run_eval(const options& opt) {
                 const std::uint64_t spp = std::uint64_t{1} << m;
                 const prepared_sampler ps{sc, name, spp, img};
                 const auto t0 = clock_type::now();
-                std::vector<double> rmses;
+                std::vector<double> rmses, cpu_seconds;
                 double raw = 0;
                 for (int seed = 0; seed < p.seeds; ++seed) {
+                    const double cpu0 = process_cpu_seconds();
                     const image_buffer est = ps.render(static_cast<std::uint64_t>(seed));
+                    cpu_seconds.push_back(process_cpu_seconds() - cpu0);
                     const double e = mse(est, ref.mean);
                     raw += e;
                     rmses.push_back(std::sqrt(std::max(0.0, e - ref.floor)));
@@ -660,12 +682,12 @@ int run_eval(const options& opt) {
                 for (double r : rmses) var += (r - mean) * (r - mean);
                 const double stderr_ = rmses.size() > 1 ? std::sqrt(var / static_cast<double>(rmses.size() - 1) / static_cast<double>(rmses.size())) : 0;
                 const result_row row{sc.name, name, spp, mean, stderr_, ps.sampler_ns_per_sample(0), total,
-                                     std::sqrt(raw / p.seeds), std::sqrt(ref.floor), p.seeds};
+                                     std::sqrt(raw / p.seeds), std::sqrt(ref.floor), p.seeds, quantile(std::move(cpu_seconds), 0.5)};
                 rows.push_back(row);
                 csv << row.scene << ',' << row.sampler << ',' << row.spp << ',' << std::setprecision(6) << row.rmse << ','
                     << row.rmse_stderr << ',' << row.sampler_ns << ',' << row.total_seconds << ',' << row.total_seconds / row.seeds << ','
                     << row.rmse_uncorrected << ',' << row.floor_rmse << ',' << row.seeds << ',' << p.width << ',' << p.height << ','
-                    << p.reference_spp << '\n';
+                    << p.reference_spp << ',' << row.cpu_seconds_per_image << '\n';
             }
             folder.stage(scene_dir / (name + "-spectrum.dat"), matrix_text(spectrum_sum, p.width, p.height));
             outcome.low_band[name] = low_band_ratio(spectrum_sum, p.width, p.height);
@@ -703,7 +725,7 @@ int run_eval(const options& opt) {
             const auto rendered = [&o](const std::string& name) {
                 return std::find(o.skipped.begin(), o.skipped.end(), name) == o.skipped.end();
             };
-            // One data file per sampler: spp rmse stderr seconds_per_image.
+            // One data file per sampler: spp rmse stderr cpu_seconds_per_image.
             std::string curves_spp, curves_time;
             int style = 1;
             for (const auto& name : samplers) {
@@ -711,7 +733,7 @@ int run_eval(const options& opt) {
                 bool any = false;
                 for (const auto& r : rows)
                     if (r.scene == o.name && r.sampler == name) {
-                        d << r.spp << ' ' << std::max(r.rmse, 1e-12) << ' ' << r.rmse_stderr << ' ' << r.total_seconds / r.seeds << '\n';
+                        d << r.spp << ' ' << std::max(r.rmse, 1e-12) << ' ' << r.rmse_stderr << ' ' << r.cpu_seconds_per_image << '\n';
                         any = true;
                     }
                 if (!any) continue;
@@ -728,8 +750,8 @@ int run_eval(const options& opt) {
               << "set output 'rmse_vs_spp.png'\nset title ARG2.': RMSE vs spp (reference noise floor dashed)'\n"
               << "set xlabel 'samples per pixel'\nset ylabel 'RMSE (reference variance subtracted)'\n"
               << "plot " << curves_spp << floor << " with lines dt 3 lw 2 lc rgb 'black' title 'noise floor'\n"
-              << "set output 'rmse_vs_time.png'\nset title ARG2.': RMSE vs time'\nset xlabel 'seconds per image (wall, "
-              << thread_count() << " threads)'\n"
+              << "set output 'rmse_vs_time.png'\nset title ARG2.': RMSE vs CPU time'\n"
+              << "set xlabel 'CPU seconds per image (all threads; median of " << p.seeds << " seeds)'\n"
               << "plot " << curves_time << floor << " with lines dt 3 lw 2 lc rgb 'black' title 'noise floor'\n"
               << "unset logscale\nunset grid\nunset key\nunset xlabel\nunset ylabel\nset size ratio -1\nunset xtics\nunset ytics\n"
               << "set palette defined (-1 'blue', 0 'white', 1 'red')\n";
@@ -793,7 +815,8 @@ int run_eval(const options& opt) {
        << "`sampler ns` is the sampler alone (film and every subspace of the scene, one thread); time is the wall time of "
        << "one image (sampler and simulator, all threads). Columns of results.csv: scene, sampler, spp, rmse, rmse_stderr, "
        << "sampler_ns_per_sample, total_seconds (all seeds), seconds_per_image, rmse_uncorrected, noise_floor_rmse, seeds, "
-       << "width, height, reference_spp.\n\n";
+       << "width, height, reference_spp, cpu_seconds_per_image (the median over seeds of one image's CPU time, all threads "
+       << "summed, which the time plot shows).\n\n";
     const std::uint64_t top = std::uint64_t{1} << p.max_log2_spp;
     for (const auto& o : outcomes) {
         md << "## " << o.name << "\n\nEffects: " << (o.effects.empty() ? "none" : o.effects) << ". Subspaces requested: " << o.subspaces
@@ -831,7 +854,7 @@ int run_eval(const options& opt) {
         for (const auto& [e, name] : ranking) md << ' ' << name;
         md << ".\n\n";
         if (plots)
-            md << "![RMSE vs spp](" << o.name << "/rmse_vs_spp.png)\n![RMSE vs time](" << o.name << "/rmse_vs_time.png)\n\n"
+            md << "![RMSE vs spp](" << o.name << "/rmse_vs_spp.png)\n![RMSE vs CPU time](" << o.name << "/rmse_vs_time.png)\n\n"
                << "Error images, their power spectra and " << p.image_spp << "-spp images next to the reference: [errors](" << o.name
                << "/errors.png), [spectra](" << o.name << "/spectra.png), [images](" << o.name << "/images.png).\n\n";
     }

@@ -1,6 +1,6 @@
-# What both eval tests check of a run: `nile eval --quick ARGS... --out OUT` exits 0, and
-# OUT/results.csv has the documented header and `rows` data rows. Sets `lines` (the CSV's lines) and
-# `err` (the run's stderr) in the caller.
+# What every eval run test checks of a run: `nile eval --quick ARGS... --out OUT` exits 0, and
+# OUT/results.csv has the documented header and `rows` data rows of as many fields, each ending in
+# the CPU seconds per image. Sets `lines` (the CSV's lines) and `err` (the run's stderr) in the caller.
 function(nile_run_quick_eval out rows)
   file(REMOVE_RECURSE ${out})
   execute_process(COMMAND ${NILE} eval --quick ${ARGN} --out ${out}
@@ -11,13 +11,20 @@ function(nile_run_quick_eval out rows)
   file(STRINGS ${out}/results.csv csv)
   list(LENGTH csv count)
   list(GET csv 0 header)
-  if(NOT header MATCHES "^scene,sampler,spp,rmse,rmse_stderr,sampler_ns_per_sample,total_seconds(,|$)")
+  if(NOT header STREQUAL "scene,sampler,spp,rmse,rmse_stderr,sampler_ns_per_sample,total_seconds,seconds_per_image,rmse_uncorrected,noise_floor_rmse,seeds,width,height,reference_spp,cpu_seconds_per_image")
     message(FATAL_ERROR "results.csv header: ${header}")
   endif()
   math(EXPR expected "${rows} + 1")
   if(NOT count EQUAL expected)
     message(FATAL_ERROR "results.csv has ${count} lines, expected 1 + ${rows} rows")
   endif()
+  list(SUBLIST csv 1 -1 data)
+  string(REPEAT "[^,]+," 14 fields) # CMake's regular expressions have no {14}
+  foreach(row IN LISTS data)
+    if(NOT row MATCHES "^${fields}[0-9][0-9.e+-]*$")
+      message(FATAL_ERROR "results.csv row without 15 fields or a CPU time at its end: ${row}")
+    endif()
+  endforeach()
   set(lines "${csv}" PARENT_SCOPE)
   set(err "${stderr}" PARENT_SCOPE)
 endfunction()
