@@ -314,10 +314,14 @@ void write_cached_reference(const fs::path& file, cache_header header, const ref
     }
 }
 
+/// A line on stderr redrawn in place: a label, a bar of the work done, the time left, and what is
+/// being done now. add() may be called from any thread; the others from one thread only.
 class progress_bar {
 public:
     progress_bar(std::string label, std::uint64_t total) : label_{std::move(label)}, total_{total}, t0_{clock_type::now()} {}
     void add(std::uint64_t n) { done_ += n; }
+    /// Names the step now running after the time left, from the next draw on.
+    void set_detail(std::string detail) { detail_ = std::move(detail); }
     void draw(bool force = false) {
         const double elapsed = seconds_since(t0_);
         if (!force && elapsed - last_ < 0.25) return;
@@ -327,12 +331,19 @@ public:
         std::ostringstream line;
         line << '\r' << label_ << " [" << std::string(static_cast<std::size_t>(filled), '#')
              << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << std::setw(3) << static_cast<int>(f * 100) << "% ";
-        if (f > 0 && f < 1) line << std::fixed << std::setprecision(1) << elapsed * (1 - f) / f << " s left   ";
-        else line << std::fixed << std::setprecision(1) << elapsed << " s        ";
-        std::cerr << line.str() << std::flush;
+        if (f > 0 && f < 1) line << std::fixed << std::setprecision(1) << elapsed * (1 - f) / f << " s left";
+        else line << std::fixed << std::setprecision(1) << elapsed << " s";
+        if (!detail_.empty()) line << "  " << detail_;
+        std::string text = line.str();
+        // Blanks over the rest of a longer line drawn before.
+        const std::size_t length = text.size();
+        text.append(drawn_ > length ? drawn_ - length : 0, ' ');
+        drawn_ = length;
+        std::cerr << text << std::flush;
     }
     void finish() {
         done_ = total_;
+        detail_.clear();
         draw(true);
         std::cerr << '\n';
     }
@@ -343,6 +354,8 @@ private:
     std::atomic<std::uint64_t> done_{0};
     clock_type::time_point t0_;
     double last_ = -1;
+    std::string detail_;
+    std::size_t drawn_ = 0; // the length of the line last drawn
 };
 
 /// The reference of a scene: nile-start (the paper's reference sampler) at plan.reference_spp over
@@ -642,14 +655,28 @@ int run_eval(const options& opt) {
         const fs::path scene_dir = sc.name; // in the output folder; a scene's name is an identifier
         folder.stage(scene_dir / "reference.dat", matrix_text(ref.mean, p.width, p.height));
 
+        // A sampler's work in samples, for its progress line: spp 1 .. 2^max_log2_spp.
+        const std::uint64_t samples =
+            static_cast<std::uint64_t>(p.seeds) * std::uint64_t{p.width} * p.height * ((std::uint64_t{2} << p.max_log2_spp) - 1);
         const auto t_scene = clock_type::now();
         for (const std::string& name : samplers) {
-            const auto t_sampler = clock_type::now();
             if (!prepared_sampler{sc, name, 1, img}.fits()) {
                 outcome.skipped.push_back(name);
                 std::cerr << "  " << sc.name << ": " << name << " skipped (too few dimensions)\n";
                 continue;
             }
+            std::ostringstream label;
+            label << "  " << sc.name << ": " << std::left << std::setw(14) << name;
+            progress_bar bar{label.str(), samples};
+            const auto count_pixels_of = [&bar](std::uint64_t spp) {
+                return [&bar, spp] {
+                    bar.add(spp);
+                    if (main_thread()) bar.draw();
+                };
+            };
+            const auto show_step = [&bar, &p](const std::string& what, int seed) {
+                bar.set_detail(what + ", seed " + std::to_string(seed + 1) + "/" + std::to_string(p.seeds));
+            };
             image_buffer spectrum_sum(static_cast<std::size_t>(p.width) * p.height, 0.0);
             for (int m = 0; m <= p.max_log2_spp; ++m) {
                 const std::uint64_t spp = std::uint64_t{1} << m;
@@ -658,8 +685,9 @@ int run_eval(const options& opt) {
                 std::vector<double> rmses, cpu_seconds;
                 double raw = 0;
                 for (int seed = 0; seed < p.seeds; ++seed) {
+                    show_step(std::to_string(spp) + " spp", seed);
                     const double cpu0 = process_cpu_seconds();
-                    const image_buffer est = ps.render(static_cast<std::uint64_t>(seed));
+                    const image_buffer est = ps.render(static_cast<std::uint64_t>(seed), count_pixels_of(spp));
                     cpu_seconds.push_back(process_cpu_seconds() - cpu0);
                     const double e = mse(est, ref.mean);
                     raw += e;
@@ -691,9 +719,7 @@ int run_eval(const options& opt) {
             }
             folder.stage(scene_dir / (name + "-spectrum.dat"), matrix_text(spectrum_sum, p.width, p.height));
             outcome.low_band[name] = low_band_ratio(spectrum_sum, p.width, p.height);
-            std::cerr << "  " << sc.name << ": " << std::left << std::setw(14) << name << std::right << " " << std::fixed
-                      << std::setprecision(1) << seconds_since(t_sampler) << " s\n"
-                      << std::defaultfloat;
+            bar.finish();
         }
         std::cerr << "scene " << sc.name << " done in " << std::fixed << std::setprecision(1) << seconds_since(t_scene) << " s\n"
                   << std::defaultfloat;

@@ -1,10 +1,15 @@
 # Runs `nile eval --quick --scene SCENE --out OUT` and checks DIR/results.csv (header and one row per
-# sampler and spp: 12 samplers x spp 1..64), report.md, and that a second run reuses the cached
-# reference.
+# sampler and spp: 12 samplers x spp 1..64), the progress lines, report.md, and that a second run
+# reuses the cached reference.
 include(${CMAKE_CURRENT_LIST_DIR}/eval_results.cmake)
 nile_run_quick_eval(${OUT} 84 --scene ${SCENE}) # 12 samplers x 7 spp
 if(NOT err MATCHES "reference tiny \\[#+\\] 100%")
   message(FATAL_ERROR "no reference progress bar on stderr:\n${err}")
+endif()
+# A progress line per sampler, which names the step running (spp and seed) while it runs.
+if(NOT err MATCHES "  tiny: nile-start +\\[[#.]+\\] +[0-9]+% [0-9.]+ s left  [0-9]+ spp, seed [1-4]/4"
+   OR NOT err MATCHES "  tiny: zsz +\\[#+\\] 100% [0-9.]+ s")
+  message(FATAL_ERROR "no progress line of the samplers on stderr:\n${err}")
 endif()
 foreach(sampler nile-start nile-jg nile-cmj nile-bn nile-o2 nile-whitenet independent stratified sobol zsobol paddedsobol zsz)
   foreach(spp 1 2 4 8 16 32 64)
