@@ -1,10 +1,12 @@
 // nile eval: accuracy versus time. For each scene × sampler × spp (powers of two) ×
 // seed it renders the scene with the simulator (include/nile/eval/), measures the RMSE over the
 // image against a cached high-spp reference with the reference's own variance subtracted, times
-// the sampler alone and each image's render (wall and CPU time), and writes DIR/results.csv, gnuplot plots (when gnuplot
-// is on PATH) and DIR/report.md. The output folder is held by one run at a time and its files
-// are replaced only once a run has computed everything (output_folder.hpp).
+// the sampler alone and each image's render (wall and CPU time), measures the error's spectrum on
+// larger images against a reference of their own, and writes DIR/results.csv, gnuplot plots (when
+// gnuplot is on PATH, eval_plots.hpp) and DIR/report.md. The output folder is held by one run at a
+// time and its files are replaced only once a run has computed everything (output_folder.hpp).
 #include "commands.hpp"
+#include "eval_plots.hpp"
 #include "external_program.hpp"
 #include "output.hpp"
 #include "output_folder.hpp"
@@ -19,7 +21,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <complex>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -29,7 +30,6 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <numbers>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -384,7 +384,7 @@ reference make_reference(const scene& sc, const plan& p, const fs::path& cache_d
     const auto t0 = clock_type::now();
     const int seeds = p.reference_seeds;
     std::vector<image_buffer> per_seed;
-    progress_bar bar{"reference " + sc.name, static_cast<std::uint64_t>(seeds) * n};
+    progress_bar bar{"reference " + sc.name + " " + std::to_string(p.width) + "x" + std::to_string(p.height), static_cast<std::uint64_t>(seeds) * n};
     const prepared_sampler reference_sampler{sc, "nile-start", p.reference_spp, img};
     for (int r = 0; r < seeds; ++r)
         per_seed.push_back(reference_sampler.render(0x5eed0000u + static_cast<std::uint64_t>(r), [&bar] {
@@ -425,42 +425,16 @@ double mse(const image_buffer& a, const image_buffer& b) {
     return s / static_cast<double>(a.size());
 }
 
-/// The power spectrum |DFT|² of a W × H image, centred (DC in the middle), as rows.
-image_buffer power_spectrum(const image_buffer& e, std::uint32_t w, std::uint32_t h) {
-    image_buffer out(e.size());
-    for (std::uint32_t v = 0; v < h; ++v)
-        for (std::uint32_t u = 0; u < w; ++u) {
-            std::complex<double> sum = 0;
-            for (std::uint32_t y = 0; y < h; ++y)
-                for (std::uint32_t x = 0; x < w; ++x) {
-                    const double phase = -2 * std::numbers::pi * (static_cast<double>(u * x) / w + static_cast<double>(v * y) / h);
-                    sum += e[static_cast<std::size_t>(y) * w + x] * std::polar(1.0, phase);
-                }
-            const std::uint32_t cu = (u + w / 2) % w, cv = (v + h / 2) % h;
-            out[static_cast<std::size_t>(cv) * w + cu] = std::norm(sum) / static_cast<double>(e.size());
-        }
-    return out;
-}
+/// The spectra's images are this many pixels square whatever the plan's size: the radial curve of
+/// a 32 × 32 image has only 17 points, each the mean of few frequencies.
+constexpr std::uint32_t spectrum_size = 64;
 
-/// Mean power at radial frequencies below a quarter of Nyquist over the mean power at all nonzero
-/// frequencies: about 1 for white noise, below 1 for blue noise.
-double low_band_ratio(const image_buffer& spectrum, std::uint32_t w, std::uint32_t h) {
-    double low = 0, all = 0;
-    int nlow = 0, nall = 0;
-    for (std::uint32_t v = 0; v < h; ++v)
-        for (std::uint32_t u = 0; u < w; ++u) {
-            const double fu = (static_cast<double>(u) - w / 2.0) / w, fv = (static_cast<double>(v) - h / 2.0) / h;
-            const double r = std::sqrt(fu * fu + fv * fv);
-            if (r == 0) continue;
-            const double p = spectrum[static_cast<std::size_t>(v) * w + u];
-            all += p;
-            ++nall;
-            if (r < 0.125) {
-                low += p;
-                ++nlow;
-            }
-        }
-    return nlow && all > 0 ? (low / nlow) / (all / nall) : 0;
+/// The plan of the spectra's reference: spectrum_size² pixels with as many samples in all as the
+/// plan's own reference, so it costs as much (and is the same reference when the sizes match).
+plan spectrum_reference_plan(plan p) {
+    p.reference_spp = std::max<std::uint64_t>(1, p.reference_spp * p.width * p.height / (spectrum_size * spectrum_size));
+    p.width = p.height = spectrum_size;
+    return p;
 }
 
 /// A W × H image as gnuplot's matrix data: a line per row.
@@ -562,9 +536,9 @@ struct scene_outcome {
     std::string name, effects, subspaces;
     double floor_rmse, reference_seconds;
     bool reference_cached;
-    std::map<std::string, double> low_band; // sampler → low-band ratio of the error spectrum
-    double max_error = 0;                   // the largest |error| in the error images (their colour range)
-    double reference_max = 0;               // the brightest reference pixel (the images' colour range)
+    std::map<std::string, eval_plots::radial_spectrum> spectra; // sampler → error spectrum, mean over seeds
+    double error_scale = 0;   // the error images' colour range: the 99th percentile of |error| over them all
+    double reference_max = 0; // the brightest reference pixel (the images' colour range)
     std::vector<std::string> skipped;
 };
 
@@ -655,9 +629,15 @@ int run_eval(const options& opt) {
         const fs::path scene_dir = sc.name; // in the output folder; a scene's name is an identifier
         folder.stage(scene_dir / "reference.dat", matrix_text(ref.mean, p.width, p.height));
 
-        // A sampler's work in samples, for its progress line: spp 1 .. 2^max_log2_spp.
-        const std::uint64_t samples =
-            static_cast<std::uint64_t>(p.seeds) * std::uint64_t{p.width} * p.height * ((std::uint64_t{2} << p.max_log2_spp) - 1);
+        // The spectra's images have a reference of their own size (spectrum_size).
+        const reference spectrum_ref = make_reference(sc, spectrum_reference_plan(p), cache);
+        const image spectrum_img{spectrum_size, spectrum_size};
+        const std::uint64_t pixels = std::uint64_t{p.width} * p.height, spectrum_pixels = std::uint64_t{spectrum_size} * spectrum_size;
+        // A sampler's work in samples, for its progress line: spp 1 .. 2^max_log2_spp and the spectra.
+        const std::uint64_t samples = static_cast<std::uint64_t>(p.seeds) *
+                                      (pixels * ((std::uint64_t{2} << p.max_log2_spp) - 1) + spectrum_pixels * p.image_spp);
+        std::vector<double> error_magnitudes; // of every sampler's error image
+
         const auto t_scene = clock_type::now();
         for (const std::string& name : samplers) {
             if (!prepared_sampler{sc, name, 1, img}.fits()) {
@@ -677,7 +657,6 @@ int run_eval(const options& opt) {
             const auto show_step = [&bar, &p](const std::string& what, int seed) {
                 bar.set_detail(what + ", seed " + std::to_string(seed + 1) + "/" + std::to_string(p.seeds));
             };
-            image_buffer spectrum_sum(static_cast<std::size_t>(p.width) * p.height, 0.0);
             for (int m = 0; m <= p.max_log2_spp; ++m) {
                 const std::uint64_t spp = std::uint64_t{1} << m;
                 const prepared_sampler ps{sc, name, spp, img};
@@ -692,16 +671,12 @@ int run_eval(const options& opt) {
                     const double e = mse(est, ref.mean);
                     raw += e;
                     rmses.push_back(std::sqrt(std::max(0.0, e - ref.floor)));
-                    if (spp == p.image_spp) {
+                    if (spp == p.image_spp && seed == 0) {
                         image_buffer err(est.size());
                         for (std::size_t i = 0; i < est.size(); ++i) err[i] = est[i] - ref.mean[i];
-                        const image_buffer spec = power_spectrum(err, p.width, p.height);
-                        for (std::size_t i = 0; i < spec.size(); ++i) spectrum_sum[i] += spec[i] / p.seeds;
-                        if (seed == 0) {
-                            for (double v : err) outcome.max_error = std::max(outcome.max_error, std::abs(v));
-                            folder.stage(scene_dir / (name + "-error.dat"), matrix_text(err, p.width, p.height));
-                            folder.stage(scene_dir / (name + "-image.dat"), matrix_text(est, p.width, p.height));
-                        }
+                        for (double v : err) error_magnitudes.push_back(std::abs(v));
+                        folder.stage(scene_dir / (name + "-error.dat"), matrix_text(err, p.width, p.height));
+                        folder.stage(scene_dir / (name + "-image.dat"), matrix_text(est, p.width, p.height));
                     }
                 }
                 const double total = seconds_since(t0);
@@ -717,10 +692,20 @@ int run_eval(const options& opt) {
                     << row.rmse_uncorrected << ',' << row.floor_rmse << ',' << row.seeds << ',' << p.width << ',' << p.height << ','
                     << p.reference_spp << ',' << row.cpu_seconds_per_image << '\n';
             }
-            folder.stage(scene_dir / (name + "-spectrum.dat"), matrix_text(spectrum_sum, p.width, p.height));
-            outcome.low_band[name] = low_band_ratio(spectrum_sum, p.width, p.height);
+            // The spectra, after the timed renders: they are no part of any spp's time.
+            const prepared_sampler spectrum_sampler{sc, name, p.image_spp, spectrum_img};
+            eval_plots::radial_spectrum spectrum;
+            for (int seed = 0; seed < p.seeds; ++seed) {
+                show_step("spectrum at " + std::to_string(p.image_spp) + " spp", seed);
+                image_buffer err = spectrum_sampler.render(static_cast<std::uint64_t>(seed), count_pixels_of(p.image_spp));
+                for (std::size_t i = 0; i < err.size(); ++i) err[i] -= spectrum_ref.mean[i];
+                spectrum.add(eval_plots::radial_power_spectrum(err, spectrum_size), 1.0 / p.seeds);
+            }
+            folder.stage(scene_dir / (name + "-spectrum.dat"), eval_plots::spectrum_text(spectrum));
+            outcome.spectra[name] = std::move(spectrum);
             bar.finish();
         }
+        outcome.error_scale = quantile(std::move(error_magnitudes), 0.99);
         std::cerr << "scene " << sc.name << " done in " << std::fixed << std::setprecision(1) << seconds_since(t_scene) << " s\n"
                   << std::defaultfloat;
         outcomes.push_back(std::move(outcome));
@@ -746,83 +731,33 @@ int run_eval(const options& opt) {
     const bool plots = gnuplot.has_value();
     std::vector<gnuplot_job> plot_jobs;
     if (plots) {
+        const std::uint64_t max_spp = std::uint64_t{1} << p.max_log2_spp;
         for (const auto& o : outcomes) {
             const fs::path sd = o.name;
-            const auto rendered = [&o](const std::string& name) {
-                return std::find(o.skipped.begin(), o.skipped.end(), name) == o.skipped.end();
-            };
-            // One data file per sampler: spp rmse stderr cpu_seconds_per_image.
-            std::string curves_spp, curves_time;
-            int style = 1;
+            std::vector<double> rmse_at_1;
             for (const auto& name : samplers) {
                 std::ostringstream d;
                 bool any = false;
                 for (const auto& r : rows)
                     if (r.scene == o.name && r.sampler == name) {
                         d << r.spp << ' ' << std::max(r.rmse, 1e-12) << ' ' << r.rmse_stderr << ' ' << r.cpu_seconds_per_image << '\n';
+                        if (r.spp == 1) rmse_at_1.push_back(r.rmse);
                         any = true;
                     }
-                if (!any) continue;
-                folder.stage(sd / (name + ".dat"), d.str());
-                const std::string dash = eval::is_nile_config(name) ? "1" : "2";
-                curves_spp += "'" + name + ".dat' using 1:2 with linespoints lw 1.5 dt " + dash + " lc " + std::to_string(style) + " title '" + name + "', ";
-                curves_time += "'" + name + ".dat' using 4:2 with linespoints lw 1.5 dt " + dash + " lc " + std::to_string(style) + " title '" + name + "', ";
-                ++style;
+                if (any) folder.stage(sd / (name + ".dat"), d.str());
             }
-            const std::string floor = fmt(o.floor_rmse, 6);
-            std::ostringstream g;
-            g << "cd ARG1\n"
-              << "set terminal pngcairo size 900,600 noenhanced\nset logscale xy\nset grid\nset key outside right\n"
-              << "set output 'rmse_vs_spp.png'\nset title ARG2.': RMSE vs spp (reference noise floor dashed)'\n"
-              << "set xlabel 'samples per pixel'\nset ylabel 'RMSE (reference variance subtracted)'\n"
-              << "plot " << curves_spp << floor << " with lines dt 3 lw 2 lc rgb 'black' title 'noise floor'\n"
-              << "set output 'rmse_vs_time.png'\nset title ARG2.': RMSE vs CPU time'\n"
-              << "set xlabel 'CPU seconds per image (all threads; median of " << p.seeds << " seeds)'\n"
-              << "plot " << curves_time << floor << " with lines dt 3 lw 2 lc rgb 'black' title 'noise floor'\n"
-              << "unset logscale\nunset grid\nunset key\nunset xlabel\nunset ylabel\nset size ratio -1\nunset xtics\nunset ytics\n"
-              << "set palette defined (-1 'blue', 0 'white', 1 'red')\n";
-            // Error images, spectra and low-spp images next to the reference.
-            const std::size_t count = samplers.size();
-            const std::string err_range = fmt(o.max_error > 0 ? o.max_error : 1, 4);
-            const std::string ref_range = fmt(o.reference_max > 0 ? o.reference_max : 1, 4);
-            const int cols = 4, rowsn = static_cast<int>((count + 3) / 4);
-            g << "set terminal pngcairo size " << 240 * cols << "," << 240 * rowsn << " noenhanced\n"
-              << "set output 'errors.png'\nset multiplot layout " << rowsn << "," << cols << " title 'error (estimate - reference) at "
-              << p.image_spp << " spp, seed 0'\nset yrange [*:*] reverse\n";
-            for (const auto& name : samplers) {
-                if (!rendered(name)) continue;
-                g << "set title '" << name << "'\nset cbrange [-" << err_range << ":" << err_range << "]\nplot '" << name << "-error.dat' matrix with image\n";
+            eval_plots::scene_plots sp{samplers, o.skipped, max_spp, p.image_spp, p.seeds, spectrum_size, o.floor_rmse,
+                                       quantile(std::move(rmse_at_1), 0.5), o.error_scale > 0 ? o.error_scale : 1,
+                                       o.reference_max > 0 ? o.reference_max : 1, 0, ""};
+            // Independent uniform samples are white noise by construction: the level to compare with.
+            if (const auto white = o.spectra.find("independent"); white != o.spectra.end()) {
+                sp.white_level = white->second.mean_nonzero;
+                sp.white_level_of = white->first;
             }
-            g << "unset multiplot\nset output 'spectra.png'\nset multiplot layout " << rowsn << "," << cols
-              << " title 'error power spectrum (log10, DC centred), " << p.image_spp << " spp, mean of seeds'\n"
-              << "set palette grey\nset cbrange [*:*]\n";
-            for (const auto& name : samplers) {
-                if (!rendered(name)) continue;
-                g << "set title '" << name << "'\nplot '" << name << "-spectrum.dat' matrix using 1:2:(log10($3+1e-12)) with image\n";
-            }
-            g << "unset multiplot\nset output 'images.png'\nset multiplot layout " << (count + 4) / 4 << "," << cols << " title '"
-              << p.image_spp << " spp images next to the reference'\nset palette grey\nset cbrange [0:" << ref_range << "]\n"
-              << "set title 'reference'\nplot 'reference.dat' matrix with image\n";
-            for (const auto& name : samplers) {
-                if (!rendered(name)) continue;
-                g << "set title '" << name << "'\nplot '" << name << "-image.dat' matrix with image\n";
-            }
-            g << "unset multiplot\n";
-            folder.stage(sd / "plots.gp", g.str());
+            folder.stage(sd / "plots.gp", eval_plots::scene_script(sp));
             plot_jobs.push_back({dir / sd / "plots.gp", {(dir / sd).string(), o.name}});
         }
-        // Discrepancy plot.
-        std::ostringstream g;
-        g << "cd ARG1\nset terminal pngcairo size 900,600 noenhanced\nset output 'discrepancy.png'\nset logscale y\nset grid\n"
-          << "set key outside right\nset datafile separator ','\nset title 'generalised L2 discrepancy of per-pixel sets, " << disc_spp
-          << " spp'\nset xlabel 'dimensions (film, then 2D subspaces)'\nset ylabel 'GL2'\nplot ";
-        int style = 1;
-        for (const auto& name : samplers) {
-            g << "'discrepancy.csv' using ($3):(strcol(1) eq '" << name << "' ? $4 : 1/0) with linespoints dt "
-              << (eval::is_nile_config(name) ? 1 : 2) << " lc " << style++ << " title '" << name << "', ";
-        }
-        g << "\n";
-        folder.stage("discrepancy.gp", g.str());
+        folder.stage("discrepancy.gp", eval_plots::discrepancy_script(samplers, disc_spp));
         plot_jobs.push_back({dir / "discrepancy.gp", {dir.string()}});
     } else {
         std::cerr << "nile eval: gnuplot not found: no plots (install gnuplot-nox; scripts/install-deps does)\n";
@@ -853,7 +788,7 @@ int run_eval(const options& opt) {
             md << "\n\n";
         }
         md << "| sampler | RMSE @ " << p.image_spp << " spp | RMSE @ " << top << " spp | slope (log-log, last 4 spp) | sampler ns/sample | s/image @ " << top
-           << " | error low-band ratio @ " << p.image_spp << " spp |\n|---|---|---|---|---|---|---|\n";
+           << " | error low-band ratio @ " << p.image_spp << " spp, " << spectrum_size << "x" << spectrum_size << " |\n|---|---|---|---|---|---|---|\n";
         std::vector<std::pair<double, std::string>> ranking;
         for (const auto& name : samplers) {
             std::vector<const result_row*> rs;
@@ -872,7 +807,7 @@ int run_eval(const options& opt) {
             }
             md << "| " << name << " | " << (low ? fmt(low->rmse) + " ± " + fmt(low->rmse_stderr, 2) : "-") << " | " << fmt(hi->rmse)
                << " ± " << fmt(hi->rmse_stderr, 2) << " | " << fmt(slope, 2) << " | " << fmt(hi->sampler_ns, 3) << " | "
-               << fmt(hi->total_seconds / hi->seeds, 3) << " | " << fmt(o.low_band.count(name) ? o.low_band.at(name) : 0, 2) << " |\n";
+               << fmt(hi->total_seconds / hi->seeds, 3) << " | " << fmt(o.spectra.count(name) ? eval_plots::low_band_ratio(o.spectra.at(name)) : 0, 2) << " |\n";
             ranking.emplace_back(hi->rmse, name);
         }
         std::sort(ranking.begin(), ranking.end());
@@ -881,7 +816,8 @@ int run_eval(const options& opt) {
         md << ".\n\n";
         if (plots)
             md << "![RMSE vs spp](" << o.name << "/rmse_vs_spp.png)\n![RMSE vs CPU time](" << o.name << "/rmse_vs_time.png)\n\n"
-               << "Error images, their power spectra and " << p.image_spp << "-spp images next to the reference: [errors](" << o.name
+               << "Error images, the radially averaged power spectra of the errors of " << spectrum_size << "x" << spectrum_size
+               << " images and " << p.image_spp << "-spp images next to the reference: [errors](" << o.name
                << "/errors.png), [spectra](" << o.name << "/spectra.png), [images](" << o.name << "/images.png).\n\n";
     }
     md << "## Generalised L2 discrepancy of per-pixel sample sets\n\n" << disc_spp << " samples per pixel, the film then "
