@@ -1,6 +1,6 @@
 # Runs `nile eval --quick --scene SCENE --out OUT` and checks DIR/results.csv (header and one row per
-# sampler and spp: 12 samplers x spp 1..64), the progress lines, the spectra's data, report.md, and
-# that a second run reuses the cached references.
+# sampler and spp: 12 samplers x spp 1..64), the progress lines, the spectra's data, the plots,
+# report.md, and that a second run reuses the cached references.
 include(${CMAKE_CURRENT_LIST_DIR}/eval_results.cmake)
 nile_run_quick_eval(${OUT} 84 --scene ${SCENE}) # 12 samplers x 7 spp
 # The references: the images' (16x16 in --quick) and the spectra's (64x64).
@@ -19,6 +19,22 @@ file(STRINGS ${OUT}/tiny/nile-start-spectrum.dat spectrum)
 list(LENGTH spectrum radii)
 if(NOT radii EQUAL 33)
   message(FATAL_ERROR "nile-start-spectrum.dat has ${radii} lines, expected 33 (radii 0 .. 32)")
+endif()
+# Every plot is written and not empty, when gnuplot is on PATH (eval_no_gnuplot.cmake: when not).
+find_program(GNUPLOT gnuplot)
+if(GNUPLOT)
+  foreach(png tiny/rmse_vs_spp tiny/rmse_vs_time tiny/errors tiny/spectra tiny/images discrepancy)
+    set(bytes 0)
+    if(EXISTS ${OUT}/${png}.png)
+      file(SIZE ${OUT}/${png}.png bytes)
+    endif()
+    if(NOT bytes GREATER 0)
+      message(FATAL_ERROR "${png}.png is missing or empty:\n${err}")
+    endif()
+  endforeach()
+  if(err MATCHES "gnuplot failed")
+    message(FATAL_ERROR "a gnuplot script failed:\n${err}")
+  endif()
 endif()
 foreach(sampler nile-start nile-jg nile-cmj nile-bn nile-o2 nile-whitenet independent stratified sobol zsobol paddedsobol zsz)
   foreach(spp 1 2 4 8 16 32 64)

@@ -14,6 +14,11 @@ add_test(NAME cli.eval_quick_tiny
   COMMAND ${CMAKE_COMMAND} -DNILE=$<TARGET_FILE:nile_cli> -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/scenes/tiny.scene
     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/eval-tiny -P ${CMAKE_CURRENT_SOURCE_DIR}/eval_run.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The same run without gnuplot on PATH: no plots, and a message that says so.
+add_test(NAME cli.eval_quick_no_gnuplot
+  COMMAND ${CMAKE_COMMAND} -DNILE=$<TARGET_FILE:nile_cli> -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/scenes/tiny.scene
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/eval-no-gnuplot -P ${CMAKE_CURRENT_SOURCE_DIR}/eval_no_gnuplot.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # `--quick` on every built-in scene, as the README's main command runs it (about 12 s on 2 cores).
 # Labelled smoke: the sanitizer run leaves it out, the tiny scene above covers the same code there.
