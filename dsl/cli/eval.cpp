@@ -54,11 +54,10 @@ double seconds_since(clock_type::time_point t0) {
     return std::chrono::duration<double>(clock_type::now() - t0).count();
 }
 
-/// The CPU time of this process, all its threads summed. An image's CPU time follows its work,
-/// where its wall time also follows whatever else shares the cores.
-double process_cpu_seconds() {
+/// The CPU time of the calling thread.
+double thread_cpu_seconds() {
     timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
     return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
 }
 
@@ -138,16 +137,18 @@ public:
     }
 
     /// The per-pixel estimates of seed `seed`, rendered on all threads; `on_pixel`, when given,
-    /// runs after each pixel (on the thread that rendered it).
-    image_buffer render(std::uint64_t seed, const std::function<void()>& on_pixel = {}) const {
+    /// runs after each pixel (on the thread that rendered it). `cpu_seconds`, when given, receives
+    /// the CPU time of the render, all threads summed (for_each_source).
+    image_buffer render(std::uint64_t seed, const std::function<void()>& on_pixel = {}, double* cpu_seconds = nullptr) const {
         image_buffer out(static_cast<std::size_t>(img_.width) * img_.height);
         const eval::camera cam{*sc_, img_.width, img_.height};
-        for_each_source(seed, [&](std::uint32_t x, std::uint32_t y, const auto& make_source) {
+        const double cpu = for_each_source(seed, [&](std::uint32_t x, std::uint32_t y, const auto& make_source) {
             double sum = 0;
             for (std::uint64_t s = 0; s < spp_; ++s) sum += eval::radiance(*sc_, cam, x, y, make_source(s));
             out[static_cast<std::size_t>(y) * img_.width + x] = sum / static_cast<double>(spp_);
             if (on_pixel) on_pixel();
         }, true);
+        if (cpu_seconds) *cpu_seconds = cpu;
         require_finite(out);
         return out;
     }
@@ -202,31 +203,49 @@ private:
     }
 
     // Calls body(x, y, make_source) for every pixel (in parallel when `parallel`), where
-    // make_source(s) gives the sample_source of sample s of that pixel.
+    // make_source(s) gives the sample_source of sample s of that pixel. Returns the CPU seconds of
+    // the sampler's setup and of every thread's pixels, summed.
     template <class Body>
-    void for_each_source(std::uint64_t seed, Body&& body, bool parallel) const {
+    double for_each_source(std::uint64_t seed, Body&& body, bool parallel) const {
         const auto n = static_cast<std::int64_t>(img_.width) * img_.height;
         const std::uint32_t w = img_.width;
+        const double setup_start = thread_cpu_seconds();
         if (spec_) {
             const dynamic_sampler sampler{*spec_, img_, seed, samples_per_pixel{spp_}};
             const auto entries = eval::entries_for(*sc_, spec_->ast());
-#pragma omp parallel for schedule(dynamic, 4) if (parallel)
-            for (std::int64_t i = 0; i < n; ++i) {
+            const double setup = thread_cpu_seconds() - setup_start;
+            return setup + cpu_timed_loop(n, parallel, [&](std::int64_t i) {
                 const auto x = static_cast<std::uint32_t>(i % w), y = static_cast<std::uint32_t>(i / w);
                 const auto px = sampler.pixel(x, y);
                 body(x, y, [&](std::uint64_t s) { return eval::dynamic_source{px.sample(s), &entries}; });
-            }
-        } else {
-            const auto any = make_baseline(name_, img_, spp_, seed);
-            std::visit([&](const auto& b) {
-                using B = std::decay_t<decltype(b)>;
-#pragma omp parallel for schedule(dynamic, 4) if (parallel)
-                for (std::int64_t i = 0; i < n; ++i) {
-                    const auto x = static_cast<std::uint32_t>(i % w), y = static_cast<std::uint32_t>(i / w);
-                    body(x, y, [&](std::uint64_t s) { return eval::baseline_source<B>{&b, &layout_, sc_, x, y, s}; });
-                }
-            }, any);
+            });
         }
+        const auto any = make_baseline(name_, img_, spp_, seed);
+        return std::visit([&](const auto& b) {
+            using B = std::decay_t<decltype(b)>;
+            const double setup = thread_cpu_seconds() - setup_start;
+            return setup + cpu_timed_loop(n, parallel, [&](std::int64_t i) {
+                const auto x = static_cast<std::uint32_t>(i % w), y = static_cast<std::uint32_t>(i / w);
+                body(x, y, [&](std::uint64_t s) { return eval::baseline_source<B>{&b, &layout_, sc_, x, y, s}; });
+            });
+        }, any);
+    }
+
+    // Runs body(i) for i in [0, n), on all threads when `parallel`, and returns the CPU seconds
+    // the threads spent on it, summed. Each thread's clock stops when its share is done: the
+    // process's CPU clock also counts the time OpenMP's idle threads spin waiting for work, which
+    // on a busy machine outweighed a small image's work and broke the time curves' order.
+    template <class Body>
+    static double cpu_timed_loop(std::int64_t n, bool parallel, Body&& body) {
+        double cpu = 0;
+#pragma omp parallel reduction(+ : cpu) if (parallel)
+        {
+            const double start = thread_cpu_seconds();
+#pragma omp for schedule(dynamic, 4) nowait
+            for (std::int64_t i = 0; i < n; ++i) body(i);
+            cpu += thread_cpu_seconds() - start;
+        }
+        return cpu;
     }
 
     const scene* sc_;
@@ -665,9 +684,9 @@ int run_eval(const options& opt) {
                 double raw = 0;
                 for (int seed = 0; seed < p.seeds; ++seed) {
                     show_step(std::to_string(spp) + " spp", seed);
-                    const double cpu0 = process_cpu_seconds();
-                    const image_buffer est = ps.render(static_cast<std::uint64_t>(seed), count_pixels_of(spp));
-                    cpu_seconds.push_back(process_cpu_seconds() - cpu0);
+                    double cpu = 0;
+                    const image_buffer est = ps.render(static_cast<std::uint64_t>(seed), count_pixels_of(spp), &cpu);
+                    cpu_seconds.push_back(cpu);
                     const double e = mse(est, ref.mean);
                     raw += e;
                     rmses.push_back(std::sqrt(std::max(0.0, e - ref.floor)));
