@@ -134,7 +134,7 @@ std::string scene_script(const scene_plots& plots) {
     const std::string anchor = number(plots.guide_anchor);
     std::ostringstream g;
     g << "cd ARG1\n"
-      << "set terminal pngcairo size 900,600 noenhanced\nset logscale xy\nset grid\nset key outside right\n"
+      << "set terminal pngcairo size 900,600 noenhanced\nset logscale xy\nset format y '%g'\nset grid\nset key outside right\n"
       << "set output 'rmse_vs_spp.png'\nset title ARG2.': RMSE vs spp (reference noise floor dotted; grey guides 1/sqrt(N), 1/N)'\n"
       << "set xlabel 'samples per pixel'\nset ylabel 'RMSE (reference variance subtracted)'\n"
       << "set xrange [1:" << plots.max_spp << "]\n"
