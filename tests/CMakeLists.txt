@@ -44,7 +44,8 @@ foreach(layer_dir IN LISTS unit_layers)
   endif()
 endforeach()
 nile_add_test_folder(nile_property_tests ${CMAKE_CURRENT_SOURCE_DIR}/properties)
-# The evaluation's report logic lives beside the tool (dsl/eval), not in the installed headers.
+# The evaluation (its scenes, simulator, sources and report) lives beside the tool in dsl/eval, not
+# in the installed headers.
 if(TARGET nile_eval_tests)
   target_include_directories(nile_eval_tests PRIVATE ${PROJECT_SOURCE_DIR}/dsl/eval)
 endif()

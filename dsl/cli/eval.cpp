@@ -1,5 +1,5 @@
 // nile eval: accuracy versus time. For each scene × sampler × spp (powers of two) ×
-// seed it renders the scene with the simulator (include/nile/eval/), measures the RMSE over the
+// seed it renders the scene with the simulator (dsl/eval/), measures the RMSE over the
 // image against a cached high-spp reference with the reference's own variance subtracted, times
 // the sampler alone and each image's render (wall and CPU time), measures the error's spectrum on
 // larger images against a reference of their own, and writes DIR/results.csv, gnuplot plots (when
@@ -11,10 +11,12 @@
 #include "output.hpp"
 #include "output_folder.hpp"
 
-#include "headline.hpp" // dsl/eval/
-#include "nile/eval/scene.hpp"
-#include "nile/eval/simulator.hpp"
-#include "nile/eval/sources.hpp"
+// The evaluation's headline, scenes, simulator and sample sources (dsl/eval/).
+#include "headline.hpp"
+#include "scene.hpp"
+#include "simulator.hpp"
+#include "sources.hpp"
+
 #include "nile/load.hpp"
 #include "nile_eval_scenes.hpp" // generated from examples/scenes/*.scene
 

@@ -1,7 +1,7 @@
 // nile eval's plots (eval_plots.hpp).
 #include "eval_plots.hpp"
 
-#include "nile/eval/sources.hpp"
+#include "sources.hpp"
 
 #include <algorithm>
 #include <array>

@@ -2,7 +2,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 
-#include "nile/eval/scene.hpp"
+#include "scene.hpp" // dsl/eval/: scene_error
 #include "nile/runtime/spec_error.hpp"
 
 #include <exception>

@@ -2,8 +2,8 @@
 // one vertex couples share one aligned block, and no pair of them is one that `nile check --lint`
 // lists, in the generated NILE specs and in zsz's dimensions.
 #include "nile/core/gf2_pair_t_value.hpp"
-#include "nile/eval/scene.hpp"
-#include "nile/eval/sources.hpp"
+#include "scene.hpp"
+#include "sources.hpp"
 #include "nile/load.hpp"
 #include "nile/runtime/spec_lint.hpp"
 #include "nile/sequence/sz.hpp"

@@ -1,5 +1,5 @@
 // The scene format (docs/SCENES.md): what each effect requests, and errors at FILE:LINE:COL.
-#include "nile/eval/scene.hpp"
+#include "scene.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // The simulator against analytic integrals, one per effect, and the rule that a scene's
 // simulation asks the sampler for its effects' subspaces only.
 #include "nile/baseline/independent.hpp"
-#include "nile/eval/scene.hpp"
-#include "nile/eval/simulator.hpp"
-#include "nile/eval/sources.hpp"
+#include "scene.hpp"
+#include "simulator.hpp"
+#include "sources.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 // scatters exactly `bounces` times unless it escapes, hits an emitter or is absorbed.
 #pragma once
 
-#include "nile/eval/scene.hpp"
+#include "scene.hpp"
 
 #include <algorithm>
 #include <cmath>

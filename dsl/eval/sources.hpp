@@ -12,8 +12,8 @@
 
 #include "nile/baseline/by_name.hpp"
 #include "nile/core/fixed_point.hpp"
-#include "nile/eval/scene.hpp"
-#include "nile/eval/simulator.hpp"
+#include "scene.hpp"
+#include "simulator.hpp"
 #include "nile/sampler/dynamic_sampler.hpp"
 
 #include <algorithm>
