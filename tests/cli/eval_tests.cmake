@@ -20,7 +20,7 @@ add_test(NAME cli.eval_quick_no_gnuplot
     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/eval-no-gnuplot -P ${CMAKE_CURRENT_SOURCE_DIR}/eval_no_gnuplot.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
-# `--quick` on every built-in scene, as the README's main command runs it (about 12 s on 2 cores).
+# `--quick` on every built-in scene, as the README's main command runs it (about 15 s on 2 cores).
 # Labelled smoke: the sanitizer run leaves it out, the tiny scene above covers the same code there.
 add_test(NAME cli.eval_quick_builtin
   COMMAND ${CMAKE_COMMAND} -DNILE=$<TARGET_FILE:nile_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/eval-quick
