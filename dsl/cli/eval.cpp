@@ -454,6 +454,8 @@ struct result_row {
     double rmse, rmse_stderr, sampler_ns, total_seconds, rmse_uncorrected, floor_rmse;
     int seeds;
     double cpu_seconds_per_image; // the median over the seeds
+    std::uint32_t width, height;  // the scene's image in this run
+    std::uint64_t reference_spp;
 };
 
 double mse(const image_buffer& a, const image_buffer& b) {
@@ -704,188 +706,213 @@ std::vector<scene> select_scenes(const options& opt) {
     return out;
 }
 
-int run_eval(const options& opt) {
-    const plan run = plan_for(opt.quick, opt.full);
-    const std::vector<scene> scenes = select_scenes(opt);
-    // The output folder is made and locked before any work, so one that cannot be written or is
-    // in use fails now, naming --out, rather than after the first reference.
-    output_folder folder{opt.out};
-    const fs::path& dir = folder.path();
-    const fs::path cache = dir / "cache";
-    const auto t_all = clock_type::now();
-    const std::vector<std::string> samplers = eval::sampler_names();
+/// A scene made ready for its sampler runs: its plan (with the scene's image), its references and
+/// a sampler's work in samples, for the progress line.
+struct scene_run {
+    const scene* sc;
+    plan p;
+    image img;
+    reference ref, spectrum_ref;
+    std::uint64_t samples; // spp 1 .. 2^max_log2_spp over the seeds, and the spectra's renders
+    fs::path dir;          // in the output folder; a scene's name is an identifier
+};
 
-    std::cerr << "nile eval (" << run.mode << "): " << scenes.size() << " scene(s), " << samplers.size() << " samplers, spp 1.."
-              << (1u << run.max_log2_spp) << ", " << run.seeds << " seeds, " << image_text(run) << ", "
-              << thread_count() << " thread(s); output in " << dir.string() << "\n";
+/// The scene's name, effects and subspaces as the report states them.
+scene_outcome describe(const scene& sc, const plan& p) {
+    scene_outcome out;
+    out.name = sc.name;
+    out.width = p.width;
+    out.height = p.height;
+    for (const auto& e : sc.effects()) out.effects += (out.effects.empty() ? "" : ", ") + e;
+    if (sc.film != eval::film_filter::none) out.subspaces = "film";
+    for (const auto& s : sc.subspaces)
+        out.subspaces += (out.subspaces.empty() ? "" : ", ") + s.name + (s.array ? "[" + std::to_string(s.count) + "]" : "");
+    if (out.subspaces.empty()) out.subspaces = "none";
+    return out;
+}
 
+/// Per pixel rendered: `spp` samples more on the progress line, drawn by the main thread.
+std::function<void()> count_pixels_of(progress_bar& bar, std::uint64_t spp) {
+    return [&bar, spp] {
+        bar.add(spp);
+        if (main_thread()) bar.draw();
+    };
+}
+
+void show_step(progress_bar& bar, const plan& p, const std::string& what, int seed) {
+    bar.set_detail(what + ", seed " + std::to_string(seed + 1) + "/" + std::to_string(p.seeds));
+}
+
+/// One sampler at one spp over every seed: its results row. The error and the image of seed 0 at
+/// the plan's image_spp are staged, and their magnitudes added to `error_magnitudes`.
+result_row measure_spp(const scene_run& s, const std::string& name, std::uint64_t spp, progress_bar& bar, output_folder& folder,
+                       std::vector<double>& error_magnitudes) {
+    const plan& p = s.p;
+    const prepared_sampler ps{*s.sc, name, spp, s.img};
+    const auto t0 = clock_type::now();
+    std::vector<double> rmses, cpu_seconds;
+    double raw = 0;
+    for (int seed = 0; seed < p.seeds; ++seed) {
+        show_step(bar, p, std::to_string(spp) + " spp", seed);
+        double cpu = 0;
+        const image_buffer est = ps.render(static_cast<std::uint64_t>(seed), count_pixels_of(bar, spp), &cpu);
+        cpu_seconds.push_back(cpu);
+        const double e = mse(est, s.ref.mean);
+        raw += e;
+        rmses.push_back(std::sqrt(std::max(0.0, e - s.ref.floor)));
+        if (spp == p.image_spp && seed == 0) {
+            image_buffer err(est.size());
+            for (std::size_t i = 0; i < est.size(); ++i) err[i] = est[i] - s.ref.mean[i];
+            for (double v : err) error_magnitudes.push_back(std::abs(v));
+            folder.stage(s.dir / (name + "-error.dat"), matrix_text(err, p.width, p.height));
+            folder.stage(s.dir / (name + "-image.dat"), matrix_text(est, p.width, p.height));
+        }
+    }
+    const double total = seconds_since(t0);
+    const double mean = std::accumulate(rmses.begin(), rmses.end(), 0.0) / static_cast<double>(rmses.size());
+    double var = 0;
+    for (double r : rmses) var += (r - mean) * (r - mean);
+    const double stderr_ = rmses.size() > 1 ? std::sqrt(var / static_cast<double>(rmses.size() - 1) / static_cast<double>(rmses.size())) : 0;
+    return {s.sc->name, name, spp, mean, stderr_, ps.sampler_ns_per_sample(0), total, std::sqrt(raw / p.seeds), std::sqrt(s.ref.floor),
+            p.seeds, quantile(std::move(cpu_seconds), 0.5), p.width, p.height, p.reference_spp};
+}
+
+/// One sampler's error spectrum at the plan's image_spp, the mean over the seeds; rendered after the
+/// timed renders, so it is no part of any spp's time.
+eval_plots::radial_spectrum measure_spectrum(const scene_run& s, const std::string& name, progress_bar& bar) {
+    const plan& p = s.p;
+    const prepared_sampler sampler{*s.sc, name, p.image_spp, image{spectrum_size, spectrum_size}};
+    eval_plots::radial_spectrum spectrum;
+    for (int seed = 0; seed < p.seeds; ++seed) {
+        show_step(bar, p, "spectrum at " + std::to_string(p.image_spp) + " spp", seed);
+        image_buffer err = sampler.render(static_cast<std::uint64_t>(seed), count_pixels_of(bar, p.image_spp));
+        for (std::size_t i = 0; i < err.size(); ++i) err[i] -= s.spectrum_ref.mean[i];
+        spectrum.add(eval_plots::radial_power_spectrum(err, spectrum_size), 1.0 / p.seeds);
+    }
+    return spectrum;
+}
+
+/// Every sampler on one scene: its rows are appended to `rows`, its data files staged; the scene's outcome.
+scene_outcome evaluate_scene(const scene& sc, const plan& run, const fs::path& cache, const std::vector<std::string>& samplers,
+                             output_folder& folder, std::vector<result_row>& rows) {
+    const plan p = sized_for(run, sc);
+    scene_outcome outcome = describe(sc, p);
+    const std::uint64_t pixels = std::uint64_t{p.width} * p.height, spectrum_pixels = std::uint64_t{spectrum_size} * spectrum_size;
+    const scene_run s{&sc,
+                      p,
+                      image{p.width, p.height},
+                      make_reference(sc, p, cache),
+                      make_reference(sc, spectrum_reference_plan(p), cache), // the spectra's images have their own size
+                      static_cast<std::uint64_t>(p.seeds) * (pixels * ((std::uint64_t{2} << p.max_log2_spp) - 1) + spectrum_pixels * p.image_spp),
+                      sc.name};
+    outcome.floor_rmse = std::sqrt(s.ref.floor);
+    outcome.reference_seconds = s.ref.seconds;
+    outcome.reference_cached = s.ref.cached;
+    outcome.reference_max = *std::max_element(s.ref.mean.begin(), s.ref.mean.end());
+    folder.stage(s.dir / "reference.dat", matrix_text(s.ref.mean, p.width, p.height));
+
+    std::vector<double> error_magnitudes; // of every sampler's error image
+    const auto t_scene = clock_type::now();
+    for (const std::string& name : samplers) {
+        if (!prepared_sampler{sc, name, 1, s.img}.fits()) {
+            outcome.skipped.push_back(name);
+            std::cerr << "  " << sc.name << ": " << name << " skipped (too few dimensions)\n";
+            continue;
+        }
+        std::ostringstream label;
+        label << "  " << sc.name << ": " << std::left << std::setw(14) << name;
+        progress_bar bar{label.str(), s.samples};
+        for (int m = 0; m <= p.max_log2_spp; ++m) rows.push_back(measure_spp(s, name, std::uint64_t{1} << m, bar, folder, error_magnitudes));
+        eval_plots::radial_spectrum spectrum = measure_spectrum(s, name, bar);
+        folder.stage(s.dir / (name + "-spectrum.dat"), eval_plots::spectrum_text(spectrum));
+        outcome.spectra[name] = std::move(spectrum);
+        bar.finish();
+    }
+    outcome.error_scale = quantile(std::move(error_magnitudes), 0.99);
+    std::cerr << "scene " << sc.name << " done in " << std::fixed << std::setprecision(1) << seconds_since(t_scene) << " s\n"
+              << std::defaultfloat;
+    return outcome;
+}
+
+/// results.csv: the documented columns, a row per scene, sampler and spp.
+std::string csv_text(const std::vector<result_row>& rows) {
     std::ostringstream csv;
     csv << "scene,sampler,spp,rmse,rmse_stderr,sampler_ns_per_sample,total_seconds,seconds_per_image,rmse_uncorrected,"
            "noise_floor_rmse,seeds,width,height,reference_spp,cpu_seconds_per_image\n";
-    std::vector<result_row> rows;
-    std::vector<scene_outcome> outcomes;
+    for (const result_row& r : rows)
+        csv << r.scene << ',' << r.sampler << ',' << r.spp << ',' << std::setprecision(6) << r.rmse << ',' << r.rmse_stderr << ','
+            << r.sampler_ns << ',' << r.total_seconds << ',' << r.total_seconds / r.seeds << ',' << r.rmse_uncorrected << ','
+            << r.floor_rmse << ',' << r.seeds << ',' << r.width << ',' << r.height << ',' << r.reference_spp << ','
+            << r.cpu_seconds_per_image << '\n';
+    return csv.str();
+}
 
-    for (const scene& sc : scenes) {
-        const plan p = sized_for(run, sc);
-        const image img{p.width, p.height};
-        scene_outcome outcome;
-        outcome.name = sc.name;
-        outcome.width = p.width;
-        outcome.height = p.height;
-        for (const auto& e : sc.effects()) outcome.effects += (outcome.effects.empty() ? "" : ", ") + e;
-        if (sc.film != eval::film_filter::none) outcome.subspaces = "film";
-        for (const auto& s : sc.subspaces)
-            outcome.subspaces += (outcome.subspaces.empty() ? "" : ", ") + s.name + (s.array ? "[" + std::to_string(s.count) + "]" : "");
-        if (outcome.subspaces.empty()) outcome.subspaces = "none";
-        const reference ref = make_reference(sc, p, cache);
-        outcome.floor_rmse = std::sqrt(ref.floor);
-        outcome.reference_seconds = ref.seconds;
-        outcome.reference_cached = ref.cached;
-        outcome.reference_max = *std::max_element(ref.mean.begin(), ref.mean.end());
-        const fs::path scene_dir = sc.name; // in the output folder; a scene's name is an identifier
-        folder.stage(scene_dir / "reference.dat", matrix_text(ref.mean, p.width, p.height));
+/// The discrepancy of per-pixel sample sets, independent of the scenes: sampler → GL2 in 2, 4, ... dimensions.
+struct discrepancy_table {
+    std::uint64_t spp;
+    int pairs; // 2D subspaces after the film
+    std::map<std::string, std::vector<double>> gl2;
+};
 
-        // The spectra's images have a reference of their own size (spectrum_size).
-        const reference spectrum_ref = make_reference(sc, spectrum_reference_plan(p), cache);
-        const image spectrum_img{spectrum_size, spectrum_size};
-        const std::uint64_t pixels = std::uint64_t{p.width} * p.height, spectrum_pixels = std::uint64_t{spectrum_size} * spectrum_size;
-        // A sampler's work in samples, for its progress line: spp 1 .. 2^max_log2_spp and the spectra.
-        const std::uint64_t samples = static_cast<std::uint64_t>(p.seeds) *
-                                      (pixels * ((std::uint64_t{2} << p.max_log2_spp) - 1) + spectrum_pixels * p.image_spp);
-        std::vector<double> error_magnitudes; // of every sampler's error image
-
-        const auto t_scene = clock_type::now();
-        for (const std::string& name : samplers) {
-            if (!prepared_sampler{sc, name, 1, img}.fits()) {
-                outcome.skipped.push_back(name);
-                std::cerr << "  " << sc.name << ": " << name << " skipped (too few dimensions)\n";
-                continue;
-            }
-            std::ostringstream label;
-            label << "  " << sc.name << ": " << std::left << std::setw(14) << name;
-            progress_bar bar{label.str(), samples};
-            const auto count_pixels_of = [&bar](std::uint64_t spp) {
-                return [&bar, spp] {
-                    bar.add(spp);
-                    if (main_thread()) bar.draw();
-                };
-            };
-            const auto show_step = [&bar, &p](const std::string& what, int seed) {
-                bar.set_detail(what + ", seed " + std::to_string(seed + 1) + "/" + std::to_string(p.seeds));
-            };
-            for (int m = 0; m <= p.max_log2_spp; ++m) {
-                const std::uint64_t spp = std::uint64_t{1} << m;
-                const prepared_sampler ps{sc, name, spp, img};
-                const auto t0 = clock_type::now();
-                std::vector<double> rmses, cpu_seconds;
-                double raw = 0;
-                for (int seed = 0; seed < p.seeds; ++seed) {
-                    show_step(std::to_string(spp) + " spp", seed);
-                    double cpu = 0;
-                    const image_buffer est = ps.render(static_cast<std::uint64_t>(seed), count_pixels_of(spp), &cpu);
-                    cpu_seconds.push_back(cpu);
-                    const double e = mse(est, ref.mean);
-                    raw += e;
-                    rmses.push_back(std::sqrt(std::max(0.0, e - ref.floor)));
-                    if (spp == p.image_spp && seed == 0) {
-                        image_buffer err(est.size());
-                        for (std::size_t i = 0; i < est.size(); ++i) err[i] = est[i] - ref.mean[i];
-                        for (double v : err) error_magnitudes.push_back(std::abs(v));
-                        folder.stage(scene_dir / (name + "-error.dat"), matrix_text(err, p.width, p.height));
-                        folder.stage(scene_dir / (name + "-image.dat"), matrix_text(est, p.width, p.height));
-                    }
-                }
-                const double total = seconds_since(t0);
-                const double mean = std::accumulate(rmses.begin(), rmses.end(), 0.0) / static_cast<double>(rmses.size());
-                double var = 0;
-                for (double r : rmses) var += (r - mean) * (r - mean);
-                const double stderr_ = rmses.size() > 1 ? std::sqrt(var / static_cast<double>(rmses.size() - 1) / static_cast<double>(rmses.size())) : 0;
-                const result_row row{sc.name, name, spp, mean, stderr_, ps.sampler_ns_per_sample(0), total,
-                                     std::sqrt(raw / p.seeds), std::sqrt(ref.floor), p.seeds, quantile(std::move(cpu_seconds), 0.5)};
-                rows.push_back(row);
-                csv << row.scene << ',' << row.sampler << ',' << row.spp << ',' << std::setprecision(6) << row.rmse << ','
-                    << row.rmse_stderr << ',' << row.sampler_ns << ',' << row.total_seconds << ',' << row.total_seconds / row.seeds << ','
-                    << row.rmse_uncorrected << ',' << row.floor_rmse << ',' << row.seeds << ',' << p.width << ',' << p.height << ','
-                    << p.reference_spp << ',' << row.cpu_seconds_per_image << '\n';
-            }
-            // The spectra, after the timed renders: they are no part of any spp's time.
-            const prepared_sampler spectrum_sampler{sc, name, p.image_spp, spectrum_img};
-            eval_plots::radial_spectrum spectrum;
-            for (int seed = 0; seed < p.seeds; ++seed) {
-                show_step("spectrum at " + std::to_string(p.image_spp) + " spp", seed);
-                image_buffer err = spectrum_sampler.render(static_cast<std::uint64_t>(seed), count_pixels_of(p.image_spp));
-                for (std::size_t i = 0; i < err.size(); ++i) err[i] -= spectrum_ref.mean[i];
-                spectrum.add(eval_plots::radial_power_spectrum(err, spectrum_size), 1.0 / p.seeds);
-            }
-            folder.stage(scene_dir / (name + "-spectrum.dat"), eval_plots::spectrum_text(spectrum));
-            outcome.spectra[name] = std::move(spectrum);
-            bar.finish();
-        }
-        outcome.error_scale = quantile(std::move(error_magnitudes), 0.99);
-        std::cerr << "scene " << sc.name << " done in " << std::fixed << std::setprecision(1) << seconds_since(t_scene) << " s\n"
-                  << std::defaultfloat;
-        outcomes.push_back(std::move(outcome));
+discrepancy_table measure_discrepancy(const std::vector<std::string>& samplers, bool quick, output_folder& folder) {
+    discrepancy_table out{quick ? 16u : 64u, quick ? 3 : 7, {}};
+    std::ostringstream dcsv;
+    dcsv << "sampler,spp,dimensions,gl2\n";
+    for (const auto& name : samplers) {
+        out.gl2[name] = pixel_discrepancy(name, out.spp, out.pairs, quick ? 4 : 16, quick ? 2 : 4);
+        for (int k = 0; k <= out.pairs; ++k)
+            dcsv << name << ',' << out.spp << ',' << 2 + 2 * k << ',' << std::setprecision(6) << out.gl2[name][static_cast<std::size_t>(k)] << '\n';
     }
+    folder.stage("discrepancy.csv", dcsv.str());
+    return out;
+}
 
-    // Discrepancy of per-pixel sample sets, independent of the scenes.
-    const std::uint64_t disc_spp = opt.quick ? 16 : 64;
-    const int disc_pairs = opt.quick ? 3 : 7;
-    std::map<std::string, std::vector<double>> discrepancy;
-    {
-        std::ostringstream dcsv;
-        dcsv << "sampler,spp,dimensions,gl2\n";
+/// Stages every scene's plot data and gnuplot script, and the discrepancy plot's: the scripts to run
+/// once the folder is committed.
+std::vector<gnuplot_job> stage_plots(const std::vector<scene_outcome>& outcomes, const std::vector<result_row>& rows,
+                                     const std::vector<std::string>& samplers, const plan& run, std::uint64_t disc_spp,
+                                     output_folder& folder) {
+    const fs::path& dir = folder.path();
+    std::vector<gnuplot_job> jobs;
+    const std::uint64_t max_spp = std::uint64_t{1} << run.max_log2_spp;
+    for (const auto& o : outcomes) {
+        const fs::path sd = o.name;
+        std::vector<double> rmse_at_1;
         for (const auto& name : samplers) {
-            discrepancy[name] = pixel_discrepancy(name, disc_spp, disc_pairs, opt.quick ? 4 : 16, opt.quick ? 2 : 4);
-            for (int k = 0; k <= disc_pairs; ++k)
-                dcsv << name << ',' << disc_spp << ',' << 2 + 2 * k << ',' << std::setprecision(6) << discrepancy[name][static_cast<std::size_t>(k)] << '\n';
+            std::ostringstream d;
+            bool any = false;
+            for (const auto& r : rows)
+                if (r.scene == o.name && r.sampler == name) {
+                    d << r.spp << ' ' << std::max(r.rmse, 1e-12) << ' ' << r.rmse_stderr << ' ' << r.cpu_seconds_per_image << '\n';
+                    if (r.spp == 1) rmse_at_1.push_back(r.rmse);
+                    any = true;
+                }
+            if (any) folder.stage(sd / (name + ".dat"), d.str());
         }
-        folder.stage("discrepancy.csv", dcsv.str());
-    }
-
-    // Plots.
-    const std::optional<fs::path> gnuplot = find_on_path("gnuplot");
-    const bool plots = gnuplot.has_value();
-    std::vector<gnuplot_job> plot_jobs;
-    if (plots) {
-        const std::uint64_t max_spp = std::uint64_t{1} << run.max_log2_spp;
-        for (const auto& o : outcomes) {
-            const fs::path sd = o.name;
-            std::vector<double> rmse_at_1;
-            for (const auto& name : samplers) {
-                std::ostringstream d;
-                bool any = false;
-                for (const auto& r : rows)
-                    if (r.scene == o.name && r.sampler == name) {
-                        d << r.spp << ' ' << std::max(r.rmse, 1e-12) << ' ' << r.rmse_stderr << ' ' << r.cpu_seconds_per_image << '\n';
-                        if (r.spp == 1) rmse_at_1.push_back(r.rmse);
-                        any = true;
-                    }
-                if (any) folder.stage(sd / (name + ".dat"), d.str());
-            }
-            eval_plots::scene_plots sp{samplers, o.skipped, max_spp, run.image_spp, run.seeds, spectrum_size, o.floor_rmse,
-                                       quantile(std::move(rmse_at_1), 0.5), o.error_scale > 0 ? o.error_scale : 1,
-                                       o.reference_max > 0 ? o.reference_max : 1, 0, ""};
-            // Independent uniform samples are white noise by construction: the level to compare with.
-            if (const auto white = o.spectra.find("independent"); white != o.spectra.end()) {
-                sp.white_level = white->second.mean_nonzero;
-                sp.white_level_of = white->first;
-            }
-            folder.stage(sd / "plots.gp", eval_plots::scene_script(sp));
-            plot_jobs.push_back({dir / sd / "plots.gp", {(dir / sd).string(), o.name}});
+        eval_plots::scene_plots sp{samplers, o.skipped, max_spp, run.image_spp, run.seeds, spectrum_size, o.floor_rmse,
+                                   quantile(std::move(rmse_at_1), 0.5), o.error_scale > 0 ? o.error_scale : 1,
+                                   o.reference_max > 0 ? o.reference_max : 1, 0, ""};
+        // Independent uniform samples are white noise by construction: the level to compare with.
+        if (const auto white = o.spectra.find("independent"); white != o.spectra.end()) {
+            sp.white_level = white->second.mean_nonzero;
+            sp.white_level_of = white->first;
         }
-        folder.stage("discrepancy.gp", eval_plots::discrepancy_script(samplers, disc_spp));
-        plot_jobs.push_back({dir / "discrepancy.gp", {dir.string()}});
-    } else {
-        std::cerr << "nile eval: gnuplot not found: no plots (install gnuplot-nox; scripts/install-deps does)\n";
+        folder.stage(sd / "plots.gp", eval_plots::scene_script(sp));
+        jobs.push_back({dir / sd / "plots.gp", {(dir / sd).string(), o.name}});
     }
+    folder.stage("discrepancy.gp", eval_plots::discrepancy_script(samplers, disc_spp));
+    jobs.push_back({dir / "discrepancy.gp", {dir.string()}});
+    return jobs;
+}
 
-    // The report.
+/// The report's first paragraphs: the command, the sizes and what the columns mean.
+std::string report_intro(const options& opt, const plan& run, double seconds) {
     std::ostringstream md;
     md << "# nile eval report (" << run.mode << ")\n\n"
        << "Command: `nile eval" << (opt.scene.empty() ? "" : " --scene " + opt.scene) << (opt.quick ? " --quick" : "")
        << (opt.full ? " --full" : "") << " --out " << opt.out << "`; " << image_text(run) << ", spp 1.."
        << (1u << run.max_log2_spp) << " (powers of two), " << run.seeds << " seeds, " << thread_count()
-       << " thread(s); wall time " << fmt(seconds_since(t_all), 4) << " s.\n\n"
+       << " thread(s); wall time " << fmt(seconds, 4) << " s.\n\n"
        << "RMSE is over the image, against a reference rendered with nile-start at " << run.reference_spp << " spp over "
        << run.reference_seeds << " seeds of its own; the reference's own variance (the noise floor) is subtracted from each "
        << "seed's MSE before the square root, and the table gives the mean over seeds ± its standard error. "
@@ -894,61 +921,105 @@ int run_eval(const options& opt) {
        << "sampler_ns_per_sample, total_seconds (all seeds), seconds_per_image, rmse_uncorrected, noise_floor_rmse, seeds, "
        << "width, height, reference_spp, cpu_seconds_per_image (the median over seeds of one image's CPU time, all threads "
        << "summed, which the time plot shows).\n\n";
-    const std::uint64_t top = std::uint64_t{1} << run.max_log2_spp;
-    md << headline_section(rows, scenes, std::min<std::uint64_t>(16, top), top, run.seeds);
-    for (const auto& o : outcomes) {
-        md << "## " << o.name << "\n\nImage: " << o.width << "x" << o.height << " pixels. Effects: " << (o.effects.empty() ? "none" : o.effects)
-           << ". Subspaces requested: " << o.subspaces
-           << ". Reference noise floor (RMSE): " << fmt(o.floor_rmse) << (o.reference_cached ? " (cached reference)" : "") << ".\n\n";
-        if (!o.skipped.empty()) {
-            md << "Skipped (the baseline has fewer dimensions than the scene needs):";
-            for (const auto& s : o.skipped) md << ' ' << s;
-            md << "\n\n";
-        }
-        md << "| sampler | RMSE @ " << run.image_spp << " spp | RMSE @ " << top << " spp | slope (log-log, last 4 spp) | sampler ns/sample | s/image @ " << top
-           << " | error low-band ratio @ " << run.image_spp << " spp, " << spectrum_size << "x" << spectrum_size << " |\n|---|---|---|---|---|---|---|\n";
-        for (const auto& name : samplers) {
-            std::vector<const result_row*> rs;
-            for (const auto& r : rows)
-                if (r.scene == o.name && r.sampler == name) rs.push_back(&r);
-            if (rs.empty()) continue;
-            const result_row* low = nullptr;
-            for (auto* r : rs)
-                if (r->spp == run.image_spp) low = r;
-            const result_row* hi = rs.back();
-            double slope = 0;
-            if (rs.size() >= 4) {
-                const auto* a = rs[rs.size() - 4];
-                if (a->rmse > 0 && hi->rmse > 0)
-                    slope = std::log(hi->rmse / a->rmse) / std::log(static_cast<double>(hi->spp) / static_cast<double>(a->spp));
-            }
-            md << "| " << name << " | " << (low ? fmt(low->rmse) + " ± " + fmt(low->rmse_stderr, 2) : "-") << " | " << fmt(hi->rmse)
-               << " ± " << fmt(hi->rmse_stderr, 2) << " | " << fmt(slope, 2) << " | " << fmt(hi->sampler_ns, 3) << " | "
-               << fmt(hi->total_seconds / hi->seeds, 3) << " | " << fmt(o.spectra.count(name) ? eval_plots::low_band_ratio(o.spectra.at(name)) : 0, 2) << " |\n";
-        }
-        md << "\nRanking at " << top << " spp (lowest RMSE first, ties joined by =): "
-           << eval::ranking_text(eval::ranked_with_ties(measurements(rows, o.name, top))) << ".\n\n";
-        if (plots)
-            md << "![RMSE vs spp](" << o.name << "/rmse_vs_spp.png)\n![RMSE vs CPU time](" << o.name << "/rmse_vs_time.png)\n\n"
-               << "Error images, the radially averaged power spectra of the errors of " << spectrum_size << "x" << spectrum_size
-               << " images and " << run.image_spp << "-spp images next to the reference: [errors](" << o.name
-               << "/errors.png), [spectra](" << o.name << "/spectra.png), [images](" << o.name << "/images.png).\n\n";
+    return md.str();
+}
+
+/// One sampler's line of a scene's table: RMSE at image_spp and the top spp, the slope over the
+/// last four levels, the times and the error spectrum's low-band ratio.
+std::string sampler_line(const scene_outcome& o, const std::string& name, const std::vector<result_row>& rows, const plan& run) {
+    std::vector<const result_row*> rs;
+    for (const auto& r : rows)
+        if (r.scene == o.name && r.sampler == name) rs.push_back(&r);
+    if (rs.empty()) return "";
+    const result_row* low = nullptr;
+    for (auto* r : rs)
+        if (r->spp == run.image_spp) low = r;
+    const result_row* hi = rs.back();
+    double slope = 0;
+    if (rs.size() >= 4) {
+        const auto* a = rs[rs.size() - 4];
+        if (a->rmse > 0 && hi->rmse > 0)
+            slope = std::log(hi->rmse / a->rmse) / std::log(static_cast<double>(hi->spp) / static_cast<double>(a->spp));
     }
-    md << "## Generalised L2 discrepancy of per-pixel sample sets\n\n" << disc_spp << " samples per pixel, the film then "
-       << disc_pairs << " 2D subspaces (NILE: the element on SZ dimensions 0.." << disc_pairs - 1
-       << "; baselines: dimensions 0.." << 2 * disc_pairs - 1 << "), Hickernell's GL2, averaged over pixels and seeds.\n\n| sampler |";
-    for (int k = 0; k <= disc_pairs; ++k) md << ' ' << 2 + 2 * k << "D |";
+    return "| " + name + " | " + (low ? fmt(low->rmse) + " ± " + fmt(low->rmse_stderr, 2) : "-") + " | " + fmt(hi->rmse) + " ± " +
+           fmt(hi->rmse_stderr, 2) + " | " + fmt(slope, 2) + " | " + fmt(hi->sampler_ns, 3) + " | " + fmt(hi->total_seconds / hi->seeds, 3) +
+           " | " + fmt(o.spectra.count(name) ? eval_plots::low_band_ratio(o.spectra.at(name)) : 0, 2) + " |\n";
+}
+
+/// A scene's section of the report: what it requests, a line per sampler, the ranking and its plots.
+std::string scene_section(const scene_outcome& o, const std::vector<result_row>& rows, const std::vector<std::string>& samplers,
+                          const plan& run, bool plots) {
+    const std::uint64_t top = std::uint64_t{1} << run.max_log2_spp;
+    std::ostringstream md;
+    md << "## " << o.name << "\n\nImage: " << o.width << "x" << o.height << " pixels. Effects: " << (o.effects.empty() ? "none" : o.effects)
+       << ". Subspaces requested: " << o.subspaces << ". Reference noise floor (RMSE): " << fmt(o.floor_rmse)
+       << (o.reference_cached ? " (cached reference)" : "") << ".\n\n";
+    if (!o.skipped.empty()) {
+        md << "Skipped (the baseline has fewer dimensions than the scene needs):";
+        for (const auto& s : o.skipped) md << ' ' << s;
+        md << "\n\n";
+    }
+    md << "| sampler | RMSE @ " << run.image_spp << " spp | RMSE @ " << top << " spp | slope (log-log, last 4 spp) | sampler ns/sample | s/image @ " << top
+       << " | error low-band ratio @ " << run.image_spp << " spp, " << spectrum_size << "x" << spectrum_size << " |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& name : samplers) md << sampler_line(o, name, rows, run);
+    md << "\nRanking at " << top << " spp (lowest RMSE first, ties joined by =): "
+       << eval::ranking_text(eval::ranked_with_ties(measurements(rows, o.name, top))) << ".\n\n";
+    if (plots)
+        md << "![RMSE vs spp](" << o.name << "/rmse_vs_spp.png)\n![RMSE vs CPU time](" << o.name << "/rmse_vs_time.png)\n\n"
+           << "Error images, the radially averaged power spectra of the errors of " << spectrum_size << "x" << spectrum_size
+           << " images and " << run.image_spp << "-spp images next to the reference: [errors](" << o.name
+           << "/errors.png), [spectra](" << o.name << "/spectra.png), [images](" << o.name << "/images.png).\n\n";
+    return md.str();
+}
+
+/// The report's discrepancy section: a row per sampler.
+std::string discrepancy_section(const discrepancy_table& d, const std::vector<std::string>& samplers, bool plots) {
+    std::ostringstream md;
+    md << "## Generalised L2 discrepancy of per-pixel sample sets\n\n" << d.spp << " samples per pixel, the film then "
+       << d.pairs << " 2D subspaces (NILE: the element on SZ dimensions 0.." << d.pairs - 1
+       << "; baselines: dimensions 0.." << 2 * d.pairs - 1 << "), Hickernell's GL2, averaged over pixels and seeds.\n\n| sampler |";
+    for (int k = 0; k <= d.pairs; ++k) md << ' ' << 2 + 2 * k << "D |";
     md << "\n|---|";
-    for (int k = 0; k <= disc_pairs; ++k) md << "---|";
+    for (int k = 0; k <= d.pairs; ++k) md << "---|";
     md << '\n';
     for (const auto& name : samplers) {
         md << "| " << name << " |";
-        for (double v : discrepancy[name]) md << ' ' << fmt(v) << " |";
+        for (double v : d.gl2.at(name)) md << ' ' << fmt(v) << " |";
         md << '\n';
     }
     if (plots) md << "\n![discrepancy](discrepancy.png)\n";
-    folder.stage("results.csv", csv.str());
-    folder.stage("report.md", md.str());
+    return md.str();
+}
+
+int run_eval(const options& opt) {
+    const plan run = plan_for(opt.quick, opt.full);
+    const std::vector<scene> scenes = select_scenes(opt);
+    // The output folder is made and locked before any work, so one that cannot be written or is
+    // in use fails now, naming --out, rather than after the first reference.
+    output_folder folder{opt.out};
+    const fs::path& dir = folder.path();
+    const auto t_all = clock_type::now();
+    const std::vector<std::string> samplers = eval::sampler_names();
+    std::cerr << "nile eval (" << run.mode << "): " << scenes.size() << " scene(s), " << samplers.size() << " samplers, spp 1.."
+              << (1u << run.max_log2_spp) << ", " << run.seeds << " seeds, " << image_text(run) << ", "
+              << thread_count() << " thread(s); output in " << dir.string() << "\n";
+
+    std::vector<result_row> rows;
+    std::vector<scene_outcome> outcomes;
+    for (const scene& sc : scenes) outcomes.push_back(evaluate_scene(sc, run, dir / "cache", samplers, folder, rows));
+    const discrepancy_table discrepancy = measure_discrepancy(samplers, opt.quick, folder);
+
+    const std::optional<fs::path> gnuplot = find_on_path("gnuplot");
+    std::vector<gnuplot_job> plot_jobs;
+    if (gnuplot) plot_jobs = stage_plots(outcomes, rows, samplers, run, discrepancy.spp, folder);
+    else std::cerr << "nile eval: gnuplot not found: no plots (install gnuplot-nox; scripts/install-deps does)\n";
+
+    const std::uint64_t top = std::uint64_t{1} << run.max_log2_spp;
+    std::string report = report_intro(opt, run, seconds_since(t_all)) + headline_section(rows, scenes, std::min<std::uint64_t>(16, top), top, run.seeds);
+    for (const auto& o : outcomes) report += scene_section(o, rows, samplers, run, gnuplot.has_value());
+    report += discrepancy_section(discrepancy, samplers, gnuplot.has_value());
+    folder.stage("results.csv", csv_text(rows));
+    folder.stage("report.md", report);
     folder.commit();
 
     for (const gnuplot_job& job : plot_jobs) {
@@ -957,7 +1028,6 @@ int run_eval(const options& opt) {
         if (!run_program(*gnuplot, arguments, fs::path{job.script} += ".log"))
             std::cerr << "nile eval: gnuplot failed on " << job.script.string() << " (see its .log)\n";
     }
-
     std::cout << "nile eval: " << rows.size() << " rows in " << (dir / "results.csv").string() << "; report: "
               << (dir / "report.md").string() << " (" << fmt(seconds_since(t_all), 4) << " s)\n";
     return exit_ok;
