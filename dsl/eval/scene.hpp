@@ -205,6 +205,8 @@ public:
         throw scene_error(file_, line_, column, message);
     }
     std::size_t size() const noexcept { return tokens_.size(); }
+    int line() const noexcept { return line_; }
+    int column(std::size_t i) const noexcept { return tokens_[i].column; }
     std::string_view at(std::size_t i) const {
         if (i >= tokens_.size()) fail(i, quoted(tokens_[0].text) + " needs more arguments");
         return tokens_[i].text;
@@ -245,6 +247,294 @@ private:
     std::vector<token> tokens_;
 };
 
+/// The tokens of one line (comment removed): runs of bytes between spaces and tabs, with their
+/// 1-based columns.
+inline std::vector<token> tokens_of(std::string_view line) {
+    std::vector<token> out;
+    for (std::size_t i = 0; i < line.size();) {
+        if (line[i] == ' ' || line[i] == '\t') {
+            ++i;
+            continue;
+        }
+        std::size_t j = i;
+        while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
+        out.push_back({line.substr(i, j - i), static_cast<int>(i) + 1});
+        i = j;
+    }
+    return out;
+}
+
+/// One parse of a scene file: the scene so far, a method per statement, and what the checks after
+/// the last line need.
+class scene_reader {
+public:
+    scene_reader(std::string_view text, const std::string& file, const std::string& default_name) : file_{file} {
+        sc_.name = identifier_from(default_name);
+        sc_.text = std::string{text};
+    }
+
+    void statement(const line_parser& p) {
+        const std::string_view key = p.at(0);
+        if (key == "scene") read_scene(p);
+        else if (key == "image") read_image(p);
+        else if (key == "camera") read_camera(p);
+        else if (key == "sky") {
+            p.end(2);
+            sc_.sky = p.radiance(1);
+        } else if (key == "material") read_material(p);
+        else if (key == "sphere") read_sphere(p);
+        else if (key == "plane") read_plane(p);
+        else if (key == "quad" || key == "triangle") {
+            p.end(11);
+            shape s = flat_shape(p, key, 1, std::string{key});
+            s.material = find_material(p, 10);
+            sc_.shapes.push_back(s);
+        } else if (key == "film") read_film(p);
+        else if (key == "lens") {
+            first_time(p, lens_line_);
+            p.end(3);
+            sc_.lens = true;
+            sc_.lens_radius = p.positive(1);
+            sc_.focus_distance = p.positive(2);
+            requests_.push_back({p.line(), "'lens'", request_kind::single});
+        } else if (key == "motion") {
+            first_time(p, motion_line_);
+            p.end(1);
+            sc_.motion = true;
+            requests_.push_back({p.line(), "'motion'", request_kind::single});
+        } else if (key == "bounces") read_bounces(p);
+        else if (key == "light") read_light(p);
+        else
+            p.fail(0, "unknown keyword " + quoted(key) +
+                          " (scene, image, camera, sky, material, sphere, plane, quad, triangle, film, lens, motion, light, bounces)");
+    }
+
+    /// The checks that need the whole file, then the subspaces in the order the samplers lay them out.
+    scene finish() && {
+        if (!have_camera_) throw scene_error(file_, 1, 1, "the scene has no 'camera' line");
+        if (!sc_.motion && !velocities_.empty())
+            throw scene_error(file_, velocities_.front().line, velocities_.front().column,
+                              "a moving sphere needs the 'motion' effect (nothing the scene does not ask for is simulated)");
+        // Each element is one binding of the generated specs: the statement (in file order) whose
+        // elements pass the limit is the error.
+        int elements = 0;
+        for (const subspace_request& r : requests_) {
+            elements += r.kind == request_kind::single ? 1 : r.kind == request_kind::per_vertex ? sc_.vertices() : sc_.bounces;
+            if (elements > max_elements)
+                throw scene_error(file_, r.line, 1, r.what + " makes " + std::to_string(elements) + " elements, more than the " +
+                                                        std::to_string(max_elements) + " bindings of a generated spec");
+        }
+        if (sc_.lens) {
+            sc_.lens_subspace = static_cast<int>(sc_.subspaces.size());
+            sc_.subspaces.push_back({"lens", domain::disc, 1, false});
+        }
+        if (sc_.motion) {
+            sc_.time_subspace = static_cast<int>(sc_.subspaces.size());
+            sc_.subspaces.push_back({"time", domain::unit1, 1, false});
+        }
+        for (auto& l : sc_.lights) {
+            l.subspace = static_cast<int>(sc_.subspaces.size());
+            const bool tri = sc_.shapes[static_cast<std::size_t>(l.shape)].kind == shape_kind::triangle;
+            sc_.subspaces.push_back({l.name, tri ? domain::triangle : domain::square, sc_.vertices(), sc_.bounces > 0});
+        }
+        if (sc_.bounces > 0) {
+            sc_.bounce_subspace = static_cast<int>(sc_.subspaces.size());
+            sc_.subspaces.push_back({"bounce", domain::square, sc_.bounces, true});
+        }
+        return std::move(sc_);
+    }
+
+private:
+    // The statements that request subspaces, in file order, for the limits of the generated specs.
+    enum class request_kind { single, per_vertex, per_bounce };
+    struct subspace_request {
+        int line;
+        std::string what;
+        request_kind kind;
+    };
+    struct pending_velocity {
+        int line, column;
+    };
+
+    int find_material(const line_parser& p, std::size_t i) const {
+        const std::string_view name = p.at(i);
+        for (std::size_t k = 0; k < sc_.materials.size(); ++k)
+            if (sc_.materials[k].name == name) return static_cast<int>(k);
+        p.fail(i, "unknown material " + quoted(name) + " (define it with a 'material' line first)");
+    }
+
+    // A quad (corner, then two edges) or a triangle (three vertices) from the three points that
+    // start at token `first`; `what` names it in the error when it is degenerate.
+    static shape flat_shape(const line_parser& p, std::string_view kind, std::size_t first, const std::string& what) {
+        shape s;
+        s.kind = kind == "quad" ? shape_kind::quad : shape_kind::triangle;
+        s.a = p.point(first);
+        s.b = p.point(first + 3);
+        s.c = p.point(first + 6);
+        if (length(face_normal(s)) == 0) p.fail(first, "a degenerate " + what);
+        return s;
+    }
+
+    // An effect given twice points back at its first line.
+    static void first_time(const line_parser& p, int& first_line) {
+        if (first_line) p.fail(0, "duplicate effect " + quoted(p.at(0)) + " (first on line " + std::to_string(first_line) + ")");
+        first_line = p.line();
+    }
+
+    void read_scene(const line_parser& p) {
+        if (have_scene_) p.fail(0, "duplicate 'scene' line");
+        if (!spec::is_identifier(p.at(1))) p.fail(1, "a scene name is an identifier");
+        if (p.at(1).size() > max_scene_name_length)
+            p.fail(1, "a scene's name has at most " + std::to_string(max_scene_name_length) + " characters (it names the scene's output folder)");
+        p.end(2);
+        sc_.name = std::string{p.at(1)};
+        have_scene_ = true;
+    }
+
+    void read_image(const line_parser& p) {
+        if (have_image_) p.fail(0, "duplicate 'image' line");
+        p.end(3);
+        for (std::size_t i : {1u, 2u}) {
+            const double n = p.number(i);
+            if (n < 1 || n > max_image_side || n != std::floor(n))
+                p.fail(i, "an image side must be an integer in [1, " + std::to_string(max_image_side) + "]");
+        }
+        sc_.width = static_cast<std::uint32_t>(p.number(1));
+        sc_.height = static_cast<std::uint32_t>(p.number(2));
+        have_image_ = true;
+    }
+
+    void read_camera(const line_parser& p) {
+        if (have_camera_) p.fail(0, "duplicate 'camera' line");
+        p.end(8);
+        sc_.eye = p.point(1);
+        sc_.target = p.point(4);
+        sc_.fov_degrees = p.positive(7);
+        if (sc_.fov_degrees >= 180) p.fail(7, "the field of view must be below 180 degrees");
+        if (length(sc_.target - sc_.eye) == 0) p.fail(4, "the camera looks at its own position");
+        have_camera_ = true;
+    }
+
+    void read_material(const line_parser& p) {
+        const std::string_view name = p.at(1);
+        if (!spec::is_identifier(name)) p.fail(1, "a material name is an identifier");
+        for (const auto& m : sc_.materials)
+            if (m.name == name) p.fail(1, "duplicate material " + quoted(name));
+        material m;
+        m.name = std::string{name};
+        const std::string_view kind = p.at(2);
+        if (kind == "diffuse") {
+            p.end(4);
+            m.kind = material_kind::diffuse;
+            m.albedo = p.unit(3);
+        } else if (kind == "glossy") {
+            p.end(5);
+            m.kind = material_kind::glossy;
+            m.albedo = p.unit(3);
+            m.exponent = p.positive(4);
+        } else if (kind == "emit") {
+            p.end(4);
+            m.kind = material_kind::emit;
+            m.radiance = p.radiance(3);
+        } else if (kind == "emitchecker") {
+            p.end(6);
+            m.kind = material_kind::emit_checker;
+            m.radiance = p.radiance(3);
+            m.radiance2 = p.radiance(4);
+            m.size = p.positive(5);
+        } else if (kind == "checker") {
+            p.end(6);
+            m.kind = material_kind::checker;
+            m.albedo = p.unit(3);
+            m.albedo2 = p.unit(4);
+            m.size = p.positive(5);
+        } else {
+            p.fail(2, "unknown material kind " + quoted(kind) + " (diffuse, glossy, emit, checker, emitchecker)");
+        }
+        sc_.materials.push_back(m);
+    }
+
+    void read_sphere(const line_parser& p) {
+        shape s;
+        s.kind = shape_kind::sphere;
+        s.a = p.point(1);
+        s.radius = p.positive(4);
+        s.material = find_material(p, 5);
+        if (p.size() > 6) {
+            if (p.at(6) != "velocity") p.fail(6, "unexpected " + quoted(p.at(6)) + " (did you mean 'velocity'?)");
+            p.end(10);
+            s.velocity = p.point(7);
+            velocities_.push_back({p.line(), p.column(6)});
+        }
+        sc_.shapes.push_back(s);
+    }
+
+    void read_plane(const line_parser& p) {
+        p.end(8);
+        shape s;
+        s.kind = shape_kind::plane;
+        s.a = p.point(1);
+        s.b = p.point(4);
+        if (length(s.b) == 0) p.fail(4, "a plane's normal must not be zero");
+        s.b = normalize(s.b);
+        s.material = find_material(p, 7);
+        sc_.shapes.push_back(s);
+    }
+
+    void read_film(const line_parser& p) {
+        first_time(p, film_line_);
+        p.end(2);
+        if (p.at(1) == "box") sc_.film = film_filter::box;
+        else if (p.at(1) == "tent") sc_.film = film_filter::tent;
+        else p.fail(1, "unknown pixel filter " + quoted(p.at(1)) + " (box, tent)");
+    }
+
+    void read_bounces(const line_parser& p) {
+        if (have_bounces_) p.fail(0, "duplicate effect 'bounces'");
+        p.end(2);
+        const double n = p.number(1);
+        if (n < 1 || n > max_bounces || n != std::floor(n)) p.fail(1, "bounces must be an integer in [1, " + std::to_string(max_bounces) + "]");
+        sc_.bounces = static_cast<int>(n);
+        have_bounces_ = true;
+        requests_.push_back({p.line(), "'bounces'", request_kind::per_bounce});
+    }
+
+    void read_light(const line_parser& p) {
+        const std::string_view name = p.at(1);
+        if (!spec::is_identifier(name)) p.fail(1, "a light's subspace name is an identifier");
+        if (spec::is_keyword(name)) p.fail(1, "a light's name cannot be " + quoted(name) + ", a keyword of the spec language");
+        if (name.size() > max_light_name_length) p.fail(1, "a light's name has at most " + std::to_string(max_light_name_length) + " characters");
+        if (name == "film" || name == "lens" || name == "time" || name == "bounce") p.fail(1, quoted(name) + " is the subspace of another effect");
+        for (const auto& l : sc_.lights)
+            if (l.name == name) p.fail(1, "duplicate light " + quoted(name));
+        const std::string_view kind = p.at(2);
+        if (kind != "quad" && kind != "triangle") p.fail(2, "a light is a quad or a triangle, not " + quoted(kind));
+        p.end(13);
+        shape s = flat_shape(p, kind, 3, "light " + std::string{kind});
+        area_light l;
+        l.name = std::string{name};
+        l.radiance = p.radiance(12);
+        material m;
+        m.name = "<light " + l.name + ">";
+        m.kind = material_kind::emit;
+        m.radiance = l.radiance;
+        sc_.materials.push_back(m);
+        s.material = static_cast<int>(sc_.materials.size() - 1);
+        s.light = static_cast<int>(sc_.lights.size());
+        l.shape = static_cast<int>(sc_.shapes.size());
+        sc_.shapes.push_back(s);
+        sc_.lights.push_back(l);
+        requests_.push_back({p.line(), "light " + quoted(name), request_kind::per_vertex});
+    }
+
+    const std::string& file_;
+    scene sc_;
+    bool have_camera_ = false, have_scene_ = false, have_bounces_ = false, have_image_ = false;
+    int film_line_ = 0, lens_line_ = 0, motion_line_ = 0;
+    std::vector<pending_velocity> velocities_;
+    std::vector<subspace_request> requests_;
+};
+
 } // namespace detail
 
 /// Parses a scene file's text; `file` names it in messages and `default_name` (made an identifier)
@@ -253,27 +543,9 @@ private:
 inline scene parse_scene(std::string_view text, const std::string& file, const std::string& default_name) {
     if (constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF"; text.starts_with(byte_order_mark))
         text.remove_prefix(byte_order_mark.size());
-    scene sc;
-    sc.name = detail::identifier_from(default_name);
-    sc.text = std::string{text};
-    bool have_camera = false, have_scene = false, have_bounces = false, have_image = false;
-    int film_line = 0, lens_line = 0, motion_line = 0;
-    struct pending_velocity {
-        int line, column;
-    };
-    std::vector<pending_velocity> velocities;
-    // The statements that request subspaces, in file order, for the limits of the generated specs.
-    enum class request_kind { single, per_vertex, per_bounce };
-    struct subspace_request {
-        int line;
-        std::string what;
-        request_kind kind;
-    };
-    std::vector<subspace_request> requests;
-
+    detail::scene_reader reader{text, file, default_name};
     int line_number = 0;
-    std::size_t pos = 0;
-    while (pos <= text.size()) {
+    for (std::size_t pos = 0; pos <= text.size();) {
         std::size_t eol = text.find('\n', pos);
         if (eol == std::string_view::npos) eol = text.size();
         std::string_view line = text.substr(pos, eol - pos);
@@ -281,232 +553,10 @@ inline scene parse_scene(std::string_view text, const std::string& file, const s
         ++line_number;
         pos = eol + 1;
         if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-
-        std::vector<detail::token> tokens;
-        for (std::size_t i = 0; i < line.size();) {
-            if (line[i] == ' ' || line[i] == '\t') { ++i; continue; }
-            std::size_t j = i;
-            while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
-            tokens.push_back({line.substr(i, j - i), static_cast<int>(i) + 1});
-            i = j;
-        }
-        if (tokens.empty()) continue;
-        const detail::line_parser p{file, line_number, tokens};
-        const std::string_view key = p.at(0);
-
-        auto find_material = [&](std::size_t i) {
-            const std::string_view name = p.at(i);
-            for (std::size_t k = 0; k < sc.materials.size(); ++k)
-                if (sc.materials[k].name == name) return static_cast<int>(k);
-            p.fail(i, "unknown material " + detail::quoted(name) + " (define it with a 'material' line first)");
-        };
-        // A quad (corner, then two edges) or a triangle (three vertices) from the three points that
-        // start at token `first`; `what` names it in the error when it is degenerate.
-        auto flat_shape = [&](std::string_view kind, std::size_t first, const std::string& what) {
-            shape s;
-            s.kind = kind == "quad" ? shape_kind::quad : shape_kind::triangle;
-            s.a = p.point(first);
-            s.b = p.point(first + 3);
-            s.c = p.point(first + 6);
-            if (length(face_normal(s)) == 0) p.fail(first, "a degenerate " + what);
-            return s;
-        };
-        // An effect given twice points back at its first line.
-        auto first_time = [&](int& first_line) {
-            if (first_line)
-                p.fail(0, "duplicate effect " + detail::quoted(key) + " (first on line " + std::to_string(first_line) + ")");
-            first_line = line_number;
-        };
-
-        if (key == "scene") {
-            if (have_scene) p.fail(0, "duplicate 'scene' line");
-            if (!spec::is_identifier(p.at(1))) p.fail(1, "a scene name is an identifier");
-            if (p.at(1).size() > max_scene_name_length)
-                p.fail(1, "a scene's name has at most " + std::to_string(max_scene_name_length) + " characters (it names the scene's output folder)");
-            p.end(2);
-            sc.name = std::string{p.at(1)};
-            have_scene = true;
-        } else if (key == "camera") {
-            if (have_camera) p.fail(0, "duplicate 'camera' line");
-            p.end(8);
-            sc.eye = p.point(1);
-            sc.target = p.point(4);
-            sc.fov_degrees = p.positive(7);
-            if (sc.fov_degrees >= 180) p.fail(7, "the field of view must be below 180 degrees");
-            if (length(sc.target - sc.eye) == 0) p.fail(4, "the camera looks at its own position");
-            have_camera = true;
-        } else if (key == "sky") {
-            p.end(2);
-            sc.sky = p.radiance(1);
-        } else if (key == "material") {
-            const std::string_view name = p.at(1);
-            if (!spec::is_identifier(name)) p.fail(1, "a material name is an identifier");
-            for (const auto& m : sc.materials)
-                if (m.name == name) p.fail(1, "duplicate material " + detail::quoted(name));
-            material m;
-            m.name = std::string{name};
-            const std::string_view kind = p.at(2);
-            if (kind == "diffuse") {
-                p.end(4);
-                m.kind = material_kind::diffuse;
-                m.albedo = p.unit(3);
-            } else if (kind == "glossy") {
-                p.end(5);
-                m.kind = material_kind::glossy;
-                m.albedo = p.unit(3);
-                m.exponent = p.positive(4);
-            } else if (kind == "emit") {
-                p.end(4);
-                m.kind = material_kind::emit;
-                m.radiance = p.radiance(3);
-            } else if (kind == "emitchecker") {
-                p.end(6);
-                m.kind = material_kind::emit_checker;
-                m.radiance = p.radiance(3);
-                m.radiance2 = p.radiance(4);
-                m.size = p.positive(5);
-            } else if (kind == "checker") {
-                p.end(6);
-                m.kind = material_kind::checker;
-                m.albedo = p.unit(3);
-                m.albedo2 = p.unit(4);
-                m.size = p.positive(5);
-            } else {
-                p.fail(2, "unknown material kind " + detail::quoted(kind) + " (diffuse, glossy, emit, checker, emitchecker)");
-            }
-            sc.materials.push_back(m);
-        } else if (key == "sphere") {
-            shape s;
-            s.kind = shape_kind::sphere;
-            s.a = p.point(1);
-            s.radius = p.positive(4);
-            s.material = find_material(5);
-            if (p.size() > 6) {
-                if (p.at(6) != "velocity") p.fail(6, "unexpected " + detail::quoted(p.at(6)) + " (did you mean 'velocity'?)");
-                p.end(10);
-                s.velocity = p.point(7);
-                velocities.push_back({line_number, tokens[6].column});
-            }
-            sc.shapes.push_back(s);
-        } else if (key == "plane") {
-            p.end(8);
-            shape s;
-            s.kind = shape_kind::plane;
-            s.a = p.point(1);
-            s.b = p.point(4);
-            if (length(s.b) == 0) p.fail(4, "a plane's normal must not be zero");
-            s.b = normalize(s.b);
-            s.material = find_material(7);
-            sc.shapes.push_back(s);
-        } else if (key == "quad" || key == "triangle") {
-            p.end(11);
-            shape s = flat_shape(key, 1, std::string{key});
-            s.material = find_material(10);
-            sc.shapes.push_back(s);
-        } else if (key == "film") {
-            first_time(film_line);
-            p.end(2);
-            if (p.at(1) == "box") sc.film = film_filter::box;
-            else if (p.at(1) == "tent") sc.film = film_filter::tent;
-            else p.fail(1, "unknown pixel filter " + detail::quoted(p.at(1)) + " (box, tent)");
-        } else if (key == "lens") {
-            first_time(lens_line);
-            p.end(3);
-            sc.lens = true;
-            sc.lens_radius = p.positive(1);
-            sc.focus_distance = p.positive(2);
-            requests.push_back({line_number, "'lens'", request_kind::single});
-        } else if (key == "motion") {
-            first_time(motion_line);
-            p.end(1);
-            sc.motion = true;
-            requests.push_back({line_number, "'motion'", request_kind::single});
-        } else if (key == "image") {
-            if (have_image) p.fail(0, "duplicate 'image' line");
-            p.end(3);
-            for (std::size_t i : {1u, 2u}) {
-                const double n = p.number(i);
-                if (n < 1 || n > max_image_side || n != std::floor(n))
-                    p.fail(i, "an image side must be an integer in [1, " + std::to_string(max_image_side) + "]");
-            }
-            sc.width = static_cast<std::uint32_t>(p.number(1));
-            sc.height = static_cast<std::uint32_t>(p.number(2));
-            have_image = true;
-        } else if (key == "bounces") {
-            if (have_bounces) p.fail(0, "duplicate effect 'bounces'");
-            p.end(2);
-            const double n = p.number(1);
-            if (n < 1 || n > max_bounces || n != std::floor(n))
-                p.fail(1, "bounces must be an integer in [1, " + std::to_string(max_bounces) + "]");
-            sc.bounces = static_cast<int>(n);
-            have_bounces = true;
-            requests.push_back({line_number, "'bounces'", request_kind::per_bounce});
-        } else if (key == "light") {
-            const std::string_view name = p.at(1);
-            if (!spec::is_identifier(name)) p.fail(1, "a light's subspace name is an identifier");
-            if (spec::is_keyword(name)) p.fail(1, "a light's name cannot be " + detail::quoted(name) + ", a keyword of the spec language");
-            if (name.size() > max_light_name_length)
-                p.fail(1, "a light's name has at most " + std::to_string(max_light_name_length) + " characters");
-            if (name == "film" || name == "lens" || name == "time" || name == "bounce")
-                p.fail(1, detail::quoted(name) + " is the subspace of another effect");
-            for (const auto& l : sc.lights)
-                if (l.name == name) p.fail(1, "duplicate light " + detail::quoted(name));
-            const std::string_view kind = p.at(2);
-            if (kind != "quad" && kind != "triangle") p.fail(2, "a light is a quad or a triangle, not " + detail::quoted(kind));
-            p.end(13);
-            shape s = flat_shape(kind, 3, "light " + std::string{kind});
-            area_light l;
-            l.name = std::string{name};
-            l.radiance = p.radiance(12);
-            material m;
-            m.name = "<light " + l.name + ">";
-            m.kind = material_kind::emit;
-            m.radiance = l.radiance;
-            sc.materials.push_back(m);
-            s.material = static_cast<int>(sc.materials.size() - 1);
-            s.light = static_cast<int>(sc.lights.size());
-            l.shape = static_cast<int>(sc.shapes.size());
-            sc.shapes.push_back(s);
-            sc.lights.push_back(l);
-            requests.push_back({line_number, "light " + detail::quoted(name), request_kind::per_vertex});
-        } else {
-            p.fail(0, "unknown keyword " + detail::quoted(key) +
-                          " (scene, image, camera, sky, material, sphere, plane, quad, triangle, film, lens, motion, light, bounces)");
-        }
+        std::vector<detail::token> tokens = detail::tokens_of(line);
+        if (!tokens.empty()) reader.statement(detail::line_parser{file, line_number, std::move(tokens)});
     }
-    if (!have_camera) throw scene_error(file, 1, 1, "the scene has no 'camera' line");
-    if (!sc.motion && !velocities.empty())
-        throw scene_error(file, velocities.front().line, velocities.front().column,
-                          "a moving sphere needs the 'motion' effect (nothing the scene does not ask for is simulated)");
-    // Each element is one binding of the generated specs: the statement (in file order) whose
-    // elements pass the limit is the error.
-    int elements = 0;
-    for (const subspace_request& r : requests) {
-        elements += r.kind == request_kind::single ? 1 : r.kind == request_kind::per_vertex ? sc.vertices() : sc.bounces;
-        if (elements > max_elements)
-            throw scene_error(file, r.line, 1, r.what + " makes " + std::to_string(elements) + " elements, more than the " +
-                                                   std::to_string(max_elements) + " bindings of a generated spec");
-    }
-
-    // The subspaces, in the order the samplers lay them out.
-    if (sc.lens) {
-        sc.lens_subspace = static_cast<int>(sc.subspaces.size());
-        sc.subspaces.push_back({"lens", domain::disc, 1, false});
-    }
-    if (sc.motion) {
-        sc.time_subspace = static_cast<int>(sc.subspaces.size());
-        sc.subspaces.push_back({"time", domain::unit1, 1, false});
-    }
-    for (auto& l : sc.lights) {
-        l.subspace = static_cast<int>(sc.subspaces.size());
-        const bool tri = sc.shapes[static_cast<std::size_t>(l.shape)].kind == shape_kind::triangle;
-        sc.subspaces.push_back({l.name, tri ? domain::triangle : domain::square, sc.vertices(), sc.bounces > 0});
-    }
-    if (sc.bounces > 0) {
-        sc.bounce_subspace = static_cast<int>(sc.subspaces.size());
-        sc.subspaces.push_back({"bounce", domain::square, sc.bounces, true});
-    }
-    return sc;
+    return std::move(reader).finish();
 }
 
 } // namespace nile::eval
