@@ -51,9 +51,9 @@ struct element_ref {
 /// The elements a path vertex couples, in layout order. Group 0 holds the camera ray's subspaces
 /// (lens, time) and every light's sample at vertex 0; group v ≥ 1 holds bounce[v-1], the direction
 /// that reached vertex v, then every light's sample at vertex v, whose shadow ray starts where that
-/// bounce arrived. A scene without bounces has group 0 only.
+/// bounce arrived (a scene without bounces has group 0 only).
 inline std::vector<std::vector<element_ref>> vertex_groups(const scene& sc) {
-    std::vector<std::vector<element_ref>> out(static_cast<std::size_t>(sc.bounces > 0 ? sc.vertices() : 1));
+    std::vector<std::vector<element_ref>> out(static_cast<std::size_t>(sc.vertices()));
     for (const int i : {sc.lens_subspace, sc.time_subspace})
         if (i >= 0) out[0].push_back({i, 0});
     for (std::size_t v = 0; v < out.size(); ++v) {
