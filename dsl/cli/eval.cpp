@@ -281,7 +281,6 @@ struct reference {
     image_buffer variance; // of the mean, per pixel
     double floor = 0;      // the mean over pixels of the variance: what an MSE cannot go below
     bool cached = false;
-    double seconds = 0;
 };
 
 std::uint64_t fnv1a(std::string_view bytes) {
@@ -418,7 +417,6 @@ reference make_reference(const scene& sc, const plan& p, const fs::path& cache_d
     }
     reference ref;
 
-    const auto t0 = clock_type::now();
     const int seeds = p.reference_seeds;
     std::vector<image_buffer> per_seed;
     progress_bar bar{"reference " + sc.name + " " + std::to_string(p.width) + "x" + std::to_string(p.height), static_cast<std::uint64_t>(seeds) * n};
@@ -441,7 +439,6 @@ reference make_reference(const scene& sc, const plan& p, const fs::path& cache_d
         ref.variance[i] = seeds > 1 ? v / (seeds - 1) / seeds : 0; // the variance of the mean
     }
     ref.floor = std::accumulate(ref.variance.begin(), ref.variance.end(), 0.0) / static_cast<double>(n);
-    ref.seconds = seconds_since(t0);
     write_cached_reference(file, header, ref, sc.name);
     return ref;
 }
@@ -575,7 +572,7 @@ struct gnuplot_job {
 struct scene_outcome {
     std::string name, effects, subspaces;
     std::uint32_t width = 0, height = 0;
-    double floor_rmse, reference_seconds;
+    double floor_rmse;
     bool reference_cached;
     std::map<std::string, eval_plots::radial_spectrum> spectra; // sampler → error spectrum, mean over seeds
     double error_scale = 0;   // the error images' colour range: the 99th percentile of |error| over them all
@@ -583,11 +580,7 @@ struct scene_outcome {
     std::vector<std::string> skipped;
 };
 
-std::string fmt(double v, int precision = 3) {
-    std::ostringstream o;
-    o << std::setprecision(precision) << v;
-    return o.str();
-}
+std::string fmt(double v, int precision = 3) { return eval_plots::number(v, precision); }
 
 // ---- headline -------------------------------------------------------------------------------------
 
@@ -718,7 +711,7 @@ struct scene_run {
 };
 
 /// The scene's name, effects and subspaces as the report states them.
-scene_outcome describe(const scene& sc, const plan& p) {
+scene_outcome outcome_of(const scene& sc, const plan& p) {
     scene_outcome out;
     out.name = sc.name;
     out.width = p.width;
@@ -796,7 +789,7 @@ eval_plots::radial_spectrum measure_spectrum(const scene_run& s, const std::stri
 scene_outcome evaluate_scene(const scene& sc, const plan& run, const fs::path& cache, const std::vector<std::string>& samplers,
                              output_folder& folder, std::vector<result_row>& rows) {
     const plan p = sized_for(run, sc);
-    scene_outcome outcome = describe(sc, p);
+    scene_outcome outcome = outcome_of(sc, p);
     const std::uint64_t pixels = std::uint64_t{p.width} * p.height, spectrum_pixels = std::uint64_t{spectrum_size} * spectrum_size;
     const scene_run s{&sc,
                       p,
@@ -806,7 +799,6 @@ scene_outcome evaluate_scene(const scene& sc, const plan& run, const fs::path& c
                       static_cast<std::uint64_t>(p.seeds) * (pixels * ((std::uint64_t{2} << p.max_log2_spp) - 1) + spectrum_pixels * p.image_spp),
                       sc.name};
     outcome.floor_rmse = std::sqrt(s.ref.floor);
-    outcome.reference_seconds = s.ref.seconds;
     outcome.reference_cached = s.ref.cached;
     outcome.reference_max = *std::max_element(s.ref.mean.begin(), s.ref.mean.end());
     folder.stage(s.dir / "reference.dat", matrix_text(s.ref.mean, p.width, p.height));

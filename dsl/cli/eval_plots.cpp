@@ -24,12 +24,6 @@ constexpr std::array<std::string_view, 16> palette{
 
 constexpr std::string_view guide_grey = "#a0a0a0";
 
-std::string number(double v, int digits = 6) {
-    std::ostringstream out;
-    out << std::setprecision(digits) << v;
-    return out.str();
-}
-
 /// Whether sampler `name` has data files in the scene's folder.
 bool rendered(const scene_plots& plots, const std::string& name) {
     return std::find(plots.skipped.begin(), plots.skipped.end(), name) == plots.skipped.end();
@@ -63,6 +57,12 @@ void panels(std::ostringstream& g, const scene_plots& plots, std::string_view su
 }
 
 } // namespace
+
+std::string number(double v, int digits) {
+    std::ostringstream out;
+    out << std::setprecision(digits) << v;
+    return out.str();
+}
 
 std::string line_style(std::size_t index, std::string_view sampler) {
     return std::string{"dt "} + (eval::is_nile_config(sampler) ? "1" : "2") + " lc rgb '" + std::string{palette[index % palette.size()]} + "'";
@@ -129,9 +129,9 @@ std::string spectrum_text(const radial_spectrum& spectrum) {
 }
 
 std::string scene_script(const scene_plots& plots) {
-    const std::string floor = number(plots.floor_rmse) + " with lines dt 3 lw 2 lc rgb 'black' title 'noise floor (dotted)'";
+    const std::string floor = number(plots.floor_rmse, 6) + " with lines dt 3 lw 2 lc rgb 'black' title 'noise floor (dotted)'";
     const std::string grey = " with lines lw 1 lc rgb '" + std::string{guide_grey} + "'";
-    const std::string anchor = number(plots.guide_anchor);
+    const std::string anchor = number(plots.guide_anchor, 6);
     std::ostringstream g;
     g << "cd ARG1\n"
       << "set terminal pngcairo size 900,600 noenhanced\nset logscale xy\nset format y '%g'\nset grid\nset key outside right\n"
@@ -153,7 +153,7 @@ std::string scene_script(const scene_plots& plots) {
     std::vector<std::string> white;
     if (plots.white_level > 0) {
         g << "\\ngrey: white noise at the error variance of " << plots.white_level_of;
-        white.push_back(number(plots.white_level) + grey + " title 'white noise (" + plots.white_level_of + ")'");
+        white.push_back(number(plots.white_level, 6) + grey + " title 'white noise (" + plots.white_level_of + ")'");
     }
     g << "\"\nset xlabel 'radial frequency (cycles per pixel)'\nset ylabel '|DFT|^2 / pixels'\nset xrange [0:0.5]\n"
       << plot_command(sampler_curves(plots, "-spectrum.dat", "1:2", "every ::1 "), white);
@@ -164,14 +164,14 @@ std::string scene_script(const scene_plots& plots) {
     g << "reset\nunset key\nset size ratio -1\nunset xtics\nunset ytics\nset yrange [*:*] reverse\n"
       << "set terminal pngcairo size " << 240 * cols << "," << 240 * rows << " noenhanced\n"
       << "set output 'errors.png'\nset palette defined (-1 'blue', 0 'white', 1 'red')\n"
-      << "set cbrange [-" << number(plots.error_scale) << ":" << number(plots.error_scale) << "]\n"
+      << "set cbrange [-" << number(plots.error_scale, 6) << ":" << number(plots.error_scale, 6) << "]\n"
       << "set multiplot layout " << rows << "," << cols << " title \"error (estimate - reference) at " << plots.image_spp
       << " spp, seed 0\\ncolour range [-s, s] in every panel, s = " << number(plots.error_scale, 3)
       << ": the 99th percentile of |error| over all samplers\"\n";
     panels(g, plots, "-error.dat");
     const std::size_t image_rows = (count + 1 + cols - 1) / cols; // the reference, then every sampler
     g << "unset multiplot\nset terminal pngcairo size " << 240 * cols << "," << 240 * image_rows << " noenhanced\n"
-      << "set output 'images.png'\nset palette grey\nset cbrange [0:" << number(plots.reference_max) << "]\n"
+      << "set output 'images.png'\nset palette grey\nset cbrange [0:" << number(plots.reference_max, 6) << "]\n"
       << "set multiplot layout " << image_rows << "," << cols << " title '" << plots.image_spp << " spp images next to the reference'\n"
       << "set title 'reference'\nplot 'reference.dat' matrix with image\n";
     panels(g, plots, "-image.dat");

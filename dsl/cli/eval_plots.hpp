@@ -12,6 +12,9 @@
 
 namespace nile::cli::eval_plots {
 
+/// `v` with `digits` significant digits, as the report and the scripts write numbers.
+[[nodiscard]] std::string number(double v, int digits);
+
 /// The colour and dash of the sampler at `index` in the run's sampler list, as gnuplot options:
 /// one colour per sampler in every plot of a run, NILE configurations solid, baselines dashed.
 [[nodiscard]] std::string line_style(std::size_t index, std::string_view sampler);

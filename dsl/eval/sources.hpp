@@ -99,9 +99,15 @@ inline dimension_layout layout_for_nile(const scene& sc) {
     return layout_by_vertex(sc, [](int) { return 1; });
 }
 
-/// The baselines' layout: a 1D subspace takes one dimension, any other an aligned pair.
+/// The dimensions a baseline reads for one element of subspace `subspace`: one for a 1D subspace,
+/// an aligned pair for any other.
+inline int baseline_width(const scene& sc, int subspace) {
+    return sc.subspaces[static_cast<std::size_t>(subspace)].kind == domain::unit1 ? 1 : 2;
+}
+
+/// The baselines' layout: baseline_width dimensions per element.
 inline dimension_layout layout_for_baselines(const scene& sc) {
-    return layout_by_vertex(sc, [&sc](int i) { return sc.subspaces[static_cast<std::size_t>(i)].kind == domain::unit1 ? 1 : 2; });
+    return layout_by_vertex(sc, [&sc](int i) { return baseline_width(sc, i); });
 }
 
 /// The subspace name of an element in the generated specs: the subspace's own name, and `NAME_k`
@@ -146,7 +152,7 @@ struct baseline_source {
     point2 get(int subspace, int k) const noexcept {
         const auto i = static_cast<std::size_t>(subspace);
         const int d = layout->first[i][static_cast<std::size_t>(k)];
-        if (sc->subspaces[i].kind == domain::unit1) return {to_unit_float(sampler->value(x, y, s, d)), 0};
+        if (baseline_width(*sc, subspace) == 1) return {to_unit_float(sampler->value(x, y, s, d)), 0};
         const point2 u{to_unit_float(sampler->value(x, y, s, d)), to_unit_float(sampler->value(x, y, s, d + 1))};
         switch (sc->subspaces[i].kind) {
         case domain::disc: return square_to_disc(u);

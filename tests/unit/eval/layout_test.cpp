@@ -107,7 +107,7 @@ TEST(VertexLayout, NileSpecsOfEveryBuiltInSceneKeepCoupledElementsOffListedPairs
 TEST(VertexLayout, ZszKeepsCoupledElementsOffListedPairsInEveryBuiltInScene) {
     int pairs_checked = 0;
     for (const scene& sc : built_in_scenes()) {
-        const auto width = [&sc](int i) { return sc.subspaces[static_cast<std::size_t>(i)].kind == domain::unit1 ? 1 : 2; };
+        const auto width = [&sc](int i) { return baseline_width(sc, i); };
         const dimension_layout layout = layout_for_baselines(sc);
         for (const auto& group : vertex_groups(sc)) {
             const std::vector<std::vector<int>> dims = group_dimensions(layout, group, width);
