@@ -3,8 +3,13 @@
 
 # The file's text goes in unchanged from its first byte, so diagnostics keep the file's lines.
 nile_cli_test(compile.header EXIT 0
-  STDOUT "#include <nile/nile.hpp>\n.*namespace nile_specs {.*inline constexpr ::nile::fixed_string fig1_text = R\"nile\\(# The eight-element sampler.*\n}\n\\)nile\";\n.*using fig1 = ::nile::sampler<fig1_text>;\n.*template <class\\.\\.\\. Binds>\nusing fig1_with = ::nile::sampler<fig1_text, Binds\\.\\.\\.>;\n"
+  STDOUT "#include <nile/nile.hpp>\n\nnamespace nile_specs {.*inline constexpr ::nile::fixed_string fig1_text = R\"nile\\(# The eight-element sampler.*\n}\n\\)nile\";\n.*using fig1 = ::nile::sampler<fig1_text>;\n.*template <class\\.\\.\\. Binds>\nusing fig1_with = ::nile::sampler<fig1_text, Binds\\.\\.\\.>;\n"
   ARGS compile examples/specs/fig1.nile -o /dev/stdout)
+# The Sobol' table is outside <nile/nile.hpp>: the header of a spec that uses it includes it, and
+# only such a header (compile.header's fig1 goes from <nile/nile.hpp> straight to the namespace).
+nile_cli_test(compile.sobol_spec_includes_the_sobol_table EXIT 0
+  STDOUT "#include <nile/nile.hpp>\n#include <nile/sequence/sobol.hpp>\n\nnamespace nile_specs {"
+  ARGS compile examples/specs/sobol.nile --name sobol_demo -o /dev/stdout)
 nile_cli_test(compile.name_option EXIT 0
   STDOUT "using deep = ::nile::sampler<deep_text>;"
   ARGS compile examples/specs/deep_nesting.nile --name deep -o /dev/stdout)

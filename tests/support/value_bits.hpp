@@ -3,7 +3,7 @@
 // floats back in fixed point, for the tests that count cells.
 #pragma once
 
-#include "nile/sampler/dynamic_elements.hpp"
+#include "nile/sampler/subspace.hpp"
 
 #include <array>
 #include <bit>

@@ -4,7 +4,6 @@
 #pragma once
 
 #include "nile/element/start.hpp"
-#include "nile/element/value.hpp"
 #include "nile/sampler/dynamic_provider.hpp"
 #include "nile/sampler/element_factory.hpp"
 #include "nile/spec/ast.hpp"
@@ -15,12 +14,8 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
-#include <variant>
 
 namespace nile {
-
-/// A subspace value whose arity is known only at run time.
-using any_value = std::variant<value1, value2, value3>;
 
 template <class F>
 auto visit_dynamic_element(const spec::spec_ast& ast, std::uint16_t node, F&& f)

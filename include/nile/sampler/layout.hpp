@@ -3,6 +3,7 @@
 #pragma once
 
 #include "nile/pixel/zindex.hpp"
+#include "nile/sequence/sequence.hpp"
 #include "nile/spec/ast.hpp"
 #include "nile/spec/check.hpp"
 
@@ -11,8 +12,6 @@
 #include <string_view>
 
 namespace nile {
-
-enum class sequence_kind : std::uint8_t { sz, sobol };
 
 struct sampler_settings {
     sequence_kind sequence = sequence_kind::sz;

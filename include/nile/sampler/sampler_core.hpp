@@ -8,8 +8,8 @@
 #include "nile/pixel/film.hpp"
 #include "nile/pixel/zindex.hpp"
 #include "nile/sampler/layout.hpp"
-#include "nile/sequence/sobol.hpp"
-#include "nile/sequence/sz.hpp"
+#include "nile/sampler/subspace.hpp"
+#include "nile/sequence/sequence.hpp"
 #include "nile/spec/ast.hpp"
 #include "nile/spec/check.hpp"
 
@@ -113,32 +113,15 @@ Part unpack_shared(std::uint64_t word) noexcept {
     return std::bit_cast<Part>(bytes); // a Part need not be default-constructible
 }
 
-/// What a sampler reads off a binding on every get, computed once: its digest, where its
-/// elements' SZ dimensions start and step, how many elements it has and whether it binds pairs.
-struct binding_facts {
-    std::uint64_t digest;
-    std::uint64_t first;
-    std::uint64_t step;
-    std::size_t count;
-    bool pair;
-
-    /// The first SZ dimension of element i.
-    constexpr std::uint64_t dimension(std::size_t i) const noexcept { return first + step * i; }
-    /// Whether the binding makes one subspace, whose seeds the samplers keep.
-    constexpr bool scalar() const noexcept { return count == 1; }
-};
-
 /// The seeds a sampler keeps for a binding's elements: its `seeds` if it is scalar, else none
 /// (evaluate and share then derive each element's from its dimension).
 constexpr const element_seeds* kept_seeds(const binding_facts& f, const element_seeds& seeds) noexcept {
     return f.scalar() ? &seeds : nullptr;
 }
 
-/// What a sample handle holds besides its sampler: its pixel's values, its sample number s, its
-/// composite index n and, in the pixel's first pass, n's bits below log2 spp.
-template <std::size_t Capacity>
-struct sample_state {
-    pixel_values<Capacity> pixel;
+/// Where a sample lies: its sample number s in its pixel, its composite index n and, in the
+/// pixel's first pass, n's bits below log2 spp. With its pixel's values, all a get reads.
+struct sample_position {
     std::uint64_t s;
     std::uint64_t n;
     std::uint64_t below;
@@ -149,12 +132,12 @@ class sampler_core {
 public:
     /// Throws std::invalid_argument when spp is not a valid design spp or, differing from the
     /// spec's own, breaks the spec's bit budget under `Rules` (the typed sampler's rules know its
-    /// bound user elements).
+    /// bound user elements). `sequence` is the tables of the spec's sequence (sequence_of).
     template <class Rules = spec::static_order_unchecked>
-    sampler_core(const spec::spec_ast& ast, image img, std::uint64_t seed, std::uint64_t spp, Rules = {})
+    sampler_core(const spec::spec_ast& ast, const sequence_tables& sequence, image img, std::uint64_t seed,
+                 std::uint64_t spp, Rules = {})
         : zindex_{img, rechecked_spp<Rules>(ast, spp), seed, settings_of(ast).pixels},
-          seed_key_{seed_key(seed)}, film_seed_{film_seed(seed)},
-          tables_{settings_of(ast).sequence == sequence_kind::sz ? &sz_byte_tables() : &sobol_byte_tables()} {}
+          seed_key_{seed_key(seed)}, film_seed_{film_seed(seed)}, sequence_{sequence} {}
 
     const zindex& indexer() const noexcept { return zindex_; }
     std::uint64_t seed() const noexcept { return zindex_.seed(); }
@@ -196,30 +179,29 @@ public:
         }
     }
 
-    /// Sample s of the pixel with this key and these values.
-    template <std::size_t Capacity>
-    sample_state<Capacity> sample(const zindex::pixel_key& key, const pixel_values<Capacity>& p,
-                                  std::uint64_t s) const {
+    /// Sample s of the pixel with this key.
+    sample_position position(const zindex::pixel_key& key, std::uint64_t s) const {
         const int m = zindex_.log2_spp();
         const std::uint64_t n = zindex_.index(key, s);
-        return {p, s, n, n & low_mask(m), (s >> m) == 0};
+        return {s, n, n & low_mask(m), (s >> m) == 0};
     }
 
-    /// The element at SZ dimension d (the first of a pair, Pair) for sample `at`, from its seeds
-    /// when the sampler keeps them (`kept`), else from seeds derived here.
+    /// The element at SZ dimension d (the first of a pair, Pair) for the sample at `at` of the
+    /// pixel with values p, from its seeds when the sampler keeps them (`kept`), else from seeds
+    /// derived here.
     template <bool Pair, class Element, std::size_t Capacity>
-    auto evaluate(const Element& element, std::uint64_t d, const element_seeds* kept,
-                  const sample_state<Capacity>& at) const {
+    auto evaluate(const Element& element, std::uint64_t d, const element_seeds* kept, const pixel_values<Capacity>& p,
+                  const sample_position& at) const {
         const element_context c = context(d, kept);
         if constexpr (Pair) {
-            return to_value(element.sample(sequence_value(at, d), sequence_value(at, d + 1), c));
+            return to_value(element.sample(sequence_value(p, at, d), sequence_value(p, at, d + 1), c));
         } else if constexpr (pixel_sharing<Element>) {
-            const std::uint32_t v = sequence_value(at, d);
-            const auto part = kept_in_pixel(at, d) ? unpack_shared<typename Element::shared_part>(at.pixel.shared(d))
-                                                   : element.shared(v, c);
+            const std::uint32_t v = sequence_value(p, at, d);
+            const auto part = kept_in_pixel<Capacity>(at, d) ? unpack_shared<typename Element::shared_part>(p.shared(d))
+                                                             : element.shared(v, c);
             return to_value(element.sample(v, c, part));
         } else {
-            return to_value(element.sample(sequence_value(at, d), c));
+            return to_value(element.sample(sequence_value(p, at, d), c));
         }
     }
 
@@ -227,7 +209,7 @@ private:
     /// Whether the pixel's values hold dimension d for this sample: a cached dimension, in the
     /// pixel's first pass (later passes index other pixel parts).
     template <std::size_t Capacity>
-    static bool kept_in_pixel(const sample_state<Capacity>& at, std::uint64_t d) noexcept {
+    static bool kept_in_pixel(const sample_position& at, std::uint64_t d) noexcept {
         return d < Capacity && at.first_pass;
     }
 
@@ -250,26 +232,24 @@ private:
     // Inlined by force: g++ 12 calls them from the dynamic sampler's evaluators otherwise, about
     // 115 more instructions per Fig. 1 composite sample (callgrind).
     [[gnu::always_inline]] std::uint32_t sequence_value(std::uint64_t n, std::uint64_t dim) const noexcept {
-        assert(dim < tabled_dimensions || tables_ == &sobol_byte_tables()); // the spec check: SZ has 256
-        return dim < tabled_dimensions ? tables_->apply(n, static_cast<std::size_t>(dim))
-                                       : sobol_sample(n, static_cast<int>(dim));
+        assert(dim < sequence_tabled_dimensions || sequence_.beyond != nullptr); // the spec check: SZ has 256
+        return dim < sequence_tabled_dimensions ? sequence_.tables->apply(n, static_cast<std::size_t>(dim))
+                                                : sequence_.beyond(n, static_cast<int>(dim));
     }
 
     template <std::size_t Capacity>
-    [[gnu::always_inline]] std::uint32_t sequence_value(const sample_state<Capacity>& at, std::uint64_t d) const noexcept {
-        if (kept_in_pixel(at, d)) return at.pixel.high(d) ^ sequence_value(at.below, d);
+    [[gnu::always_inline]] std::uint32_t sequence_value(const pixel_values<Capacity>& p, const sample_position& at,
+                                                        std::uint64_t d) const noexcept {
+        if (kept_in_pixel<Capacity>(at, d)) return p.high(d) ^ sequence_value(at.below, d);
         return sequence_value(at.n, d);
     }
 
     zindex zindex_;
     std::uint64_t seed_key_;  // seed_key(seed): each get's seed is one mix away
     std::uint64_t film_seed_; // film_seed(seed)
-    // The byte tables of the spec's sequence (sz_sample's or sobol_sample's, the same values),
-    // found once rather than through a function-local static on every get. Both sequences table
-    // their first 256 dimensions; only Sobol' has more, which sobol_sample evaluates.
-    static constexpr std::size_t tabled_dimensions = sz_dimensions;
-    static_assert(tabled_dimensions == sobol_tabled_dimensions);
-    const gf2_byte_tables<tabled_dimensions>* tables_;
+    // The tables of the spec's sequence (sz_sample's or sobol_sample's, the same values), found
+    // once rather than through a function-local static on every get.
+    sequence_tables sequence_;
 };
 
 } // namespace nile

@@ -5,6 +5,7 @@
 #include "nile/core/bits.hpp"
 #include "nile/core/gf2_matrix.hpp"
 #include "nile/sequence/byte_tables.hpp"
+#include "nile/sequence/sequence.hpp"
 
 #include <boost/random/detail/sobol_table.hpp>
 
@@ -109,5 +110,12 @@ inline std::uint32_t sobol_sample(std::uint64_t index, int dim) noexcept {
     for (; index != 0; index &= index - 1) v ^= columns[static_cast<std::size_t>(std::countr_zero(index))];
     return v;
 }
+
+static_assert(sobol_tabled_dimensions == sequence_tabled_dimensions);
+
+template <>
+struct sequence_of<sequence_kind::sobol> {
+    static sequence_tables tables() noexcept { return {&sobol_byte_tables(), &sobol_sample}; }
+};
 
 } // namespace nile

@@ -4,6 +4,7 @@
 
 #include "nile/core/gf2_matrix.hpp"
 #include "nile/sequence/byte_tables.hpp"
+#include "nile/sequence/sequence.hpp"
 #include "nile/sequence/sz_matrices.hpp"
 
 #include <array>
@@ -62,5 +63,12 @@ inline std::uint32_t sz_sample(std::uint64_t index, int dim) noexcept {
     assert(dim >= 0 && dim < sz_dimensions);
     return sz_detail::tables().apply(index, static_cast<std::size_t>(dim));
 }
+
+static_assert(static_cast<std::size_t>(sz_dimensions) == sequence_tabled_dimensions);
+
+template <>
+struct sequence_of<sequence_kind::sz> {
+    static sequence_tables tables() noexcept { return {&sz_byte_tables(), nullptr}; }
+};
 
 } // namespace nile

@@ -55,8 +55,9 @@ TEST(SamplerBadInput, ArrayIndexBeyondTheArrayNamesTheArraySize) {
         message_of<std::out_of_range>([&] { (void)t.pixel(0, 0).sample(0).get<"bounce">(4); });
     const std::string dynamic =
         message_of<std::out_of_range>([&] { (void)d.pixel(0, 0).sample(0).get("bounce", 4); });
-    EXPECT_NE(typed.find("4-element"), std::string::npos) << typed;
-    EXPECT_NE(dynamic.find("4-element"), std::string::npos) << dynamic;
+    // One front, one message: the index, the array's size and its name.
+    EXPECT_EQ(typed, "nile: index 4 of the 4-element subspace array 'bounce'");
+    EXPECT_EQ(dynamic, typed);
     EXPECT_THROW((void)t.pixel(0, 0).sample(0).get<"bounce">(~std::size_t{0}), std::out_of_range);
 }
 

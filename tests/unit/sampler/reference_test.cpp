@@ -158,18 +158,21 @@ void expect_reference(const Sampler& s, const reference& r, Named named) {
         for (std::uint32_t x = 0; x < s.frame().width; ++x) {
             const auto px = s.pixel(x, y);
             for (std::uint64_t i = 0; i < 2 * std::uint64_t{s.spp()}; ++i) {
-                const auto smp = i == 1 ? s.pixel(x, y).sample(i) : px.sample(i);
-                const auto by_name = named(smp, entries);
-                for (const auto& e : entries) {
-                    const auto where = e.label + " at pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                                       "), sample " + std::to_string(i);
-                    const bits reference_bits = want.at(e.label)(smp.index());
-                    ASSERT_EQ(any_bits(smp.get(e)), reference_bits) << where;
-                    if (by_name.contains(e.label)) {
-                        ASSERT_EQ(by_name.at(e.label), reference_bits) << where << " (by name)";
+                const auto check = [&](const auto& smp) {
+                    const auto by_name = named(smp, entries);
+                    for (const auto& e : entries) {
+                        const auto where = e.label + " at pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                           "), sample " + std::to_string(i);
+                        const bits reference_bits = want.at(e.label)(smp.index());
+                        ASSERT_EQ(any_bits(smp.get(e)), reference_bits) << where;
+                        if (by_name.contains(e.label)) {
+                            ASSERT_EQ(by_name.at(e.label), reference_bits) << where << " (by name)";
+                        }
+                        ++compared;
                     }
-                    ++compared;
-                }
+                };
+                if (i == 1) check(s.pixel(x, y).sample(i)); // the sample holds its temporary pixel handle
+                else check(px.sample(i));                  // the sample refers to px
             }
         }
     EXPECT_EQ(compared, std::size_t{s.frame().width} * s.frame().height * 2 * s.spp() * want.size());

@@ -1,3 +1,4 @@
+#include "nile/sampler/dynamic_sampler.hpp"
 #include "nile/sampler/sampler.hpp"
 
 #include "support/nets.hpp"

@@ -1,0 +1,245 @@
+// The front both samplers share (DESIGN §7): the pixel and sample handles, every get with its
+// checks and messages, and the film, written once. A sampler (the typed one, sampler.hpp, or the
+// dynamic one, dynamic_sampler.hpp) derives from sampler_front<itself> and supplies only how to
+// locate and evaluate a subspace:
+//
+//   static constexpr bool typed;                      // whether get<"name">() is offered
+//   static constexpr std::size_t cached_dimensions;   // the SZ dimensions a pixel handle keeps
+//   const spec::spec_ast& spec_ast() const;           // its checked spec
+//   const binding_facts* binding_table() const;       // facts of each binding, in binding order
+//   pixel_values<cached_dimensions> values_of(const zindex::pixel_key&) const;
+//   any_value evaluate(int binding, std::size_t element, const pixel_values<…>&, const sample_position&) const;
+//   template <int Binding> auto evaluate(std::size_t element, …) const; // typed samplers only
+//
+// Lifetimes, the same for both samplers: a pixel handle refers to its sampler, which must outlive
+// it. A sample taken from a named pixel handle (`auto px = smp.pixel(x, y); auto s = px.sample(i);`)
+// refers to that pixel handle, which must outlive the sample: so it stays small (40 bytes), the
+// size of a sample's own state. A sample of a temporary pixel handle (`smp.pixel(x, y).sample(i)`)
+// holds a copy of that pixel handle, so the chained form never dangles.
+#pragma once
+
+#include "nile/element/value.hpp"
+#include "nile/pixel/image.hpp"
+#include "nile/pixel/zindex.hpp"
+#include "nile/sampler/layout.hpp"
+#include "nile/sampler/sampler_core.hpp"
+#include "nile/sampler/subspace.hpp"
+#include "nile/spec/fixed_string.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+
+namespace nile {
+
+using spec::fixed_string;
+
+template <class Sampler>
+class pixel_handle;
+template <class Sampler, class Pixel>
+class sample_handle;
+
+namespace detail {
+
+/// Instantiated for a name the spec does not define: the compiler prints the name. (The condition
+/// depends on Name so that it fails only here, and it holds for no name, the empty one included.)
+template <fixed_string Name>
+struct no_subspace_named {
+    static_assert(Name.size() == ~std::size_t{0}, "nile: the spec defines no subspace of this name");
+    static constexpr bool reported = true;
+};
+
+/// Instantiated when get<"name">() is asked of a sampler whose spec is read at run time.
+template <class Sampler>
+struct names_known_only_at_run_time {
+    static_assert(Sampler::typed, "nile: get<\"name\">() needs a typed sampler (nile::sampler<spec>); a "
+                                  "dynamic sampler's subspaces are named at run time: get(\"name\")");
+    static constexpr bool reported = true;
+};
+
+[[noreturn]] inline void throw_index_past_array(std::string_view name, std::size_t index, std::size_t count) {
+    throw std::out_of_range("nile: index " + std::to_string(index) + " of the " + std::to_string(count) +
+                            "-element subspace array '" + std::string{name} + "'");
+}
+
+} // namespace detail
+
+template <class Impl>
+class sampler_front {
+public:
+    std::uint32_t spp() const noexcept { return core_.indexer().spp(); }
+    std::uint64_t seed() const noexcept { return core_.seed(); }
+    const nile::image& frame() const noexcept { return core_.indexer().frame(); }
+
+    /// Pixel (x, y) of any integer types; std::out_of_range outside the image.
+    template <image_integer X, image_integer Y>
+    pixel_handle<Impl> pixel(X x, Y y) const {
+        const pixel_position p = frame().checked_pixel(x, y);
+        return {*this, core_.indexer().pixel(p.x, p.y)};
+    }
+
+protected:
+    explicit sampler_front(const sampler_core& core) noexcept : core_{core} {}
+    const sampler_core& core() const noexcept { return core_; }
+
+private:
+    friend pixel_handle<Impl>;
+    template <class, class>
+    friend class sample_handle;
+
+    // What the handles ask of the sampler (the members listed above), through its front, which the
+    // sampler lets in (templates, as the front is instantiated before the sampler is complete).
+    const Impl& impl() const noexcept { return static_cast<const Impl&>(*this); }
+    const spec::spec_ast& ast() const noexcept { return impl().spec_ast(); }
+    const binding_facts* facts() const noexcept { return impl().binding_table(); }
+    template <class Key>
+    auto values_of(const Key& key) const {
+        return impl().values_of(key);
+    }
+    template <int Binding, class Values>
+    auto evaluate(std::size_t element, const Values& values, const sample_position& at) const {
+        return impl().template evaluate<Binding>(element, values, at);
+    }
+    template <class Values>
+    any_value evaluate(int binding, std::size_t element, const Values& values, const sample_position& at) const {
+        return impl().evaluate(binding, element, values, at);
+    }
+
+    /// The subspace called `name`, checked to be an array (`indexed`) or not; the messages of a
+    /// get by a name chosen at run time.
+    subspace_location locate(std::string_view name, bool indexed) const {
+        const subspace_location at = find_subspace(ast(), name);
+        if (!at.found()) throw std::invalid_argument("nile: the spec defines no subspace '" + std::string{name} + "'");
+        const bool array = is_array(ast().bindings[at.binding]);
+        if (array && !indexed)
+            throw std::invalid_argument("nile: subspace '" + std::string{name} + "' is an array: pass an index");
+        if (!array && indexed) throw std::invalid_argument("nile: subspace '" + std::string{name} + "' is not an array");
+        return at;
+    }
+
+    sampler_core core_;
+};
+
+/// The samples of one pixel: its part of the Z-index and its sequence values (DESIGN §7).
+template <class Sampler>
+class pixel_handle {
+public:
+    /// Sample s, referring to this pixel handle, which must outlive it.
+    sample_handle<Sampler, const pixel_handle*> sample(std::uint64_t s) const& { return {this, position(s)}; }
+    /// Sample s of a temporary pixel handle, holding a copy of it.
+    sample_handle<Sampler, pixel_handle> sample(std::uint64_t s) const&& { return {*this, position(s)}; }
+
+private:
+    friend sampler_front<Sampler>;
+    template <class, class>
+    friend class sample_handle;
+
+    pixel_handle(const sampler_front<Sampler>& sampler, zindex::pixel_key key)
+        : sampler_{&sampler}, key_{key}, values_{sampler.values_of(key)} {}
+
+    sample_position position(std::uint64_t s) const { return sampler_->core_.position(key_, s); }
+
+    const sampler_front<Sampler>* sampler_;
+    zindex::pixel_key key_;
+    pixel_values<Sampler::cached_dimensions> values_;
+};
+
+/// One sample: its composite index, shared by every subspace. `Pixel` is how it reaches its
+/// pixel handle: `const pixel_handle<Sampler>*` (it refers to one) or the handle itself.
+template <class Sampler, class Pixel>
+class sample_handle {
+public:
+    /// Position inside the pixel, [0, 1)².
+    value2 film() const noexcept { return front().core_.film(at_.s, at_.n); }
+
+    std::uint64_t index() const noexcept { return at_.n; }
+
+    /// A scalar subspace by name (typed samplers): its value type is the element's.
+    template <fixed_string Name>
+    auto get() const {
+        if constexpr (!Sampler::typed) {
+            static_assert(detail::names_known_only_at_run_time<Sampler>::reported);
+        } else {
+            constexpr subspace_location at = find_subspace(Sampler::ast, Name.view());
+            if constexpr (!at.found()) {
+                static_assert(detail::no_subspace_named<Name>::reported);
+            } else {
+                static_assert(!is_array(Sampler::ast.bindings[at.binding]),
+                              "nile: this subspace is an array: use get<\"name\">(index)");
+                return front().template evaluate<at.binding>(at.first, pixel().values_, at_);
+            }
+        }
+    }
+
+    /// Element `index` of an array subspace (`bounce[index]`, typed samplers); std::out_of_range
+    /// past its end.
+    template <fixed_string Name>
+    auto get(std::size_t index) const {
+        if constexpr (!Sampler::typed) {
+            static_assert(detail::names_known_only_at_run_time<Sampler>::reported);
+        } else {
+            constexpr subspace_location at = find_subspace(Sampler::ast, Name.view());
+            if constexpr (!at.found()) {
+                static_assert(detail::no_subspace_named<Name>::reported);
+            } else {
+                static_assert(is_array(Sampler::ast.bindings[at.binding]),
+                              "nile: this subspace is not an array: use get<\"name\">() without an index");
+                if (index >= at.count) detail::throw_index_past_array(Name.view(), index, at.count);
+                return front().template evaluate<at.binding>(index, pixel().values_, at_);
+            }
+        }
+    }
+
+    /// A scalar subspace named at run time; std::invalid_argument for an unknown name or an array.
+    any_value get(std::string_view name) const {
+        const subspace_location at = front().locate(name, false);
+        return front().evaluate(at.binding, at.first, pixel().values_, at_);
+    }
+
+    /// Element `index` of an array subspace named at run time; std::out_of_range past its end.
+    any_value get(std::string_view name, std::size_t index) const {
+        const subspace_location at = front().locate(name, true);
+        if (index >= at.count) detail::throw_index_past_array(name, index, at.count);
+        return front().evaluate(at.binding, index, pixel().values_, at_);
+    }
+
+    /// The subspace a list_subspaces entry names; std::invalid_argument for another spec's entry.
+    any_value get(const subspace_entry& entry) const {
+        check_entry(front().facts(), front().ast().binding_count, entry);
+        return front().evaluate(entry.binding, entry.index, pixel().values_, at_);
+    }
+
+private:
+    friend pixel_handle<Sampler>;
+    static constexpr bool refers = std::is_pointer_v<Pixel>;
+    static_assert(std::is_same_v<Pixel, const pixel_handle<Sampler>*> || std::is_same_v<Pixel, pixel_handle<Sampler>>);
+
+    // The position is built in place: a copy of it, just written, would be read back whole before
+    // its narrow stores had landed (a store-forwarding stall on every sample).
+    sample_handle(Pixel pixel, sample_position at) : pixel_{pixel}, at_{at} {}
+
+    const pixel_handle<Sampler>& pixel() const noexcept {
+        if constexpr (refers) return *pixel_;
+        else return pixel_;
+    }
+    const sampler_front<Sampler>& front() const noexcept { return *pixel().sampler_; }
+
+    Pixel pixel_;
+    sample_position at_;
+};
+
+/// get<"name">(sample) as a free function, for use in templates.
+template <fixed_string Name, class Sample>
+auto get(const Sample& sample) {
+    return sample.template get<Name>();
+}
+
+template <fixed_string Name, class Sample>
+auto get(const Sample& sample, std::size_t index) {
+    return sample.template get<Name>(index);
+}
+
+} // namespace nile
