@@ -6,9 +6,11 @@
 #include "nile/sequence/sequence.hpp"
 #include "nile/spec/ast.hpp"
 #include "nile/spec/check.hpp"
+#include "nile/spec/registry.hpp"
 
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <string_view>
 
 namespace nile {
@@ -20,12 +22,39 @@ struct sampler_settings {
     std::uint64_t seed = 0;
 };
 
+namespace detail {
+
+/// Which of the registry's choices setting `key` takes in a checked spec (its default when the
+/// spec gives none), as an index: the enums above list the choices in the registry's order.
+constexpr std::size_t choice_of(const spec::spec_ast& ast, std::string_view key) noexcept {
+    const spec::parameter_info& p = *spec::find_by_name(spec::settings, key);
+    if (const auto* v = spec::detail::setting_value(ast, key))
+        for (std::size_t i = 0; i < std::size(p.choices); ++i)
+            if (p.choices[i] == v->word.view()) return i;
+    return static_cast<std::size_t>(p.fallback);
+}
+
+/// Whether setting `key`'s choices are exactly `names`, in order.
+constexpr bool choices_are(std::string_view key, std::initializer_list<std::string_view> names) noexcept {
+    const spec::parameter_info& p = *spec::find_by_name(spec::settings, key);
+    if (std::size(p.choices) != names.size()) return false;
+    std::size_t i = 0;
+    for (const std::string_view n : names)
+        if (p.choices[i++] != n) return false;
+    return true;
+}
+
+// A choice the registry gains must gain its enumerator too, rather than read as another.
+static_assert(choices_are("sequence", {"sz", "sobol"}), "sequence_kind must list the registry's sequences in order");
+static_assert(choices_are("pixels", {"zorder", "morton"}), "pixel_order must list the registry's orders in order");
+static_assert(static_cast<int>(sequence_kind::sobol) == 1 && static_cast<int>(pixel_order::morton) == 1);
+
+} // namespace detail
+
 constexpr sampler_settings settings_of(const spec::spec_ast& ast) noexcept {
     sampler_settings s;
-    if (const auto* v = spec::detail::setting_value(ast, "sequence"))
-        s.sequence = v->word.view() == "sobol" ? sequence_kind::sobol : sequence_kind::sz;
-    if (const auto* v = spec::detail::setting_value(ast, "pixels"))
-        s.pixels = v->word.view() == "morton" ? pixel_order::morton : pixel_order::zorder;
+    s.sequence = static_cast<sequence_kind>(detail::choice_of(ast, "sequence"));
+    s.pixels = static_cast<pixel_order>(detail::choice_of(ast, "pixels"));
     if (const auto* v = spec::detail::setting_value(ast, "spp")) s.spp = v->integer.value;
     if (const auto* v = spec::detail::setting_value(ast, "seed")) s.seed = v->integer.value;
     return s;
