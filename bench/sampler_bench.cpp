@@ -78,6 +78,13 @@ void typed_film(benchmark::State& state) {
 }
 BENCHMARK(typed_film)->Name("typed/film");
 
+// Two padded dimensions past the spec (sampler/padded.hpp), on top of the sample handle.
+void typed_padded2(benchmark::State& state) {
+    const nile::sampler<NILE_ONE_ELEMENT_SPEC("start")> s{nile::image{side, side}, 1};
+    per_sample(state, s, [](const auto& smp) { benchmark::DoNotOptimize(smp.template padded<2>(0x9e3779b9)); });
+}
+BENCHMARK(typed_padded2)->Name("typed/padded2");
+
 // The sequence's cost grows with the index's bytes (sequence/byte_tables.hpp), so the composite
 // runs at two image sizes: 64 x 64 (2-byte indices) and 1920 x 1080 (4-byte indices).
 void typed_fig1(benchmark::State& state) {

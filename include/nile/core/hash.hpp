@@ -67,4 +67,10 @@ constexpr std::uint64_t derive_seed(std::uint64_t global_seed, std::uint64_t dim
     return dimension_seed(seed_key(global_seed), dimension);
 }
 
+/// The seed of the padded request `request` (any 64-bit key, sampler/padded.hpp) of the pixel with
+/// Morton code `pixel`, from seed_key(global seed): two mixes per request.
+constexpr std::uint64_t padding_seed(std::uint64_t key, std::uint64_t pixel, std::uint64_t request) noexcept {
+    return hash_combine(hash_combine(key, pixel), request);
+}
+
 } // namespace nile

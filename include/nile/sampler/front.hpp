@@ -22,6 +22,7 @@
 #include "nile/pixel/image.hpp"
 #include "nile/pixel/zindex.hpp"
 #include "nile/sampler/layout.hpp"
+#include "nile/sampler/padded.hpp"
 #include "nile/sampler/sampler_core.hpp"
 #include "nile/sampler/subspace.hpp"
 #include "nile/spec/fixed_string.hpp"
@@ -210,6 +211,14 @@ public:
     any_value get(const subspace_entry& entry) const {
         check_entry(front().facts(), front().ast().binding_count, entry);
         return front().evaluate(entry.binding, entry.index, pixel().values_, at_);
+    }
+
+    /// `Dims` (1 or 2) dimensions past the spec for any 64-bit key (padded.hpp): per pixel and
+    /// key a (0,m,1)/(0,m,2)-net in s for each pass; a pure function of (pixel, s, seed, key).
+    template <int Dims>
+    auto padded(std::uint64_t key) const noexcept {
+        const sampler_core& core = front().core_;
+        return padded_value<Dims>(core.padding_seed(pixel().key_.morton, key), core.indexer().log2_spp(), at_.s);
     }
 
 private:

@@ -154,6 +154,11 @@ public:
         return {seed, provider_seeds_of(seed)};
     }
 
+    /// The seed of padded request `request` of the pixel with this Morton code (padded.hpp).
+    std::uint64_t padding_seed(std::uint64_t pixel, std::uint64_t request) const noexcept {
+        return nile::padding_seed(seed_key_, pixel, request);
+    }
+
     /// The values of the pixel with this key for SZ dimensions [0, count), count <= Capacity:
     /// count is the least of Capacity and dimensions_read, so no get reads a value not kept.
     template <std::size_t Capacity>
