@@ -18,6 +18,7 @@ endfunction()
 nile_add_example(constexpr_spec)
 nile_add_example(custom_element)
 nile_add_example(integrator)
+nile_add_example(sequential)
 if(TARGET nile_runtime)
   nile_add_example(load_spec LINK nile::runtime ARGS ${CMAKE_CURRENT_SOURCE_DIR}/specs/tutorial.nile
     PASS "scatter\\[3\\] +[0-9.]+ [0-9.]+\nrr\\[0\\] +[0-9.]+ [0-9.]+ [0-9.]+\n")
