@@ -2,9 +2,10 @@
 // the action to run once parsing succeeded. Exit codes follow DESIGN §8.
 #pragma once
 
+#include "decimal.hpp"
+
 #include <CLI/CLI.hpp>
 
-#include <charconv>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -32,16 +33,6 @@ inline std::string_view without_tool_prefix(std::string_view message) {
     return message.substr(0, prefix.size()) == prefix ? message.substr(prefix.size()) : message;
 }
 
-/// The unsigned integer `text` spells in decimal digits alone (no sign, no space, no 0x; a leading
-/// zero is not octal), or nothing when it spells none in [0, 2^64 - 1].
-inline std::optional<std::uint64_t> decimal_integer(std::string_view text) {
-    std::uint64_t value = 0;
-    const char* end = text.data() + text.size();
-    const auto [at, ec] = std::from_chars(text.data(), end, value);
-    if (text.empty() || ec != std::errc{} || at != end) return std::nullopt;
-    return value;
-}
-
 /// A transform for options that take an unsigned integer, read in decimal: CLI11 alone would wrap
 /// "-1", saturate values past 2^64 - 1 and read "010" as octal, silently giving another number.
 /// It rewrites the text in canonical decimal, which CLI11 then converts unchanged.
@@ -56,10 +47,17 @@ inline CLI::Validator unsigned_decimal() {
         ""); // no description: the option's type name (UINT) already says it in the help
 }
 
+/// The value of an option when the command line gave it.
+template <class T>
+std::optional<T> given(const CLI::Option* option, const T& value) {
+    return option->count() ? std::optional<T>{value} : std::nullopt;
+}
+
 action add_matrices_command(CLI::App& app);
 action add_sample_command(CLI::App& app);
 action add_check_command(CLI::App& app);
 action add_eval_command(CLI::App& app);
 action add_compile_command(CLI::App& app);
+action add_plot_command(CLI::App& app);
 
 } // namespace nile::cli

@@ -37,7 +37,7 @@ int run(int argc, char** argv) {
     std::vector<command> commands;
     for (auto add : {&nile::cli::add_check_command, &nile::cli::add_sample_command,
                      &nile::cli::add_matrices_command, &nile::cli::add_compile_command,
-                     &nile::cli::add_eval_command}) {
+                     &nile::cli::add_eval_command, &nile::cli::add_plot_command}) {
         auto run = add(app);
         commands.push_back({app.get_subcommands({}).back(), std::move(run)});
     }

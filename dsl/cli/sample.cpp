@@ -3,12 +3,10 @@
 // the float the C++ API returns.
 #include "commands.hpp"
 #include "output.hpp"
+#include "sampling.hpp"
 
 #include "nile/baseline/by_name.hpp"
 #include "nile/core/fixed_point.hpp"
-#include "nile/load.hpp"
-#include "nile/sampler/sampler_core.hpp"
-#include "nile/spec/errors.hpp"
 
 #include <array>
 #include <cstdio>
@@ -24,31 +22,6 @@ namespace nile::cli {
 
 namespace {
 
-struct region {
-    std::uint32_t x0, y0, x1, y1;
-};
-
-/// The whole image without --region; else its four comma-separated decimal bounds, each field
-/// one integer (an empty field, a sign, a 0x or a fifth field is an error, not skipped or read
-/// another way).
-region parse_region(const std::optional<std::string>& text, const image& img) {
-    if (!text) return {0, 0, img.width, img.height};
-    std::array<std::uint32_t, 4> r{};
-    std::size_t begin = 0;
-    for (std::size_t k = 0; k < r.size(); ++k) {
-        const std::size_t end = k + 1 < r.size() ? text->find(',', begin) : text->size();
-        const std::optional<std::uint64_t> bound =
-            end == std::string::npos ? std::nullopt : decimal_integer(std::string_view{*text}.substr(begin, end - begin));
-        if (!bound || *bound > std::numeric_limits<std::uint32_t>::max())
-            throw usage_error("--region '" + *text + "' must be four decimal integers X0,Y0,X1,Y1");
-        r[k] = static_cast<std::uint32_t>(*bound);
-        begin = end + 1;
-    }
-    if (r[0] >= r[2] || r[1] >= r[3] || r[2] > img.width || r[3] > img.height)
-        throw usage_error("--region X0,Y0,X1,Y1 needs X0 < X1 <= width and Y0 < Y1 <= height");
-    return {r[0], r[1], r[2], r[3]};
-}
-
 void append(std::string& row, float v) {
     char buffer[32];
     const int n = std::snprintf(buffer, sizeof buffer, ",%.9g", static_cast<double>(v));
@@ -60,19 +33,6 @@ void append(std::string& row, const any_value& v) {
         const float* x = &value.x;
         for (std::size_t i = 0; i < sizeof value / sizeof(float); ++i) append(row, x[i]);
     }, v);
-}
-
-std::uint64_t checked_spp(std::uint64_t spp) {
-    if (!is_design_spp(spp))
-        throw usage_error("--spp " + std::to_string(spp) + " must be a power of two in [1, 2^20]");
-    return spp;
-}
-
-/// spp · passes, the samples of each pixel; a usage error when the product overflows.
-std::uint64_t checked_samples(std::uint64_t spp, std::uint64_t passes) {
-    if (passes > std::numeric_limits<std::uint64_t>::max() / spp)
-        throw usage_error("--passes " + std::to_string(passes) + " is too large");
-    return spp * passes;
 }
 
 /// Rows for every sample of the region; `row_values(x, y, s, row)` appends a row's values. Each
@@ -110,14 +70,6 @@ auto before_any_row(std::uint64_t passes, Last last) {
     }
 }
 
-/// A --spp other than the spec's must fit the spec's bit budget: an error at the spec's position.
-void check_spp_fits(const options& opt, const spec::spec_ast& ast, std::uint64_t spp) {
-    if (const spec::error e = spp_override_error(ast, spp))
-        throw usage_error("--spp " + std::to_string(spp) + " does not fit " + opt.file + ":" +
-                          std::to_string(e.at.line) + ":" + std::to_string(e.at.column) + ": " +
-                          std::string{spec::message(e.code)});
-}
-
 int sample_spec(const options& opt) {
     // The command line first, so that a bad value is reported whatever the file holds.
     const image img{opt.width, opt.height};
@@ -125,11 +77,8 @@ int sample_spec(const options& opt) {
     if (opt.spp_given->count()) (void)checked_spp(opt.spp);
 
     const dynamic_spec spec = load(opt.file);
-    const sampler_settings defaults = settings_of(spec.ast());
-    const std::uint64_t spp = opt.spp_given->count() ? opt.spp : defaults.spp;
-    check_spp_fits(opt, spec.ast(), spp);
-    const dynamic_sampler sampler{spec, img, opt.seed_given->count() ? opt.seed : defaults.seed, samples_per_pixel{spp}};
-    const std::uint64_t samples = checked_samples(spp, opt.passes);
+    const dynamic_sampler sampler = spec_sampler(spec, opt.file, img, given(opt.spp_given, opt.spp), given(opt.seed_given, opt.seed));
+    const std::uint64_t samples = checked_samples(sampler.spp(), opt.passes);
     const auto subspaces = list_subspaces(spec.ast());
 
     // The last sample's values also tell each subspace's arity for the header.

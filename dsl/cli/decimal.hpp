@@ -1,0 +1,22 @@
+// Unsigned integers read from the command line in decimal only, for every option and field that
+// takes one (CLI11's own conversion would wrap, saturate or read octal).
+#pragma once
+
+#include <charconv>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace nile::cli {
+
+/// The unsigned integer `text` spells in decimal digits alone (no sign, no space, no 0x; a leading
+/// zero is not octal), or nothing when it spells none in [0, 2^64 - 1].
+inline std::optional<std::uint64_t> decimal_integer(std::string_view text) {
+    std::uint64_t value = 0;
+    const char* end = text.data() + text.size();
+    const auto [at, ec] = std::from_chars(text.data(), end, value);
+    if (text.empty() || ec != std::errc{} || at != end) return std::nullopt;
+    return value;
+}
+
+} // namespace nile::cli
