@@ -37,8 +37,15 @@ namespace fs = std::filesystem;
 using plot::cell_grid;
 using plot::domain;
 
-/// A pixel count and spp whose pictures still open quickly: 65536 points per panel.
-constexpr std::uint64_t max_points_per_panel = std::uint64_t{1} << 16;
+/// The most marks a picture draws, points or --pairs squares: such a picture opens in a second,
+/// and stays well below librsvg's limit of a million XML elements.
+constexpr std::uint64_t max_marks = std::uint64_t{1} << 18;
+
+void check_marks(std::uint64_t marks, const std::string& what) {
+    if (marks > max_marks)
+        throw usage_error("the picture would draw " + std::to_string(marks) + " " + what + ", more than " +
+                          std::to_string(max_marks) + ": choose a smaller --region or --spp, or fewer subspaces");
+}
 
 /// One subspace to draw: its values at (pixel, sample), 1 to 3 of them.
 struct source {
@@ -50,7 +57,7 @@ struct source {
 
 /// One panel: points of the region's pixels (scanline order, spp each) in one 1D or 2D domain.
 struct view {
-    std::string title;
+    std::string label, title;
     cell_grid grid;
     std::vector<svg::point> points;
 };
@@ -83,7 +90,8 @@ std::vector<view> views_of(const source& src, const region& r, std::uint64_t spp
     std::vector<view> views(count);
     for (std::size_t v = 0; v < count; ++v) {
         const domain shape = src.arity == 3 ? domain::square : plot::domain_of(src.kind, src.arity);
-        views[v].title = src.label + (src.arity == 3 ? projection_names[v] : "") + ": " + src.kind;
+        views[v].label = src.label + (src.arity == 3 ? projection_names[v] : "");
+        views[v].title = views[v].label + ": " + src.kind;
         views[v].grid = plot::grid_of(shape, level);
         views[v].points.reserve(r.pixels() * spp);
     }
@@ -100,13 +108,12 @@ std::vector<view> views_of(const source& src, const region& r, std::uint64_t spp
     return views;
 }
 
-/// Every subspace of the spec, or the ones named (an array's name stands for all its elements).
-std::vector<source> spec_sources(const dynamic_sampler& sampler, const std::vector<std::string>& names) {
+/// Every subspace of the spec in binding order, arrays element by element.
+std::vector<source> spec_sources(const dynamic_sampler& sampler) {
     const spec::spec_ast& ast = sampler.ast();
-    const auto entries = list_subspaces(ast);
     const auto first = sampler.pixel(0, 0).sample(0);
     std::vector<source> all;
-    for (const subspace_entry& entry : entries) {
+    for (const subspace_entry& entry : list_subspaces(ast)) {
         const std::size_t arity = first.get(entry).index() + 1;
         const std::string kind{ast.elements[ast.bindings[entry.binding].root].kind.view()};
         all.push_back({entry.label, kind, plot::domain_of(kind, arity), arity,
@@ -117,25 +124,37 @@ std::vector<source> spec_sources(const dynamic_sampler& sampler, const std::vect
                            return out;
                        }});
     }
-    if (names.empty()) return all;
+    return all;
+}
 
-    std::vector<source> chosen;
-    for (const std::string& name : names) {
-        const auto before = chosen.size();
-        for (const source& src : all)
-            if (src.label == name || src.label.starts_with(name + "[")) chosen.push_back(src);
-        if (chosen.size() == before) {
-            std::string known;
-            for (std::size_t b = 0; b < ast.binding_count; ++b) {
-                const spec::binding& binding = ast.bindings[b];
-                known += (known.empty() ? "" : ", ") + subspace_label(binding, 0);
-                if (element_count(binding) > 1)
-                    known.replace(known.size() - 3, 3, "[0.." + std::to_string(element_count(binding) - 1) + "]");
-            }
-            throw usage_error("the spec has no subspace '" + name + "' (its subspaces: " + known + ")");
-        }
+/// The labels of `sources` for a message, an array's run of elements as one: bounce[0..15].
+std::string choices(const std::vector<source>& sources) {
+    std::string out;
+    for (std::size_t k = 0; k < sources.size();) {
+        const std::string& label = sources[k].label;
+        const std::size_t bracket = label.find('[');
+        std::size_t end = k + 1;
+        if (bracket != std::string::npos)
+            while (end < sources.size() && sources[end].label.starts_with(label.substr(0, bracket + 1))) ++end;
+        out += (out.empty() ? "" : ", ") +
+               (end - k > 1 ? label.substr(0, bracket) + "[0.." + std::to_string(end - k - 1) + "]" : label);
+        k = end;
     }
-    return chosen;
+    return out;
+}
+
+/// The sources whose label is one of `names`, or which are elements of an array so named; all of
+/// them when no name is given. A name that picks none is a bad command line naming the choices.
+std::vector<source> chosen(const std::vector<source>& all, const std::vector<std::string>& names, const std::string& option) {
+    if (names.empty()) return all;
+    std::vector<source> out;
+    for (const std::string& name : names) {
+        const auto before = out.size();
+        for (const source& src : all)
+            if (src.label == name || src.label.starts_with(name + "[")) out.push_back(src);
+        if (out.size() == before) throw usage_error(option + ": no subspace '" + name + "' (choices: " + choices(all) + ")");
+    }
+    return out;
 }
 
 /// A baseline's dimensions as the subspaces it would serve a renderer: pairs d0_d1, d2_d3, ...,
@@ -166,15 +185,6 @@ source film_source(Film film) {
                 const value2 v = film(x, y, s);
                 return std::array<float, 3>{v.x, v.y, 0.0f};
             }};
-}
-
-/// The source --pairs names, by its label; a bad command line naming the choices otherwise.
-const source& pair_member(const std::vector<source>& sources, const std::string& name) {
-    for (const source& src : sources)
-        if (src.label == name) return src;
-    std::string known;
-    for (const source& src : sources) known += (known.empty() ? "" : ", ") + src.label;
-    throw usage_error("--pairs: no subspace '" + name + "' (choices: " + known + ")");
 }
 
 // Layout, in SVG units.
@@ -279,8 +289,7 @@ std::string views_picture(const std::vector<view>& views, const region& r, std::
 
 /// The matrix of A's cells against B's over the region: a square per combination, filled by how
 /// many samples take it, red where none does. Cells are numbered as cell_of does, row by row.
-std::string pairs_picture(const std::string& a_name, const view& a, const std::string& b_name, const view& b,
-                          const std::string& heading) {
+std::string pairs_picture(const view& a, const view& b, const std::string& heading) {
     const std::size_t na = a.grid.count(), nb = b.grid.count();
     const double cell = std::clamp(640.0 / static_cast<double>(std::max(na, nb)), 2.0, 24.0);
     std::vector<unsigned> hits(na * nb, 0);
@@ -289,7 +298,7 @@ std::string pairs_picture(const std::string& a_name, const view& a, const std::s
     const auto taken = static_cast<std::size_t>(std::count_if(hits.begin(), hits.end(), [](unsigned h) { return h > 0; }));
 
     const std::string counts = std::to_string(taken) + " of " + std::to_string(na * nb) + " combinations taken: " +
-                               a_name + "'s cell across (" + std::to_string(na) + "), " + b_name + "'s up (" +
+                               a.label + "'s cell across (" + std::to_string(na) + "), " + b.label + "'s up (" +
                                std::to_string(nb) + ")";
     const std::string legend = "light blue: one sample, dark blue: more, red: none";
     const double top = margin + 3 * title_height;
@@ -376,7 +385,7 @@ int run_plot(const options& opt, const CLI::Option* file, const CLI::Option* bas
         sources = opt.film_only ? std::vector{film_source([&s](std::uint32_t x, std::uint32_t y, std::uint64_t i) {
                                           return s.pixel(x, y).sample(i).film();
                                       })}
-                                    : spec_sources(s, opt.pairs ? std::vector<std::string>{} : opt.subspaces);
+                                    : spec_sources(s);
         heading = "nile plot " + opt.file + ": sampler " + std::string{spec->ast().sampler.view()} + ", seed " +
                   std::to_string(s.seed());
     } else {
@@ -394,14 +403,9 @@ int run_plot(const options& opt, const CLI::Option* file, const CLI::Option* bas
                                           }, b);
                                       })}
                                     : baseline_sources(b, opt.baseline, opt.dims);
-        if (!opt.subspaces.empty())
-            throw usage_error("--subspace takes a spec's subspace; a baseline's are its dimension pairs d0_d1, d2_d3, ...");
         heading = "nile plot --baseline " + opt.baseline + ", seed " + std::to_string(opt.seed);
     }
     const std::uint64_t spp = spec_samples ? spec_samples->spp() : checked_spp(opt.spp);
-    if (r.pixels() * spp > max_points_per_panel)
-        throw usage_error("a panel would hold " + std::to_string(r.pixels() * spp) + " points (pixels x spp), more than " +
-                          std::to_string(max_points_per_panel) + ": choose a smaller --region or --spp");
     heading += ", pixels " + std::to_string(r.x0) + ".." + std::to_string(r.x1 - 1) + " x " + std::to_string(r.y0) +
                ".." + std::to_string(r.y1 - 1) + " of " + std::to_string(img.width) + " x " +
                std::to_string(img.height) + ", " + std::to_string(spp) + " spp";
@@ -410,13 +414,24 @@ int run_plot(const options& opt, const CLI::Option* file, const CLI::Option* bas
     if (opt.pairs) {
         const std::size_t comma = opt.pairs->find(',');
         if (comma == std::string::npos) throw usage_error("--pairs '" + *opt.pairs + "' must be two subspaces A,B");
-        const source& a = pair_member(sources, opt.pairs->substr(0, comma));
-        const source& b = pair_member(sources, opt.pairs->substr(comma + 1));
-        // A 3D subspace takes part with its (x, y) projection, the first of its views.
-        picture = pairs_picture(a.label, views_of(a, r, spp).front(), b.label, views_of(b, r, spp).front(), heading);
+        std::array<view, 2> members;
+        for (std::size_t k = 0; k < 2; ++k) {
+            const std::string name = k == 0 ? opt.pairs->substr(0, comma) : opt.pairs->substr(comma + 1);
+            const std::vector<source> one = chosen(sources, {name}, "--pairs");
+            if (one.size() != 1) throw usage_error("--pairs: '" + name + "' is an array: name one of its elements");
+            // A 3D subspace takes part with its (x, y) projection, the first of its views.
+            check_marks(r.pixels() * spp, "samples");
+            members[k] = views_of(one.front(), r, spp).front();
+        }
+        check_marks(members[0].grid.count() * members[1].grid.count(), "combinations");
+        picture = pairs_picture(members[0], members[1], heading);
     } else {
+        const std::vector<source> drawn = chosen(sources, opt.subspaces, "--subspace");
+        std::uint64_t marks = 0;
+        for (const source& src : drawn) marks += r.pixels() * spp * (src.arity == 3 ? 3 : 1);
+        check_marks(marks, "points");
         std::vector<view> views;
-        for (const source& src : sources) {
+        for (const source& src : drawn) {
             std::vector<view> more = views_of(src, r, spp);
             std::move(more.begin(), more.end(), std::back_inserter(views));
         }

@@ -55,16 +55,11 @@ domain domain_of(std::string_view kind, std::size_t arity) {
     return domain::square;
 }
 
-std::size_t cell_grid::count() const noexcept {
-    return shape == domain::triangle ? std::size_t{columns} * columns : std::size_t{columns} * rows;
-}
+std::size_t cell_grid::count() const noexcept { return std::size_t{columns} * rows; }
 
 cell_grid grid_of(domain shape, unsigned level) {
-    switch (shape) {
-    case domain::strip: return {shape, 1u << level, 1};
-    case domain::triangle: return {shape, 1u << (level / 2), 1u << (level / 2)};
-    default: return {shape, 1u << ((level + 1) / 2), 1u << (level / 2)};
-    }
+    if (shape == domain::strip) return {shape, 1u << level, 1};
+    return {shape, 1u << (level / 2), 1u << (level / 2)};
 }
 
 box bounds_of(domain shape) { return shape == domain::disc ? box{-1, -1, 1, 1} : box{0, 0, 1, 1}; }

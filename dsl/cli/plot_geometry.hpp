@@ -1,7 +1,7 @@
 // nile plot's geometry: the domains a subspace's samples live in (1D strip, unit square, the disc
 // [-1,1]² of the concentric map, the triangle of the Basu–Owen barycentrics) and, for a pixel of
-// 2^m samples, the grid of 2^m elementary intervals each should fall into once (paper §3.3: the
-// order digits pick the major interval), with the cell of a point and each cell's outline.
+// 2^m samples, the grid of elementary intervals they should fill evenly (paper §3.3: the order
+// digits pick the major interval), with the cell of a point and each cell's outline.
 #pragma once
 
 #include "svg.hpp"
@@ -18,16 +18,18 @@ enum class domain { strip, square, disc, triangle };
 /// drawn as three square projections.
 domain domain_of(std::string_view kind, std::size_t arity);
 
-/// The 2^m cells of level m:
+/// The cells a pixel's 2^m samples fill, one sample each for even m:
 ///  - strip: 2^m intervals;
-///  - square: 2^ceil(m/2) columns × 2^floor(m/2) rows (the film's cells, DESIGN §2);
+///  - square: 2^k × 2^k squares, k = floor(m/2);
 ///  - disc: the square's cells carried by the concentric map (the disc element maps its square
 ///    base this way, element/disc.hpp), so a cell is a ring sector of equal area;
-///  - triangle: the 4^k sub-triangles of Basu–Owen level k = floor(m/2) (element/triangle.hpp),
-///    4^k = 2^m for even m; for odd m each holds two samples.
+///  - triangle: the 4^k sub-triangles of Basu–Owen level k (element/triangle.hpp).
+/// For odd m, two samples each: a 2D element's digits are base 4, and the last order bit picks
+/// two of a square's four children that a base-4 scramble may place anywhere in it (not always
+/// one half), so only the cells of level m − 1 are boxes that the samples fill evenly.
 struct cell_grid {
     domain shape;
-    unsigned columns, rows; // strip: columns × 1; triangle: the side's 2^k in both
+    unsigned columns, rows; // strip: 2^m × 1; triangle: the side's 2^k in both
 
     [[nodiscard]] std::size_t count() const noexcept;
 };
