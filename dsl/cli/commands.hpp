@@ -2,7 +2,7 @@
 // the action to run once parsing succeeded. Exit codes follow DESIGN §8.
 #pragma once
 
-#include "decimal.hpp"
+#include "cli_text.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -26,12 +26,6 @@ struct usage_error : std::runtime_error {
 };
 
 using action = std::function<int()>;
-
-/// The library's messages begin with "nile: ", as the tool's own do: the tool prints them without it.
-inline std::string_view without_tool_prefix(std::string_view message) {
-    constexpr std::string_view prefix = "nile: ";
-    return message.substr(0, prefix.size()) == prefix ? message.substr(prefix.size()) : message;
-}
 
 /// A transform for options that take an unsigned integer, read in decimal: CLI11 alone would wrap
 /// "-1", saturate values past 2^64 - 1 and read "010" as octal, silently giving another number.

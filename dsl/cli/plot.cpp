@@ -127,22 +127,6 @@ std::vector<source> spec_sources(const dynamic_sampler& sampler) {
     return all;
 }
 
-/// The labels of `sources` for a message, an array's run of elements as one: bounce[0..15].
-std::string choices(const std::vector<source>& sources) {
-    std::string out;
-    for (std::size_t k = 0; k < sources.size();) {
-        const std::string& label = sources[k].label;
-        const std::size_t bracket = label.find('[');
-        std::size_t end = k + 1;
-        if (bracket != std::string::npos)
-            while (end < sources.size() && sources[end].label.starts_with(label.substr(0, bracket + 1))) ++end;
-        out += (out.empty() ? "" : ", ") +
-               (end - k > 1 ? label.substr(0, bracket) + "[0.." + std::to_string(end - k - 1) + "]" : label);
-        k = end;
-    }
-    return out;
-}
-
 /// The sources whose label is one of `names`, or which are elements of an array so named; all of
 /// them when no name is given. A name that picks none is a bad command line naming the choices.
 std::vector<source> chosen(const std::vector<source>& all, const std::vector<std::string>& names, const std::string& option) {
@@ -152,7 +136,11 @@ std::vector<source> chosen(const std::vector<source>& all, const std::vector<std
         const auto before = out.size();
         for (const source& src : all)
             if (src.label == name || src.label.starts_with(name + "[")) out.push_back(src);
-        if (out.size() == before) throw usage_error(option + ": no subspace '" + name + "' (choices: " + choices(all) + ")");
+        if (out.size() == before) {
+            std::vector<std::string> labels;
+            for (const source& src : all) labels.push_back(src.label);
+            throw usage_error(option + ": no subspace '" + name + "' (choices: " + subspace_choices(labels) + ")");
+        }
     }
     return out;
 }

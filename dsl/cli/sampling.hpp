@@ -1,10 +1,11 @@
 // What every front end that draws samples checks the same way (nile sample, nile plot, the Python
 // module): the pixel region, the spp, and a spec's sampler with its settings or their overrides.
 // Bad values throw std::invalid_argument, which the tool reports as a bad command line (exit 2)
-// and Python as ValueError. Free of CLI11, so the Python module includes it too.
+// and Python as ValueError; messages name the value as the caller spells it (`--spp`, `spp`).
+// Free of CLI11, so the Python module includes it too.
 #pragma once
 
-#include "decimal.hpp"
+#include "cli_text.hpp"
 
 #include "nile/load.hpp"
 #include "nile/sampler/sampler_core.hpp"
@@ -17,6 +18,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace nile::cli {
 
@@ -27,10 +29,10 @@ struct region {
     [[nodiscard]] std::uint64_t pixels() const noexcept { return std::uint64_t{x1 - x0} * (y1 - y0); }
 };
 
-/// `r` when it is a non-empty part of `img`; else invalid_argument, saying the rule.
-inline region checked_region(const region& r, const image& img) {
+/// `r` when it is a non-empty part of `img`; else invalid_argument, saying the rule for `name`.
+inline region checked_region(const region& r, const image& img, std::string_view name) {
     if (r.x0 >= r.x1 || r.y0 >= r.y1 || r.x1 > img.width || r.y1 > img.height)
-        throw std::invalid_argument("--region X0,Y0,X1,Y1 needs X0 < X1 <= width and Y0 < Y1 <= height (" +
+        throw std::invalid_argument(std::string{name} + " needs X0 < X1 <= width and Y0 < Y1 <= height (" +
                                     std::to_string(img.width) + " x " + std::to_string(img.height) + ")");
     return r;
 }
@@ -51,12 +53,12 @@ inline region parse_region(const std::optional<std::string>& text, const image& 
         r[k] = static_cast<std::uint32_t>(*bound);
         begin = end + 1;
     }
-    return checked_region({r[0], r[1], r[2], r[3]}, img);
+    return checked_region({r[0], r[1], r[2], r[3]}, img, "--region X0,Y0,X1,Y1");
 }
 
-inline std::uint64_t checked_spp(std::uint64_t spp) {
+inline std::uint64_t checked_spp(std::uint64_t spp, std::string_view name = "--spp") {
     if (!is_design_spp(spp))
-        throw std::invalid_argument("--spp " + std::to_string(spp) + " must be a power of two in [1, 2^20]");
+        throw std::invalid_argument(std::string{name} + " " + std::to_string(spp) + " must be a power of two in [1, 2^20]");
     return spp;
 }
 
@@ -70,14 +72,31 @@ inline std::uint64_t checked_samples(std::uint64_t spp, std::uint64_t passes) {
 /// The sampler of a loaded spec file for `img`, with the spec's spp and seed unless given. A spp
 /// other than the spec's must fit the spec's bit budget: an error at the spec's position.
 inline dynamic_sampler spec_sampler(const dynamic_spec& spec, const std::string& file, const image& img,
-                                    std::optional<std::uint64_t> spp, std::optional<std::uint64_t> seed) {
+                                    std::optional<std::uint64_t> spp, std::optional<std::uint64_t> seed,
+                                    std::string_view spp_name = "--spp") {
     const sampler_settings defaults = settings_of(spec.ast());
     const std::uint64_t n = spp.value_or(defaults.spp);
     if (const spec::error e = spp_override_error(spec.ast(), n))
-        throw std::invalid_argument("--spp " + std::to_string(n) + " does not fit " + file + ":" +
+        throw std::invalid_argument(std::string{spp_name} + " " + std::to_string(n) + " does not fit " + file + ":" +
                                     std::to_string(e.at.line) + ":" + std::to_string(e.at.column) + ": " +
                                     std::string{spec::message(e.code)});
     return dynamic_sampler{spec, img, seed.value_or(defaults.seed), samples_per_pixel{n}};
+}
+
+/// Subspace labels for a message, an array's run of elements as one: `a, bounce[0..15], film`.
+inline std::string subspace_choices(const std::vector<std::string>& labels) {
+    std::string out;
+    for (std::size_t k = 0; k < labels.size();) {
+        const std::string& label = labels[k];
+        const std::size_t bracket = label.find('[');
+        std::size_t end = k + 1;
+        if (bracket != std::string::npos)
+            while (end < labels.size() && labels[end].starts_with(label.substr(0, bracket + 1))) ++end;
+        if (!out.empty()) out += ", ";
+        out += end - k > 1 ? label.substr(0, bracket) + "[0.." + std::to_string(end - k - 1) + "]" : label;
+        k = end;
+    }
+    return out;
 }
 
 } // namespace nile::cli
