@@ -39,10 +39,11 @@ cli::region region_of(const std::optional<pixel_bounds>& bounds, const image& im
     return cli::checked_region({(*bounds)[0], (*bounds)[1], (*bounds)[2], (*bounds)[3]}, img, "region (X0, Y0, X1, Y1)");
 }
 
-/// A zeroed float32 array (rows, columns, spp, dims) and `fill(x, y, s, out)` writing each
-/// sample's `dims` floats, run without the GIL: the samplers are pure functions.
-template <class Fill>
-py::array_t<float> sample_array(const cli::region& r, std::uint64_t spp, std::size_t dims, Fill&& fill) {
+/// The float32 array (rows, columns, spp, dims) of the region: `fill(pixel_of(x, y), s, out)`
+/// writes each sample's `dims` floats, `pixel_of` runs once per pixel (a sampler's pixel handle
+/// holds what its samples share). Run without the GIL: the samplers are pure functions.
+template <class PixelOf, class Fill>
+py::array_t<float> sample_array(const cli::region& r, std::uint64_t spp, std::size_t dims, PixelOf&& pixel_of, Fill&& fill) {
     const std::size_t rows = r.y1 - r.y0, columns = r.x1 - r.x0;
     py::array_t<float> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(columns),
                                                     static_cast<py::ssize_t>(spp), static_cast<py::ssize_t>(dims)});
@@ -50,8 +51,10 @@ py::array_t<float> sample_array(const cli::region& r, std::uint64_t spp, std::si
     {
         const py::gil_scoped_release unlocked;
         for (std::uint32_t y = r.y0; y < r.y1; ++y)
-            for (std::uint32_t x = r.x0; x < r.x1; ++x)
-                for (std::uint64_t s = 0; s < spp; ++s, at += dims) fill(x, y, s, at);
+            for (std::uint32_t x = r.x0; x < r.x1; ++x) {
+                const auto pixel = pixel_of(x, y);
+                for (std::uint64_t s = 0; s < spp; ++s, at += dims) fill(pixel, s, at);
+            }
     }
     return out;
 }
@@ -84,9 +87,11 @@ public:
         const cli::region r = region_of(bounds, img);
         if (spp) (void)cli::checked_spp(*spp, "spp");
         const dynamic_sampler sampler = cli::spec_sampler(spec_, file_, img, spp, seed, "spp");
+        const auto pixel_of = [&](std::uint32_t x, std::uint32_t y) { return sampler.pixel(x, y); };
+        using pixel_handle = dynamic_sampler::pixel_handle;
         if (name == "film")
-            return sample_array(r, sampler.spp(), 2, [&](std::uint32_t x, std::uint32_t y, std::uint64_t s, float* out) {
-                const value2 film = sampler.pixel(x, y).sample(s).film();
+            return sample_array(r, sampler.spp(), 2, pixel_of, [](const pixel_handle& pixel, std::uint64_t s, float* out) {
+                const value2 film = pixel.sample(s).film();
                 out[0] = film.x;
                 out[1] = film.y;
             });
@@ -98,8 +103,8 @@ public:
             throw std::invalid_argument("no subspace '" + name + "' (choices: " + cli::subspace_choices(labels) + ")");
         }
         const std::size_t dims = sampler.pixel(r.x0, r.y0).sample(0).get(*entry).index() + 1;
-        return sample_array(r, sampler.spp(), dims, [&](std::uint32_t x, std::uint32_t y, std::uint64_t s, float* out) {
-            copy_value(sampler.pixel(x, y).sample(s).get(*entry), out);
+        return sample_array(r, sampler.spp(), dims, pixel_of, [&](const pixel_handle& pixel, std::uint64_t s, float* out) {
+            copy_value(pixel.sample(s).get(*entry), out);
         });
     }
 
@@ -117,9 +122,11 @@ py::array_t<float> baseline_samples(const std::string& name, unsigned dims, std:
         throw std::invalid_argument("dims " + std::to_string(dims) + ": baseline " + name + " has " +
                                     std::to_string(available) + " dimensions");
     return std::visit([&](const auto& b) {
-        return sample_array(region_of(bounds, img), spp, dims, [&](std::uint32_t x, std::uint32_t y, std::uint64_t s, float* out) {
-            for (unsigned d = 0; d < dims; ++d) out[d] = to_unit_float(b.value(x, y, s, static_cast<int>(d)));
-        });
+        const auto pixel_of = [](std::uint32_t x, std::uint32_t y) { return std::array<std::uint32_t, 2>{x, y}; };
+        return sample_array(region_of(bounds, img), spp, dims, pixel_of,
+                            [&](const std::array<std::uint32_t, 2>& p, std::uint64_t s, float* out) {
+                                for (unsigned d = 0; d < dims; ++d) out[d] = to_unit_float(b.value(p[0], p[1], s, static_cast<int>(d)));
+                            });
     }, sampler);
 }
 
