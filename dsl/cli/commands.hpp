@@ -47,6 +47,22 @@ std::optional<T> given(const CLI::Option* option, const T& value) {
     return option->count() ? std::optional<T>{value} : std::nullopt;
 }
 
+/// The options nile sample and nile plot share: a spec FILE or --baseline NAME with --dims D, the
+/// image, --spp, --seed and --region.
+struct sampling_options {
+    std::string file, baseline;
+    std::uint64_t dims = 0;
+    std::uint32_t width = 0, height = 0;
+    std::uint64_t spp = 0, seed = 0;
+    std::optional<std::string> region;
+    const CLI::Option *file_given = nullptr, *baseline_given = nullptr, *dims_given = nullptr,
+                      *spp_given = nullptr, *seed_given = nullptr;
+};
+
+/// Registers them on `cmd`, `opt` holding their values; --width and --height are required unless
+/// `opt` already holds a default for them.
+void add_sampling_options(CLI::App& cmd, sampling_options& opt, const std::string& dims_help, const std::string& spp_help);
+
 action add_matrices_command(CLI::App& app);
 action add_sample_command(CLI::App& app);
 action add_check_command(CLI::App& app);

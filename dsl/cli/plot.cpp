@@ -62,15 +62,16 @@ struct view {
     std::vector<svg::point> points;
 };
 
-struct options {
-    std::string file, baseline, out;
+struct options : sampling_options {
+    std::string out;
     std::vector<std::string> subspaces;
-    std::optional<std::string> pairs, region;
-    unsigned dims = 0;
-    std::uint32_t width = 4, height = 4;
-    std::uint64_t spp = 16, seed = 0;
+    std::optional<std::string> pairs;
     bool film_only = false;
-    const CLI::Option *spp_given = nullptr, *seed_given = nullptr;
+
+    options() {
+        width = height = 4; // the paper's figures' image
+        spp = 16;           // for baselines
+    }
 };
 
 /// The picture's format from its name; a bad command line for anything else.
@@ -147,10 +148,10 @@ std::vector<source> chosen(const std::vector<source>& all, const std::vector<std
 
 /// A baseline's dimensions as the subspaces it would serve a renderer: pairs d0_d1, d2_d3, ...,
 /// and an odd last one alone.
-std::vector<source> baseline_sources(const any_baseline& sampler, const std::string& name, unsigned dims) {
+std::vector<source> baseline_sources(const any_baseline& sampler, const std::string& name, std::uint64_t dims) {
     const std::string kind = "baseline " + name;
     std::vector<source> out;
-    for (unsigned d = 0; d < dims; d += 2) {
+    for (std::uint64_t d = 0; d < dims; d += 2) {
         const bool pair = d + 1 < dims;
         std::string label = "d" + std::to_string(d) + (pair ? "_d" + std::to_string(d + 1) : "");
         out.push_back({label, kind, domain::square, pair ? 2u : 1u,
@@ -353,8 +354,8 @@ std::optional<fs::path> png_converter(bool png) {
     return converter;
 }
 
-int run_plot(const options& opt, const CLI::Option* file, const CLI::Option* baseline) {
-    if (!file->count() && !baseline->count()) throw usage_error("give a spec FILE or --baseline NAME --dims D");
+int run_plot(const options& opt) {
+    if (!opt.file_given->count() && !opt.baseline_given->count()) throw usage_error("give a spec FILE or --baseline NAME --dims D");
     // The command line first, so that a bad value is reported whatever the file holds.
     const std::optional<fs::path> converter = png_converter(wants_png(opt.out));
     const image img{opt.width, opt.height};
@@ -366,7 +367,7 @@ int run_plot(const options& opt, const CLI::Option* file, const CLI::Option* bas
     std::optional<any_baseline> baseline_samples;
     std::vector<source> sources;
     std::string heading;
-    if (file->count()) {
+    if (opt.file_given->count()) {
         spec = load(opt.file);
         spec_samples = spec_sampler(*spec, opt.file, img, given(opt.spp_given, opt.spp), given(opt.seed_given, opt.seed));
         const dynamic_sampler& s = *spec_samples;
@@ -378,11 +379,7 @@ int run_plot(const options& opt, const CLI::Option* file, const CLI::Option* bas
                   std::to_string(s.seed());
     } else {
         if (opt.dims == 0 && !opt.film_only) throw usage_error("--baseline " + opt.baseline + " needs --dims D");
-        baseline_samples = make_baseline(opt.baseline, img, opt.spp, opt.seed);
-        const int available = std::visit([](const auto& b) { return b.max_dimensions(); }, *baseline_samples);
-        if (opt.dims > static_cast<unsigned>(available))
-            throw usage_error("--dims " + std::to_string(opt.dims) + ": baseline " + opt.baseline + " has " +
-                              std::to_string(available) + " dimensions");
+        baseline_samples = checked_baseline(opt.baseline, img, opt.spp, opt.seed, opt.dims);
         const any_baseline& b = *baseline_samples;
         sources = opt.film_only ? std::vector{film_source([&b](std::uint32_t x, std::uint32_t y, std::uint64_t i) {
                                           return std::visit([&](const auto& s) {
@@ -434,15 +431,8 @@ int run_plot(const options& opt, const CLI::Option* file, const CLI::Option* bas
 action add_plot_command(CLI::App& app) {
     auto opt = std::make_shared<options>();
     auto* cmd = app.add_subcommand("plot", "Draw a sampler's points per pixel over their elementary intervals (SVG or PNG)");
-    auto* file = cmd->add_option("FILE", opt->file, "a .nile spec file");
-    auto* baseline = cmd->add_option("--baseline", opt->baseline, "independent, stratified, sobol, owensobol, zsobol, paddedsobol or zsz")
-                         ->check(CLI::IsMember(std::vector<std::string>(baseline_names.begin(), baseline_names.end())));
-    file->excludes(baseline);
-    cmd->add_option("--dims", opt->dims, "baselines: dimensions, drawn as pairs d0_d1, d2_d3, ...")
-        ->transform(unsigned_decimal())
-        ->type_name("UINT")
-        ->check(CLI::Range(1u, 4096u))
-        ->needs(baseline);
+    add_sampling_options(*cmd, *opt, "baselines: dimensions, drawn as pairs d0_d1, d2_d3, ...",
+                         "samples per pixel, a power of two <= 2^20 (the spec's; 16 for baselines)");
     auto* subspace = cmd->add_option("--subspace", opt->subspaces, "only this subspace (an array's name: all its elements); repeatable")
                          ->type_name("NAME");
     auto* pairs = cmd->add_option("--pairs", opt->pairs, "the combinations of A's and B's intervals over the pixels drawn")
@@ -450,21 +440,9 @@ action add_plot_command(CLI::App& app) {
     auto* film = cmd->add_flag("--film", opt->film_only, "the film positions in their pixels");
     subspace->excludes(pairs)->excludes(film);
     pairs->excludes(film);
-    cmd->add_option("--width", opt->width, "image width")
-        ->transform(unsigned_decimal())
-        ->check(CLI::Range(1u, max_image_side))
-        ->capture_default_str();
-    cmd->add_option("--height", opt->height, "image height")
-        ->transform(unsigned_decimal())
-        ->check(CLI::Range(1u, max_image_side))
-        ->capture_default_str();
-    opt->spp_given = cmd->add_option("--spp", opt->spp, "samples per pixel, a power of two <= 2^20 (the spec's; 16 for baselines)")
-                         ->transform(unsigned_decimal());
-    opt->seed_given = cmd->add_option("--seed", opt->seed, "seed (replaces the spec's)")->transform(unsigned_decimal());
-    cmd->add_option("--region", opt->region, "only pixels X0 <= px < X1, Y0 <= py < Y1")->type_name("X0,Y0,X1,Y1");
     cmd->add_option("--out", opt->out, "the picture: NAME.svg or NAME.png")->required()->type_name("PICTURE");
 
-    return [opt, file, baseline] { return run_plot(*opt, file, baseline); };
+    return [opt] { return run_plot(*opt); };
 }
 
 } // namespace nile::cli

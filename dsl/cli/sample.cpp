@@ -50,13 +50,8 @@ void print_rows(const region& r, std::uint64_t samples, Values&& row_values) {
             }
 }
 
-struct options {
-    std::string file, baseline;
-    int dims = 0;
-    std::uint32_t width = 0, height = 0;
-    std::uint64_t spp = 0, seed = 0, passes = 1;
-    std::optional<std::string> region;
-    const CLI::Option *spp_given = nullptr, *seed_given = nullptr, *dims_given = nullptr;
+struct options : sampling_options {
+    std::uint64_t passes = 1;
 };
 
 /// last() for the region's first pixel and its last sample, called before any output: a pass count
@@ -104,17 +99,12 @@ int sample_baseline(const options& opt) {
     if (!opt.dims_given->count() || !opt.spp_given->count())
         throw usage_error("--baseline " + opt.baseline + " needs --dims D and --spp N");
     const image img{opt.width, opt.height};
-    const std::uint64_t spp = checked_spp(opt.spp);
-    const std::uint64_t samples = checked_samples(spp, opt.passes);
-    const auto sampler = make_baseline(opt.baseline, img, spp, opt.seed);
-    const int available = std::visit([](const auto& b) { return b.max_dimensions(); }, sampler);
-    if (opt.dims > available)
-        throw usage_error("--dims " + std::to_string(opt.dims) + ": baseline " + opt.baseline + " has " +
-                          std::to_string(available) + " dimensions");
+    const auto sampler = checked_baseline(opt.baseline, img, opt.spp, opt.seed, opt.dims);
+    const std::uint64_t samples = checked_samples(opt.spp, opt.passes);
     const region r = parse_region(opt.region, img);
 
     std::string header = "px,py,s,film.x,film.y";
-    for (int d = 0; d < opt.dims; ++d) header += ",d" + std::to_string(d);
+    for (std::uint64_t d = 0; d < opt.dims; ++d) header += ",d" + std::to_string(d);
     std::visit([&](const auto& b) {
         (void)before_any_row(opt.passes, [&] { return b.film(r.x0, r.y0, samples - 1); });
         write_stdout(header + '\n');
@@ -122,7 +112,7 @@ int sample_baseline(const options& opt) {
             const film_fixed f = b.film(x, y, s);
             append(row, to_unit_float(f.x));
             append(row, to_unit_float(f.y));
-            for (int d = 0; d < opt.dims; ++d) append(row, to_unit_float(b.value(x, y, s, d)));
+            for (std::uint64_t d = 0; d < opt.dims; ++d) append(row, to_unit_float(b.value(x, y, s, static_cast<int>(d))));
         });
     }, sampler);
     return exit_ok;
@@ -133,36 +123,16 @@ int sample_baseline(const options& opt) {
 action add_sample_command(CLI::App& app) {
     auto opt = std::make_shared<options>();
     auto* cmd = app.add_subcommand("sample", "Print the samples of a spec file's sampler, or of a baseline, as CSV");
-    auto* file = cmd->add_option("FILE", opt->file, "a .nile spec file");
-    auto* baseline = cmd->add_option("--baseline", opt->baseline, "independent, stratified, sobol, owensobol, zsobol, paddedsobol or zsz")
-                         ->check(CLI::IsMember(std::vector<std::string>(baseline_names.begin(), baseline_names.end())));
-    file->excludes(baseline);
-    opt->dims_given = cmd->add_option("--dims", opt->dims, "baselines: dimensions per sample (columns d0..d<D-1>)")
-                          ->transform(unsigned_decimal())
-                          ->type_name("UINT")
-                          ->needs(baseline);
-    cmd->add_option("--width", opt->width, "image width")
-        ->required()
-        ->transform(unsigned_decimal())
-        ->check(CLI::Range(1u, max_image_side));
-    cmd->add_option("--height", opt->height, "image height")
-        ->required()
-        ->transform(unsigned_decimal())
-        ->check(CLI::Range(1u, max_image_side));
-    opt->spp_given = cmd->add_option("--spp", opt->spp,
-                                     "samples per pixel, a power of two <= 2^20 (replaces the spec's; "
-                                     "baselines need it)")
-                         ->transform(unsigned_decimal());
-    opt->seed_given = cmd->add_option("--seed", opt->seed, "seed (replaces the spec's)")->transform(unsigned_decimal());
+    add_sampling_options(*cmd, *opt, "baselines: dimensions per sample (columns d0..d<D-1>)",
+                         "samples per pixel, a power of two <= 2^20 (replaces the spec's; baselines need it)");
     cmd->add_option("--passes", opt->passes, "passes of spp samples per pixel")
         ->transform(unsigned_decimal())
         ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()))
         ->capture_default_str();
-    cmd->add_option("--region", opt->region, "only pixels X0 <= px < X1, Y0 <= py < Y1")->type_name("X0,Y0,X1,Y1");
 
-    return [opt, file, baseline] {
-        if (!file->count() && !baseline->count()) throw usage_error("give a spec FILE or --baseline NAME");
-        return file->count() ? sample_spec(*opt) : sample_baseline(*opt);
+    return [opt] {
+        if (!opt->file_given->count() && !opt->baseline_given->count()) throw usage_error("give a spec FILE or --baseline NAME");
+        return opt->file_given->count() ? sample_spec(*opt) : sample_baseline(*opt);
     };
 }
 

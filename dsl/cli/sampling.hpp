@@ -7,6 +7,7 @@
 
 #include "cli_text.hpp"
 
+#include "nile/baseline/by_name.hpp"
 #include "nile/load.hpp"
 #include "nile/sampler/sampler_core.hpp"
 #include "nile/spec/errors.hpp"
@@ -22,6 +23,11 @@
 
 namespace nile::cli {
 
+/// How a caller spells the values in messages: the tool's options, or Python's arguments.
+struct value_names {
+    std::string_view spp = "--spp", dims = "--dims", region = "--region X0,Y0,X1,Y1";
+};
+
 /// Pixels x0 <= x < x1, y0 <= y < y1.
 struct region {
     std::uint32_t x0, y0, x1, y1;
@@ -29,10 +35,10 @@ struct region {
     [[nodiscard]] std::uint64_t pixels() const noexcept { return std::uint64_t{x1 - x0} * (y1 - y0); }
 };
 
-/// `r` when it is a non-empty part of `img`; else invalid_argument, saying the rule for `name`.
-inline region checked_region(const region& r, const image& img, std::string_view name) {
+/// `r` when it is a non-empty part of `img`; else invalid_argument, saying the rule.
+inline region checked_region(const region& r, const image& img, const value_names& names = {}) {
     if (r.x0 >= r.x1 || r.y0 >= r.y1 || r.x1 > img.width || r.y1 > img.height)
-        throw std::invalid_argument(std::string{name} + " needs X0 < X1 <= width and Y0 < Y1 <= height (" +
+        throw std::invalid_argument(std::string{names.region} + " needs X0 < X1 <= width and Y0 < Y1 <= height (" +
                                     std::to_string(img.width) + " x " + std::to_string(img.height) + ")");
     return r;
 }
@@ -53,12 +59,12 @@ inline region parse_region(const std::optional<std::string>& text, const image& 
         r[k] = static_cast<std::uint32_t>(*bound);
         begin = end + 1;
     }
-    return checked_region({r[0], r[1], r[2], r[3]}, img, "--region X0,Y0,X1,Y1");
+    return checked_region({r[0], r[1], r[2], r[3]}, img);
 }
 
-inline std::uint64_t checked_spp(std::uint64_t spp, std::string_view name = "--spp") {
+inline std::uint64_t checked_spp(std::uint64_t spp, const value_names& names = {}) {
     if (!is_design_spp(spp))
-        throw std::invalid_argument(std::string{name} + " " + std::to_string(spp) + " must be a power of two in [1, 2^20]");
+        throw std::invalid_argument(std::string{names.spp} + " " + std::to_string(spp) + " must be a power of two in [1, 2^20]");
     return spp;
 }
 
@@ -73,14 +79,26 @@ inline std::uint64_t checked_samples(std::uint64_t spp, std::uint64_t passes) {
 /// other than the spec's must fit the spec's bit budget: an error at the spec's position.
 inline dynamic_sampler spec_sampler(const dynamic_spec& spec, const std::string& file, const image& img,
                                     std::optional<std::uint64_t> spp, std::optional<std::uint64_t> seed,
-                                    std::string_view spp_name = "--spp") {
+                                    const value_names& names = {}) {
     const sampler_settings defaults = settings_of(spec.ast());
     const std::uint64_t n = spp.value_or(defaults.spp);
     if (const spec::error e = spp_override_error(spec.ast(), n))
-        throw std::invalid_argument(std::string{spp_name} + " " + std::to_string(n) + " does not fit " + file + ":" +
+        throw std::invalid_argument(std::string{names.spp} + " " + std::to_string(n) + " does not fit " + file + ":" +
                                     std::to_string(e.at.line) + ":" + std::to_string(e.at.column) + ": " +
                                     std::string{spec::message(e.code)});
     return dynamic_sampler{spec, img, seed.value_or(defaults.seed), samples_per_pixel{n}};
+}
+
+/// The baseline `name` for `img`, `spp` and `seed`; invalid_argument when it has fewer than `dims`
+/// dimensions or spp is no power of two.
+inline any_baseline checked_baseline(const std::string& name, const image& img, std::uint64_t spp, std::uint64_t seed,
+                                     std::uint64_t dims, const value_names& names = {}) {
+    any_baseline sampler = make_baseline(name, img, checked_spp(spp, names), seed);
+    const int available = std::visit([](const auto& b) { return b.max_dimensions(); }, sampler);
+    if (dims > static_cast<std::uint64_t>(available))
+        throw std::invalid_argument(std::string{names.dims} + " " + std::to_string(dims) + ": baseline " + name + " has " +
+                                    std::to_string(available) + " dimensions");
+    return sampler;
 }
 
 /// Subspace labels for a message, an array's run of elements as one: `a, bounce[0..15], film`.

@@ -31,12 +31,15 @@ namespace {
 
 using pixel_bounds = std::array<std::uint32_t, 4>; // x0, y0, x1, y1, as --region
 
+/// The arguments as messages name them.
+constexpr cli::value_names names{"spp", "dims", "region (X0, Y0, X1, Y1)"};
+
 /// An image of any Python integers: the library checks the range and says which side is wrong.
 image image_of(std::uint64_t width, std::uint64_t height) { return image{width, height}; }
 
 cli::region region_of(const std::optional<pixel_bounds>& bounds, const image& img) {
     if (!bounds) return {0, 0, img.width, img.height};
-    return cli::checked_region({(*bounds)[0], (*bounds)[1], (*bounds)[2], (*bounds)[3]}, img, "region (X0, Y0, X1, Y1)");
+    return cli::checked_region({(*bounds)[0], (*bounds)[1], (*bounds)[2], (*bounds)[3]}, img, names);
 }
 
 /// The float32 array (rows, columns, spp, dims) of the region: `fill(pixel_of(x, y), s, out)`
@@ -85,8 +88,8 @@ public:
                                const std::optional<pixel_bounds>& bounds) const {
         const image img = image_of(width, height);
         const cli::region r = region_of(bounds, img);
-        if (spp) (void)cli::checked_spp(*spp, "spp");
-        const dynamic_sampler sampler = cli::spec_sampler(spec_, file_, img, spp, seed, "spp");
+        if (spp) (void)cli::checked_spp(*spp, names);
+        const dynamic_sampler sampler = cli::spec_sampler(spec_, file_, img, spp, seed, names);
         const auto pixel_of = [&](std::uint32_t x, std::uint32_t y) { return sampler.pixel(x, y); };
         using pixel_handle = dynamic_sampler::pixel_handle;
         if (name == "film")
@@ -116,11 +119,7 @@ private:
 py::array_t<float> baseline_samples(const std::string& name, unsigned dims, std::uint64_t width, std::uint64_t height,
                                     std::uint64_t spp, std::uint64_t seed, const std::optional<pixel_bounds>& bounds) {
     const image img = image_of(width, height);
-    const any_baseline sampler = make_baseline(name, img, cli::checked_spp(spp, "spp"), seed);
-    const int available = std::visit([](const auto& b) { return b.max_dimensions(); }, sampler);
-    if (dims > static_cast<unsigned>(available))
-        throw std::invalid_argument("dims " + std::to_string(dims) + ": baseline " + name + " has " +
-                                    std::to_string(available) + " dimensions");
+    const any_baseline sampler = cli::checked_baseline(name, img, spp, seed, dims, names);
     return std::visit([&](const auto& b) {
         const auto pixel_of = [](std::uint32_t x, std::uint32_t y) { return std::array<std::uint32_t, 2>{x, y}; };
         return sample_array(region_of(bounds, img), spp, dims, pixel_of,
