@@ -1,17 +1,21 @@
 # The Python module `nile` (docs/PYTHON.md): one extension file, nile.<abi>.so, for Debian's
 # /usr/bin/python3, whose numpy comes from Debian (another python3 on PATH may lack it), built
-# whenever pybind11 and that Python's headers are found. Sanitized builds leave it out: an
-# extension built with ASan or TSan cannot be loaded into an interpreter built without.
-set(NILE_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the nile module is built for")
-set(Python_EXECUTABLE ${NILE_PYTHON_EXECUTABLE})
-find_package(Python 3.6 QUIET COMPONENTS Interpreter Development.Module)
-if(Python_FOUND)
-  set(PYBIND11_FINDPYTHON ON) # the Python found above, not pybind11's own search
-  find_package(pybind11 2.10 CONFIG QUIET)
-endif()
+# whenever pybind11 and that Python's headers are found and nile is the top-level project (with
+# its tests and examples or without). Sanitized builds leave it out by default: an extension built
+# with ASan or TSan cannot be loaded into an interpreter built without. As a subproject, nile
+# searches for no Python unless NILE_BUILD_PYTHON asks for the module.
 set(nile_python_default OFF)
-if(pybind11_FOUND AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
-  set(nile_python_default ON)
+if(PROJECT_IS_TOP_LEVEL OR NILE_BUILD_PYTHON)
+  set(NILE_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the nile module is built for")
+  set(Python_EXECUTABLE ${NILE_PYTHON_EXECUTABLE})
+  find_package(Python 3.6 QUIET COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON) # the Python found above, not pybind11's own search
+    find_package(pybind11 2.10 CONFIG QUIET)
+  endif()
+  if(pybind11_FOUND AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    set(nile_python_default ON)
+  endif()
 endif()
 option(NILE_BUILD_PYTHON "Build the Python module nile (pybind11, numpy)" ${nile_python_default})
 if(NOT NILE_BUILD_PYTHON)
