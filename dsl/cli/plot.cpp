@@ -49,9 +49,8 @@ void check_marks(std::uint64_t marks, const std::string& what) {
 
 /// One subspace to draw: its values at (pixel, sample), 1 to 3 of them.
 struct source {
-    std::string label, kind; // kind: the element's catalogue name, or what the values are
-    domain shape;            // of a 2D subspace; 1D ones are strips, 3D ones three squares
-    std::size_t arity;
+    std::string label, kind; // kind: the element's catalogue name (its domain), or what the values are
+    std::size_t arity;       // 1D ones are drawn as strips, 3D ones as three squares
     std::function<std::array<float, 3>(std::uint32_t x, std::uint32_t y, std::uint64_t s)> values;
 };
 
@@ -117,7 +116,7 @@ std::vector<source> spec_sources(const dynamic_sampler& sampler) {
     for (const subspace_entry& entry : list_subspaces(ast)) {
         const std::size_t arity = first.get(entry).index() + 1;
         const std::string kind{ast.elements[ast.bindings[entry.binding].root].kind.view()};
-        all.push_back({entry.label, kind, plot::domain_of(kind, arity), arity,
+        all.push_back({entry.label, kind, arity,
                        [&sampler, entry](std::uint32_t x, std::uint32_t y, std::uint64_t s) {
                            std::array<float, 3> out{};
                            std::visit([&](const auto& v) { std::copy_n(&v.x, sizeof v / sizeof(float), out.begin()); },
@@ -154,7 +153,7 @@ std::vector<source> baseline_sources(const any_baseline& sampler, const std::str
     for (std::uint64_t d = 0; d < dims; d += 2) {
         const bool pair = d + 1 < dims;
         std::string label = "d" + std::to_string(d) + (pair ? "_d" + std::to_string(d + 1) : "");
-        out.push_back({label, kind, domain::square, pair ? 2u : 1u,
+        out.push_back({label, kind, pair ? 2u : 1u,
                        [&sampler, d, pair](std::uint32_t x, std::uint32_t y, std::uint64_t s) {
                            return std::visit([&](const auto& b) {
                                return std::array<float, 3>{to_unit_float(b.value(x, y, s, static_cast<int>(d))),
@@ -169,7 +168,7 @@ std::vector<source> baseline_sources(const any_baseline& sampler, const std::str
 /// The film positions, drawn like a square subspace.
 template <class Film>
 source film_source(Film film) {
-    return {"film", "position in the pixel", domain::square, 2,
+    return {"film", "position in the pixel", 2,
             [film](std::uint32_t x, std::uint32_t y, std::uint64_t s) {
                 const value2 v = film(x, y, s);
                 return std::array<float, 3>{v.x, v.y, 0.0f};
@@ -183,17 +182,13 @@ constexpr double picture_width = 1400; // panels wrap onto a new row past it
 /// Text's width at `size` units, about: the picture must be wide enough for its captions.
 double text_width(const std::string& text, double size) { return 0.6 * size * static_cast<double>(text.size()); }
 
-struct placed {
-    double x, y;
-};
-
 /// Where a panel's tiles go: a domain's box mapped onto a tile, y up.
-svg::point on_tile(const plot::box& b, svg::point v, double width, double height, placed at) {
+svg::point on_tile(const plot::box& b, svg::point v, double width, double height, svg::point at) {
     return {at.x + (v.x - b.x0) / (b.x1 - b.x0) * width, at.y + height - (v.y - b.y0) / (b.y1 - b.y0) * height};
 }
 
 std::vector<svg::point> on_tile(const plot::box& b, const std::vector<svg::point>& outline, double width,
-                                double height, placed at) {
+                                double height, svg::point at) {
     std::vector<svg::point> out;
     for (const svg::point& p : outline) out.push_back(on_tile(b, p, width, height, at));
     return out;
@@ -215,7 +210,7 @@ svg::point panel_size(const view& v, const region& r) {
 }
 
 /// Draws one view's tiles at `at`, the panel's top left corner; `symbol` names its grid.
-void draw_view(svg::document& doc, const view& v, const region& r, std::uint64_t spp, placed at, const std::string& symbol) {
+void draw_view(svg::document& doc, const view& v, const region& r, std::uint64_t spp, svg::point at, const std::string& symbol) {
     const cell_grid& grid = v.grid;
     const plot::box b = plot::bounds_of(grid.shape);
     const double height = tile_height(v);
@@ -232,7 +227,7 @@ void draw_view(svg::document& doc, const view& v, const region& r, std::uint64_t
     const std::uint32_t columns = r.x1 - r.x0;
     doc.open_group("class=\"panel\"");
     for (std::uint64_t p = 0; p < r.pixels(); ++p) {
-        const placed corner{at.x + static_cast<double>(p % columns) * (tile + tile_gap),
+        const svg::point corner{at.x + static_cast<double>(p % columns) * (tile + tile_gap),
                             at.y + title_height + static_cast<double>(p / columns) * (height + tile_gap)};
         const auto first = v.points.begin() + static_cast<std::ptrdiff_t>(p * spp), last = first + static_cast<std::ptrdiff_t>(spp);
         std::vector<unsigned> hits(cells, 0);
@@ -242,7 +237,7 @@ void draw_view(svg::document& doc, const view& v, const region& r, std::uint64_t
                 ++empty_cells;
                 doc.polygon(on_tile(b, plot::cell_outline(grid, c), tile, height, corner), R"(fill="#f2c4c4")", "empty");
             }
-        doc.use(symbol, {corner.x, corner.y});
+        doc.use(symbol, corner);
         for (auto it = first; it != last; ++it) {
             doc.circle(on_tile(b, *it, tile, height, corner), radius, cell_colour(plot::cell_of(grid, *it), cells), "point");
         }
@@ -256,7 +251,7 @@ void draw_view(svg::document& doc, const view& v, const region& r, std::uint64_t
 
 /// The picture of all views: panels left to right, wrapping into rows.
 std::string views_picture(const std::vector<view>& views, const region& r, std::uint64_t spp, const std::string& heading) {
-    std::vector<placed> places;
+    std::vector<svg::point> places;
     double x = margin, y = margin + title_height, row_height = 0, width = 0;
     for (const view& v : views) {
         const svg::point size = panel_size(v, r);

@@ -102,10 +102,6 @@ void document::polygon(const std::vector<point>& corners, std::string_view style
              std::string{style} + "/>\n";
 }
 
-void document::polyline(const std::vector<point>& points, std::string_view style) {
-    *out_ += "<polyline points=\"" + points_attribute(points) + "\" fill=\"none\" " + std::string{style} + "/>\n";
-}
-
 void document::circle(point centre, double radius, colour fill, std::string_view css_class) {
     char rgb[8];
     std::snprintf(rgb, sizeof rgb, "#%02x%02x%02x", fill.r, fill.g, fill.b);

@@ -38,7 +38,6 @@ public:
     /// an optional class, by which tests and style sheets find them.
     void rect(point at, double width, double height, std::string_view style, std::string_view css_class = {});
     void polygon(const std::vector<point>& corners, std::string_view style, std::string_view css_class = {});
-    void polyline(const std::vector<point>& points, std::string_view style);
     void circle(point centre, double radius, colour fill, std::string_view css_class = {});
     void text(point at, std::string_view content, std::string_view style);
 
