@@ -180,7 +180,7 @@ constexpr double tile = 72, strip_height = 14, tile_gap = 10, panel_gap = 28, ti
 constexpr double picture_width = 1400; // panels wrap onto a new row past it
 
 /// Text's width at `size` units, about: the picture must be wide enough for its captions.
-double text_width(const std::string& text, double size) { return 0.6 * size * static_cast<double>(text.size()); }
+double text_width(const std::string& text, double size) { return 0.55 * size * static_cast<double>(text.size()); }
 
 /// Where a panel's tiles go: a domain's box mapped onto a tile, y up.
 svg::point on_tile(const plot::box& b, svg::point v, double width, double height, svg::point at) {

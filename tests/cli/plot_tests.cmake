@@ -46,8 +46,8 @@ foreach(spec IN LISTS plot_specs)
   if(stem STREQUAL "sobol")
     set(spp --spp 64)
   endif()
-  nile_plot_test(spec_${stem}_svg OUT ${stem}.svg ARGS ${spec} ${spp} SAMPLE_ARGS ${spec} --width 4 --height 4 ${spp})
-  nile_plot_test(spec_${stem}_png OUT ${stem}.png ARGS ${spec} ${spp} --region 0,0,1,1)
+  nile_plot_test(spec_${stem}_svg OUT spec_${stem}.svg ARGS ${spec} ${spp} SAMPLE_ARGS ${spec} --width 4 --height 4 ${spp})
+  nile_plot_test(spec_${stem}_png OUT spec_${stem}.png ARGS ${spec} ${spp} --region 0,0,1,1)
 endforeach()
 # The spec's default 4 x 4 pixels at 16 spp: every subspace of Fig. 1's sampler fills its pixel's
 # 16 cells (paper Fig. 1), and over the block every pair of elements takes all 16 x 16 combinations.
@@ -66,7 +66,7 @@ nile_plot_test(fig1_film OUT fig1_film.svg EMPTY 0 FILM ARGS ${fig1} --film
 
 foreach(baseline independent stratified sobol owensobol zsobol paddedsobol zsz)
   foreach(format svg png)
-    nile_plot_test(baseline_${baseline}_${format} OUT ${baseline}.${format} ARGS --baseline ${baseline} --dims 5
+    nile_plot_test(baseline_${baseline}_${format} OUT baseline_${baseline}.${format} ARGS --baseline ${baseline} --dims 5
       SAMPLE_ARGS --baseline ${baseline} --dims 5 --width 4 --height 4 --spp 16)
   endforeach()
 endforeach()
