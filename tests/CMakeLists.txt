@@ -87,8 +87,8 @@ if(NILE_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-# The Python module (docs/PYTHON.md) under pytest, from the source tree, with the module built here
-# and the nile tool whose CSV it must equal. The example's test is reported as skipped by ctest
+# The Python module (docs/PYTHON.md) under pytest, from the source tree (which it leaves without
+# caches or bytecode), with the module built here and the nile tool whose CSV it must equal. The example's test is reported as skipped by ctest
 # when matplotlib is missing. pytest and numpy come from Debian (scripts/install-deps).
 if(TARGET nile_python AND TARGET nile_cli)
   execute_process(COMMAND ${NILE_PYTHON_EXECUTABLE} -c "import numpy, pytest" RESULT_VARIABLE nile_pytest_missing
@@ -102,7 +102,7 @@ if(TARGET nile_python AND TARGET nile_cli)
         COMMAND ${NILE_PYTHON_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${file}.py
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
       set_tests_properties(python.${file} PROPERTIES
-        ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:nile_python>;NILE_TOOL=$<TARGET_FILE:nile_cli>"
+        ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:nile_python>;NILE_TOOL=$<TARGET_FILE:nile_cli>;PYTHONDONTWRITEBYTECODE=1"
         SKIP_REGULAR_EXPRESSION "[0-9]+ skipped")
     endforeach()
     if(NILE_INSTALL AND TARGET nile_runtime) # consumer.install, in consumer/, installs it
@@ -110,7 +110,7 @@ if(TARGET nile_python AND TARGET nile_cli)
         COMMAND ${NILE_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_installed.py
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
       set_tests_properties(python.installed PROPERTIES
-        ENVIRONMENT "NILE_PREFIX=${CMAKE_CURRENT_BINARY_DIR}/consumer/prefix;NILE_PYTHON_DIR=${NILE_PYTHON_INSTALL_DIR}"
+        ENVIRONMENT "NILE_PREFIX=${CMAKE_CURRENT_BINARY_DIR}/consumer/prefix;NILE_PYTHON_DIR=${NILE_PYTHON_INSTALL_DIR};PYTHONDONTWRITEBYTECODE=1"
         FIXTURES_REQUIRED nile_installed LABELS consumer)
     endif()
   endif()
