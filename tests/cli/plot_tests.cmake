@@ -50,10 +50,18 @@ foreach(spec IN LISTS plot_specs)
   nile_plot_test(spec_${stem}_png OUT spec_${stem}.png ARGS ${spec} ${spp} --region 0,0,1,1)
 endforeach()
 # The spec's default 4 x 4 pixels at 16 spp: every subspace of Fig. 1's sampler fills its pixel's
-# 16 cells (paper Fig. 1), and over the block every pair of elements takes all 16 x 16 combinations.
+# 16 cells (paper Fig. 1), and over the block each pair of its eight elements takes all 16 x 16
+# combinations.
 nile_plot_test(fig1_fills_every_cell OUT fig1_cells.svg EMPTY 0 ARGS ${fig1}
   SAMPLE_ARGS ${fig1} --width 4 --height 4)
-nile_plot_test(fig1_pairs_take_every_combination OUT fig1_pairs.svg EMPTY 0 ARGS ${fig1} --pairs g,h PAIRS 256)
+set(fig1_elements a b c d e time g h)
+foreach(first IN LISTS fig1_elements)
+  list(REMOVE_AT fig1_elements 0)
+  foreach(second IN LISTS fig1_elements)
+    nile_plot_test(fig1_pair_${first}_${second}_takes_every_combination OUT fig1_pair_${first}_${second}.svg EMPTY 0
+      ARGS ${fig1} --pairs ${first},${second} PAIRS 256)
+  endforeach()
+endforeach()
 
 # At odd m the cells are those of level m - 1 (plot_geometry.hpp), two samples each; one sample
 # fills a single cell.
@@ -70,8 +78,8 @@ foreach(baseline independent stratified sobol owensobol zsobol paddedsobol zsz)
       SAMPLE_ARGS --baseline ${baseline} --dims 5 --width 4 --height 4 --spp 16)
   endforeach()
 endforeach()
-# Global Sobol' (paper Fig. 3): its sixth pair, Sobol' dimensions (12, 13), leaves half of each
-# pixel's 16 cells empty: 8 in each of the 16 pixels.
+# Global Sobol' (paper Fig. 3): its sixth pair, Sobol' dimensions (12, 13), leaves half of the
+# pixels' cells empty, 128 of 16 x 16.
 nile_plot_test(sobol_sixth_pair_leaves_half_empty OUT sobol_sixth_pair.svg EMPTY 128
   ARGS --baseline sobol --dims 12 --subspace d10_d11
   SAMPLE_ARGS --baseline sobol --dims 1 --width 4 --height 4 --spp 16)
