@@ -3,12 +3,10 @@
 // the float the C++ API returns.
 #include "commands.hpp"
 #include "output.hpp"
+#include "sampling.hpp"
 
 #include "nile/baseline/by_name.hpp"
 #include "nile/core/fixed_point.hpp"
-#include "nile/load.hpp"
-#include "nile/sampler/sampler_core.hpp"
-#include "nile/spec/errors.hpp"
 
 #include <array>
 #include <cstdio>
@@ -24,31 +22,6 @@ namespace nile::cli {
 
 namespace {
 
-struct region {
-    std::uint32_t x0, y0, x1, y1;
-};
-
-/// The whole image without --region; else its four comma-separated decimal bounds, each field
-/// one integer (an empty field, a sign, a 0x or a fifth field is an error, not skipped or read
-/// another way).
-region parse_region(const std::optional<std::string>& text, const image& img) {
-    if (!text) return {0, 0, img.width, img.height};
-    std::array<std::uint32_t, 4> r{};
-    std::size_t begin = 0;
-    for (std::size_t k = 0; k < r.size(); ++k) {
-        const std::size_t end = k + 1 < r.size() ? text->find(',', begin) : text->size();
-        const std::optional<std::uint64_t> bound =
-            end == std::string::npos ? std::nullopt : decimal_integer(std::string_view{*text}.substr(begin, end - begin));
-        if (!bound || *bound > std::numeric_limits<std::uint32_t>::max())
-            throw usage_error("--region '" + *text + "' must be four decimal integers X0,Y0,X1,Y1");
-        r[k] = static_cast<std::uint32_t>(*bound);
-        begin = end + 1;
-    }
-    if (r[0] >= r[2] || r[1] >= r[3] || r[2] > img.width || r[3] > img.height)
-        throw usage_error("--region X0,Y0,X1,Y1 needs X0 < X1 <= width and Y0 < Y1 <= height");
-    return {r[0], r[1], r[2], r[3]};
-}
-
 void append(std::string& row, float v) {
     char buffer[32];
     const int n = std::snprintf(buffer, sizeof buffer, ",%.9g", static_cast<double>(v));
@@ -60,19 +33,6 @@ void append(std::string& row, const any_value& v) {
         const float* x = &value.x;
         for (std::size_t i = 0; i < sizeof value / sizeof(float); ++i) append(row, x[i]);
     }, v);
-}
-
-std::uint64_t checked_spp(std::uint64_t spp) {
-    if (!is_design_spp(spp))
-        throw usage_error("--spp " + std::to_string(spp) + " must be a power of two in [1, 2^20]");
-    return spp;
-}
-
-/// spp · passes, the samples of each pixel; a usage error when the product overflows.
-std::uint64_t checked_samples(std::uint64_t spp, std::uint64_t passes) {
-    if (passes > std::numeric_limits<std::uint64_t>::max() / spp)
-        throw usage_error("--passes " + std::to_string(passes) + " is too large");
-    return spp * passes;
 }
 
 /// Rows for every sample of the region; `row_values(x, y, s, row)` appends a row's values. Each
@@ -90,13 +50,8 @@ void print_rows(const region& r, std::uint64_t samples, Values&& row_values) {
             }
 }
 
-struct options {
-    std::string file, baseline;
-    int dims = 0;
-    std::uint32_t width = 0, height = 0;
-    std::uint64_t spp = 0, seed = 0, passes = 1;
-    std::optional<std::string> region;
-    const CLI::Option *spp_given = nullptr, *seed_given = nullptr, *dims_given = nullptr;
+struct options : sampling_options {
+    std::uint64_t passes = 1;
 };
 
 /// last() for the region's first pixel and its last sample, called before any output: a pass count
@@ -110,14 +65,6 @@ auto before_any_row(std::uint64_t passes, Last last) {
     }
 }
 
-/// A --spp other than the spec's must fit the spec's bit budget: an error at the spec's position.
-void check_spp_fits(const options& opt, const spec::spec_ast& ast, std::uint64_t spp) {
-    if (const spec::error e = spp_override_error(ast, spp))
-        throw usage_error("--spp " + std::to_string(spp) + " does not fit " + opt.file + ":" +
-                          std::to_string(e.at.line) + ":" + std::to_string(e.at.column) + ": " +
-                          std::string{spec::message(e.code)});
-}
-
 int sample_spec(const options& opt) {
     // The command line first, so that a bad value is reported whatever the file holds.
     const image img{opt.width, opt.height};
@@ -125,11 +72,8 @@ int sample_spec(const options& opt) {
     if (opt.spp_given->count()) (void)checked_spp(opt.spp);
 
     const dynamic_spec spec = load(opt.file);
-    const sampler_settings defaults = settings_of(spec.ast());
-    const std::uint64_t spp = opt.spp_given->count() ? opt.spp : defaults.spp;
-    check_spp_fits(opt, spec.ast(), spp);
-    const dynamic_sampler sampler{spec, img, opt.seed_given->count() ? opt.seed : defaults.seed, samples_per_pixel{spp}};
-    const std::uint64_t samples = checked_samples(spp, opt.passes);
+    const dynamic_sampler sampler = spec_sampler(spec, opt.file, img, given(opt.spp_given, opt.spp), given(opt.seed_given, opt.seed));
+    const std::uint64_t samples = checked_samples(sampler.spp(), opt.passes);
     const auto subspaces = list_subspaces(spec.ast());
 
     // The last sample's values also tell each subspace's arity for the header.
@@ -155,17 +99,12 @@ int sample_baseline(const options& opt) {
     if (!opt.dims_given->count() || !opt.spp_given->count())
         throw usage_error("--baseline " + opt.baseline + " needs --dims D and --spp N");
     const image img{opt.width, opt.height};
-    const std::uint64_t spp = checked_spp(opt.spp);
-    const std::uint64_t samples = checked_samples(spp, opt.passes);
-    const auto sampler = make_baseline(opt.baseline, img, spp, opt.seed);
-    const int available = std::visit([](const auto& b) { return b.max_dimensions(); }, sampler);
-    if (opt.dims > available)
-        throw usage_error("--dims " + std::to_string(opt.dims) + ": baseline " + opt.baseline + " has " +
-                          std::to_string(available) + " dimensions");
+    const auto sampler = checked_baseline(opt.baseline, img, opt.spp, opt.seed, opt.dims);
+    const std::uint64_t samples = checked_samples(opt.spp, opt.passes);
     const region r = parse_region(opt.region, img);
 
     std::string header = "px,py,s,film.x,film.y";
-    for (int d = 0; d < opt.dims; ++d) header += ",d" + std::to_string(d);
+    for (std::uint64_t d = 0; d < opt.dims; ++d) header += ",d" + std::to_string(d);
     std::visit([&](const auto& b) {
         (void)before_any_row(opt.passes, [&] { return b.film(r.x0, r.y0, samples - 1); });
         write_stdout(header + '\n');
@@ -173,7 +112,7 @@ int sample_baseline(const options& opt) {
             const film_fixed f = b.film(x, y, s);
             append(row, to_unit_float(f.x));
             append(row, to_unit_float(f.y));
-            for (int d = 0; d < opt.dims; ++d) append(row, to_unit_float(b.value(x, y, s, d)));
+            for (std::uint64_t d = 0; d < opt.dims; ++d) append(row, to_unit_float(b.value(x, y, s, static_cast<int>(d))));
         });
     }, sampler);
     return exit_ok;
@@ -184,36 +123,16 @@ int sample_baseline(const options& opt) {
 action add_sample_command(CLI::App& app) {
     auto opt = std::make_shared<options>();
     auto* cmd = app.add_subcommand("sample", "Print the samples of a spec file's sampler, or of a baseline, as CSV");
-    auto* file = cmd->add_option("FILE", opt->file, "a .nile spec file");
-    auto* baseline = cmd->add_option("--baseline", opt->baseline, "independent, stratified, sobol, owensobol, zsobol, paddedsobol or zsz")
-                         ->check(CLI::IsMember(std::vector<std::string>(baseline_names.begin(), baseline_names.end())));
-    file->excludes(baseline);
-    opt->dims_given = cmd->add_option("--dims", opt->dims, "baselines: dimensions per sample (columns d0..d<D-1>)")
-                          ->transform(unsigned_decimal())
-                          ->type_name("UINT")
-                          ->needs(baseline);
-    cmd->add_option("--width", opt->width, "image width")
-        ->required()
-        ->transform(unsigned_decimal())
-        ->check(CLI::Range(1u, max_image_side));
-    cmd->add_option("--height", opt->height, "image height")
-        ->required()
-        ->transform(unsigned_decimal())
-        ->check(CLI::Range(1u, max_image_side));
-    opt->spp_given = cmd->add_option("--spp", opt->spp,
-                                     "samples per pixel, a power of two <= 2^20 (replaces the spec's; "
-                                     "baselines need it)")
-                         ->transform(unsigned_decimal());
-    opt->seed_given = cmd->add_option("--seed", opt->seed, "seed (replaces the spec's)")->transform(unsigned_decimal());
+    add_sampling_options(*cmd, *opt, "baselines: dimensions per sample (columns d0..d<D-1>)",
+                         "samples per pixel, a power of two <= 2^20 (replaces the spec's; baselines need it)");
     cmd->add_option("--passes", opt->passes, "passes of spp samples per pixel")
         ->transform(unsigned_decimal())
         ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()))
         ->capture_default_str();
-    cmd->add_option("--region", opt->region, "only pixels X0 <= px < X1, Y0 <= py < Y1")->type_name("X0,Y0,X1,Y1");
 
-    return [opt, file, baseline] {
-        if (!file->count() && !baseline->count()) throw usage_error("give a spec FILE or --baseline NAME");
-        return file->count() ? sample_spec(*opt) : sample_baseline(*opt);
+    return [opt] {
+        if (!opt->file_given->count() && !opt->baseline_given->count()) throw usage_error("give a spec FILE or --baseline NAME");
+        return opt->file_given->count() ? sample_spec(*opt) : sample_baseline(*opt);
     };
 }
 
