@@ -161,17 +161,11 @@ public:
     /// A scalar subspace by name (typed samplers): its value type is the element's.
     template <fixed_string Name>
     auto get() const {
-        if constexpr (!Sampler::typed) {
-            static_assert(detail::names_known_only_at_run_time<Sampler>::reported);
-        } else {
-            constexpr subspace_location at = find_subspace(Sampler::ast, Name.view());
-            if constexpr (!at.found()) {
-                static_assert(detail::no_subspace_named<Name>::reported);
-            } else {
-                static_assert(!is_array(Sampler::ast.bindings[at.binding]),
-                              "nile: this subspace is an array: use get<\"name\">(index)");
-                return front().template evaluate<at.binding>(at.first, pixel().values_, at_);
-            }
+        constexpr subspace_location at = located<Name>();
+        if constexpr (at.found()) {
+            static_assert(!is_array(Sampler::ast.bindings[at.binding]),
+                          "nile: this subspace is an array: use get<\"name\">(index)");
+            return front().template evaluate<at.binding>(at.first, pixel().values_, at_);
         }
     }
 
@@ -179,18 +173,12 @@ public:
     /// past its end.
     template <fixed_string Name>
     auto get(std::size_t index) const {
-        if constexpr (!Sampler::typed) {
-            static_assert(detail::names_known_only_at_run_time<Sampler>::reported);
-        } else {
-            constexpr subspace_location at = find_subspace(Sampler::ast, Name.view());
-            if constexpr (!at.found()) {
-                static_assert(detail::no_subspace_named<Name>::reported);
-            } else {
-                static_assert(is_array(Sampler::ast.bindings[at.binding]),
-                              "nile: this subspace is not an array: use get<\"name\">() without an index");
-                if (index >= at.count) detail::throw_index_past_array(Name.view(), index, at.count);
-                return front().template evaluate<at.binding>(index, pixel().values_, at_);
-            }
+        constexpr subspace_location at = located<Name>();
+        if constexpr (at.found()) {
+            static_assert(is_array(Sampler::ast.bindings[at.binding]),
+                          "nile: this subspace is not an array: use get<\"name\">() without an index");
+            if (index >= at.count) detail::throw_index_past_array(Name.view(), index, at.count);
+            return front().template evaluate<at.binding>(index, pixel().values_, at_);
         }
     }
 
@@ -222,6 +210,20 @@ public:
     }
 
 private:
+    /// Where the typed sampler's subspace Name lives, found while compiling; not found (after
+    /// the static assertion that says why) for a dynamic sampler or a name the spec lacks.
+    template <fixed_string Name>
+    static consteval subspace_location located() {
+        if constexpr (!Sampler::typed) {
+            static_assert(detail::names_known_only_at_run_time<Sampler>::reported);
+            return {};
+        } else {
+            constexpr subspace_location at = find_subspace(Sampler::ast, Name.view());
+            if constexpr (!at.found()) static_assert(detail::no_subspace_named<Name>::reported);
+            return at;
+        }
+    }
+
     friend pixel_handle<Sampler>;
     static constexpr bool refers = std::is_pointer_v<Pixel>;
     static_assert(std::is_same_v<Pixel, const pixel_handle<Sampler>*> || std::is_same_v<Pixel, pixel_handle<Sampler>>);

@@ -3,6 +3,7 @@
 #include "nile/load.hpp"
 #include "nile/runtime/spec_parser.hpp"
 #include "nile/sampler/sampler.hpp"
+#include "support/message_of.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,8 @@
 
 namespace {
 
+using nile::test::message_of;
+
 constexpr char demo_text[] = R"nile(sampler demo {
   spp 16;
   dim 0 = start as light;
@@ -18,17 +21,6 @@ constexpr char demo_text[] = R"nile(sampler demo {
   dims 16..19 = start as bounce;
 })nile";
 using demo = nile::sampler<demo_text>;
-
-/// The message of the exception `f` throws as E ("" if it throws nothing).
-template <class E, class F>
-std::string message_of(F&& f) {
-    try {
-        f();
-    } catch (const E& e) {
-        return e.what();
-    }
-    return "";
-}
 
 TEST(SamplerBadInput, UnknownNamesAreNamedInTheMessage) {
     const nile::dynamic_sampler d{nile::load_text(demo_text), nile::image{2, 2}};

@@ -3,6 +3,7 @@
 #include "example_specs.hpp"
 #include "nile/load.hpp"
 #include "nile/sampler/sampler.hpp"
+#include "support/message_of.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,8 @@
 #include <variant>
 
 namespace {
+
+using nile::test::message_of;
 
 using fig1 = nile::sampler<nile::test::examples::fig1>;
 using fig1_pixel = decltype(std::declval<const fig1&>().pixel(0, 0));
@@ -34,17 +37,6 @@ static_assert(sizeof(nile::dynamic_sampler::sample_handle) == sizeof(fig1_sample
 
 constexpr char arrays_text[] = "sampler arrays { dim 0 = start as lens; dims 2..5 = start as bounce; }";
 using arrays = nile::sampler<arrays_text>;
-
-template <class Error, class F>
-std::string message_of(F&& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no exception";
-    return {};
-}
 
 TEST(SamplerFront, TypedSamplersTakeNamesAtRunTimeWithTheTypedValues) {
     const fig1 s{nile::image{4, 4}};
