@@ -73,4 +73,11 @@ constexpr std::uint64_t padding_seed(std::uint64_t key, std::uint64_t pixel, std
     return hash_combine(hash_combine(key, pixel), request);
 }
 
+/// The seed of frame `frame` of an animation rendered under `global_seed` (sampler::with_frame):
+/// frame 0 is the still image's own seed, every other frame a hash of both, so frames decorrelate
+/// and a frame's values are as stable across versions as a seed's.
+constexpr std::uint64_t frame_seed(std::uint64_t global_seed, std::uint64_t frame) noexcept {
+    return frame == 0 ? global_seed : hash_words({global_seed, frame});
+}
+
 } // namespace nile

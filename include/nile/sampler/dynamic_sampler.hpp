@@ -78,6 +78,7 @@ private:
                                                               : sequence_of<sequence_kind::sobol>::tables();
     }
     const binding_facts* binding_table() const noexcept { return facts_; }
+    dynamic_sampler with_seed(std::uint64_t s) const { return {spec_, frame(), s, samples_per_pixel{spp()}}; }
 
     /// A pixel's sequence values and the shared parts of its elements in the cached dimensions.
     values values_of(const zindex::pixel_key& key) const {

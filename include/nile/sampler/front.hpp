@@ -1,7 +1,7 @@
 // The front both samplers share (DESIGN §7): the pixel and sample handles, every get with its
-// checks and messages, and the film, written once. A sampler (the typed one, sampler.hpp, or the
-// dynamic one, dynamic_sampler.hpp) derives from sampler_front<itself> and supplies only how to
-// locate and evaluate a subspace:
+// checks and messages, the film and the padded dimensions past the spec (padded.hpp), written
+// once. A sampler (the typed one, sampler.hpp, or the dynamic one, dynamic_sampler.hpp) derives
+// from sampler_front<itself> and supplies only how to locate and evaluate a subspace:
 //
 //   static constexpr bool typed;                      // whether get<"name">() is offered
 //   static constexpr std::size_t cached_dimensions;   // the SZ dimensions a pixel handle keeps
@@ -10,6 +10,7 @@
 //   pixel_values<cached_dimensions> values_of(const zindex::pixel_key&) const;
 //   any_value evaluate(int binding, std::size_t element, const pixel_values<…>&, const sample_position&) const;
 //   template <int Binding> auto evaluate(std::size_t element, …) const; // typed samplers only
+//   Impl with_seed(std::uint64_t seed) const;          // the same sampler under another seed
 //
 // Lifetimes, the same for both samplers: a pixel handle refers to its sampler, which must outlive
 // it. A sample taken from a named pixel handle (`auto px = smp.pixel(x, y); auto s = px.sample(i);`)
@@ -74,6 +75,10 @@ public:
     std::uint32_t spp() const noexcept { return core_.indexer().spp(); }
     std::uint64_t seed() const noexcept { return core_.seed(); }
     const nile::image& frame() const noexcept { return core_.indexer().frame(); }
+
+    /// The sampler of frame f of an animation: the same spec, image and spp under the seed
+    /// frame_seed(seed(), f) (core/hash.hpp), so frame 0 is this sampler and frames decorrelate.
+    Impl with_frame(std::uint64_t f) const { return impl().with_seed(frame_seed(seed(), f)); }
 
     /// Pixel (x, y) of any integer types; std::out_of_range outside the image.
     template <image_integer X, image_integer Y>

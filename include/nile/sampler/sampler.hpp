@@ -57,6 +57,7 @@ private:
 
     const spec::spec_ast& spec_ast() const noexcept { return ast; }
     const binding_facts* binding_table() const noexcept { return facts.data(); }
+    typed_sampler with_seed(std::uint64_t s) const { return {this->frame(), s, samples_per_pixel{this->spp()}}; }
 
     /// A pixel's sequence values and the shared parts of its elements in the cached dimensions.
     values values_of(const zindex::pixel_key& key) const {

@@ -92,7 +92,6 @@ private:
 
     /// The entry the next request reads when its domain is `want` (advancing the cursor), or null.
     const subspace_entry* take(domain want) {
-        (void)current(); // the same error before any sample as the padded path gives
         if (cursor_ < entries_.size() && domains_[cursor_] == want) {
             ++requests_;
             return &entries_[cursor_++];

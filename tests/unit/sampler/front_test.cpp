@@ -92,4 +92,29 @@ TEST(SamplerFront, ASampleOfATemporaryPixelHandleOwnsIt) {
     }
 }
 
+// Frames of an animation: frame 0 is the sampler itself, frame f the sampler under the documented
+// frame_seed (a hash of the seed and f), the same in both samplers; frames differ from each other.
+TEST(SamplerFront, FramesAreTheSamplerUnderTheFrameSeed) {
+    const fig1 s{nile::image{4, 4}, 7};
+    const nile::dynamic_sampler d{nile::load_text(nile::test::examples::fig1), nile::image{4, 4}, 7};
+    EXPECT_EQ(s.with_frame(0).seed(), 7u);
+    EXPECT_EQ(s.with_frame(5).seed(), nile::hash_words({7, 5}));
+    EXPECT_EQ(d.with_frame(5).seed(), s.with_frame(5).seed());
+    EXPECT_EQ(s.with_frame(5).spp(), s.spp());
+    int differ = 0;
+    for (std::uint64_t f = 1; f < 4; ++f) {
+        const fig1 frame = s.with_frame(f), next = s.with_frame(f + 1);
+        const fig1 by_seed{nile::image{4, 4}, nile::frame_seed(7, f)};
+        const nile::dynamic_sampler frame_dynamic = d.with_frame(f);
+        for (std::uint64_t i = 0; i < 16; ++i) {
+            const auto a = frame.pixel(2, 3).sample(i);
+            EXPECT_EQ(a.get<"a">().x, by_seed.pixel(2, 3).sample(i).get<"a">().x);
+            EXPECT_EQ(a.get<"c">().y, std::get<nile::value2>(frame_dynamic.pixel(2, 3).sample(i).get("c")).y);
+            differ += a.get<"a">().x != next.pixel(2, 3).sample(i).get<"a">().x;
+            differ += a.film().x != s.pixel(2, 3).sample(i).film().x;
+        }
+    }
+    EXPECT_GE(differ, 2 * 3 * 16 - 4);
+}
+
 } // namespace
