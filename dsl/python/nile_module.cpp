@@ -146,7 +146,7 @@ std::vector<diagnostic> check(const std::string& text, const std::string& file) 
             out.push_back({w.at.line, w.at.column, "warning", "poor_pair", w.message});
         return out;
     } catch (const spec_error& e) {
-        return {{e.line(), e.column(), "error", std::string{spec::code_name(e.code())}, std::string{spec::message(e.code())}}};
+        return {{e.line(), e.column(), "error", std::string{spec::code_name(e.code())}, e.message()}};
     }
 }
 

@@ -1,5 +1,6 @@
 // Spec files: reading, diagnostics with source line and caret, and spec_error.
 #include "nile/runtime/spec_file.hpp"
+#include "nile/runtime/spec_hints.hpp"
 
 #include "nile/runtime/printable.hpp"
 #include "nile/runtime/spec_parser.hpp"
@@ -97,8 +98,10 @@ void check_size(std::size_t bytes, const std::string& file) {
 spec::spec_ast parse_spec_or_throw(std::string_view text, const std::string& file) {
     check_size(text.size(), file);
     spec::spec_ast ast = parse_spec(text);
-    if (!ast.ok())
-        throw spec_error(file, ast.err, format_diagnostic(file, text, ast.err));
+    if (!ast.ok()) {
+        const std::string message = describe_error(ast);
+        throw spec_error(file, ast.err, format_diagnostic(file, text, ast.err.at, message), message);
+    }
     return ast;
 }
 

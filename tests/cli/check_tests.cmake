@@ -13,8 +13,22 @@ nile_cli_test(check.syntax_error EXIT 1
  
   ARGS check tests/specs/invalid/syntax_error.nile)
 nile_cli_test(check.semantic_error EXIT 1
-  STDERR "^tests/specs/invalid/unknown_element\\.nile:3:24: error: unknown element\n"
+  STDERR "^tests/specs/invalid/unknown_element\\.nile:3:24: error: unknown element 'strat': did you mean 'start'\\? \\(elements: raw, start1, start, jg, cmj, bn, whitenet, triangle, disc, o2, sobol2\\)\n"
   ARGS check tests/specs/invalid/unknown_element.nile)
+# Unknown names list the valid ones and suggest the nearest when it is close; bad values say what
+# is allowed (the registry's ranges).
+nile_cli_test(check.unknown_setting_lists_the_settings EXIT 1
+  STDERR "^tests/specs/invalid/unknown_setting\\.nile:3:3: error: unknown setting 'sample_count' \\(settings: sequence, pixels, spp, seed\\)\n"
+  ARGS check tests/specs/invalid/unknown_setting.nile)
+nile_cli_test(check.unknown_parameter_suggests_the_nearest EXIT 1
+  STDERR "^tests/specs/invalid/unknown_parameter\\.nile:3:14: error: unknown parameter 'resolutoin': did you mean 'resolution'\\? \\(parameters of bn: resolution\\)\n"
+  ARGS check tests/specs/invalid/unknown_parameter.nile)
+nile_cli_test(check.unknown_role_names_it EXIT 1
+  STDERR "^tests/specs/invalid/unknown_role\\.nile:3:17: error: unknown provider role \\(order, sequence or jitter\\) 'shuffle'\n"
+  ARGS check tests/specs/invalid/unknown_role.nile)
+nile_cli_test(check.bad_parameter_value_gives_the_range EXIT 1
+  STDERR "^tests/specs/invalid/bad_value_parameter\\.nile:3:27: error: bad value: resolution of bn is a power of four in \\[4, 65536\\]\n"
+  ARGS check tests/specs/invalid/bad_value_parameter.nile)
 # Static interval order needs the elements' code: the X3 front end runs the catalogue's check.
 nile_cli_test(check.static_order_violation EXIT 1
   STDERR "^tests/specs/invalid/static_order_violation\\.nile:4:11: error: element violates static interval order\n  dim 1 = sobol2 as lens;\n          \\^\n$"
@@ -29,7 +43,7 @@ nile_cli_test(check.byte_order_mark EXIT 0
 # Every file is checked: the good one is reported ok, the bad one fails the run.
 nile_cli_test(check.good_and_bad EXIT 1
   STDOUT "^examples/specs/o2_pairs\\.nile: ok\n$"
-  STDERR "tests/specs/invalid/bad_value\\.nile:3:7: error: bad value\n"
+  STDERR "tests/specs/invalid/bad_value\\.nile:3:7: error: bad value: spp is a power of two in \\[1, 1048576\\]\n"
   ARGS check tests/specs/invalid/bad_value.nile examples/specs/o2_pairs.nile)
 nile_cli_test(check.missing_file EXIT 1
   STDERR "^tests/specs/no_such_file\\.nile: error: cannot read the file\n$"
@@ -60,7 +74,7 @@ nile_cli_test(check.lint_keeps_every_example_valid EXIT 0
   ARGS check --lint ${check_examples})
 nile_cli_test(check.lint_keeps_errors EXIT 1
   STDOUT "^examples/specs/o2_pairs\\.nile: ok\n$"
-  STDERR "tests/specs/invalid/bad_value\\.nile:3:7: error: bad value\n"
+  STDERR "tests/specs/invalid/bad_value\\.nile:3:7: error: bad value: spp is a power of two in \\[1, 1048576\\]\n"
   ARGS check --lint tests/specs/invalid/bad_value.nile examples/specs/o2_pairs.nile)
 # With sequence sobol the lint reads the Sobol' matrices.
 nile_cli_test(check.lint_sobol EXIT 0

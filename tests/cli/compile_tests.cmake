@@ -30,7 +30,7 @@ nile_cli_test(compile.name_is_not_the_sampler_name EXIT 1 STDOUT "^$"
   ARGS compile examples/specs/fig1.nile --name other -o /dev/stdout)
 
 nile_cli_test(compile.bad_spec EXIT 1 STDOUT "^$"
-  STDERR "^tests/specs/invalid/unknown_element\\.nile:3:24: error: unknown element\n"
+  STDERR "^tests/specs/invalid/unknown_element\\.nile:3:24: error: unknown element 'strat': did you mean 'start'\\?"
   ARGS compile tests/specs/invalid/unknown_element.nile -o /dev/stdout)
 nile_cli_test(compile.missing_file EXIT 1
   STDERR "^tests/specs/no_such_file\\.nile: error: cannot read the file\n$"

@@ -7,23 +7,29 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace nile {
 
 class spec_error : public std::runtime_error {
 public:
-    /// `diagnostic` is the full message (see format_diagnostic in spec_file.hpp).
-    spec_error(std::string file, spec::error err, const std::string& diagnostic)
-        : std::runtime_error(diagnostic), file_(std::move(file)), error_(err) {}
+    /// `diagnostic` is the full message (see format_diagnostic in spec_file.hpp), `message` the
+    /// one line after "error: " (the error code's message when not given).
+    spec_error(std::string file, spec::error err, const std::string& diagnostic, std::string message = {})
+        : std::runtime_error(diagnostic), file_(std::move(file)), error_(err),
+          message_(message.empty() ? std::string{spec::message(err.code)} : std::move(message)) {}
 
     [[nodiscard]] const std::string& file() const noexcept { return file_; }
     [[nodiscard]] std::uint32_t line() const noexcept { return error_.at.line; }
     [[nodiscard]] std::uint32_t column() const noexcept { return error_.at.column; }
     [[nodiscard]] spec::errc code() const noexcept { return error_.code; }
+    /// The message with its hint (spec_hints.hpp): "unknown element 'strat': did you mean ...".
+    [[nodiscard]] const std::string& message() const noexcept { return message_; }
 
 private:
     std::string file_;
     spec::error error_;
+    std::string message_;
 };
 
 } // namespace nile
