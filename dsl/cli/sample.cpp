@@ -52,6 +52,8 @@ void print_rows(const region& r, std::uint64_t samples, Values&& row_values) {
 
 struct options : sampling_options {
     std::uint64_t passes = 1;
+    std::vector<std::uint64_t> padded; // keys of padded dimensions past the spec (DESIGN §7)
+    CLI::Option* padded_given = nullptr;
 };
 
 /// last() for the region's first pixel and its last sample, called before any output: a pass count
@@ -84,6 +86,7 @@ int sample_spec(const options& opt) {
         const std::size_t arity = last.get(entry).index() + 1;
         for (std::size_t a = 0; a < arity; ++a) header += "," + entry.label + axes[a];
     }
+    for (const std::uint64_t key : opt.padded) header += ",padded(" + std::to_string(key) + ").x,padded(" + std::to_string(key) + ").y";
     write_stdout(header + '\n');
     print_rows(r, samples, [&](std::uint32_t x, std::uint32_t y, std::uint64_t s, std::string& row) {
         const auto smp = sampler.pixel(x, y).sample(s);
@@ -91,6 +94,11 @@ int sample_spec(const options& opt) {
         append(row, film.x);
         append(row, film.y);
         for (const auto& entry : subspaces) append(row, smp.get(entry));
+        for (const std::uint64_t key : opt.padded) {
+            const value2 v = smp.padded<2>(key);
+            append(row, v.x);
+            append(row, v.y);
+        }
     });
     return exit_ok;
 }
@@ -129,6 +137,12 @@ action add_sample_command(CLI::App& app) {
         ->transform(unsigned_decimal())
         ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()))
         ->capture_default_str();
+    opt->padded_given = cmd->add_option("--padded", opt->padded,
+                                        "spec files: also the padded dimensions past the spec for these 64-bit keys "
+                                        "(columns padded(KEY).x, padded(KEY).y)")
+                            ->transform(unsigned_decimal())
+                            ->type_name("KEY")
+                            ->excludes(cmd->get_option("--baseline"));
 
     return [opt] {
         if (!opt->file_given->count() && !opt->baseline_given->count()) throw usage_error("give a spec FILE or --baseline NAME");

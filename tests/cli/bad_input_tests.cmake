@@ -106,3 +106,8 @@ nile_cli_test(bad.option_without_command EXIT 2 STDOUT "^$" STDERR "Usage" ARGS 
 nile_cli_test(sample_leading_zero_is_decimal EXIT 0 LINES 11
   ARGS sample --baseline zsz --dims 2 --width 1 --height 1 --spp 1 --passes 010)
 nile_cli_test(bad.sample_hex_width EXIT 2 STDERR "'0x2' is not an integer" ARGS sample --baseline zsz --dims 2 --width 0x2 --height 1 --spp 4)
+# --padded is a spec sampler's (a baseline has no padded dimensions), its keys 64-bit integers.
+nile_cli_test(bad.sample_padded_with_a_baseline EXIT 2 STDOUT "^$" STDERR "--baseline excludes --padded"
+  ARGS sample --baseline zsz --dims 2 --spp 4 --width 1 --height 1 --padded 7)
+nile_cli_test(bad.sample_padded_key_out_of_range EXIT 2 STDOUT "^$" STDERR "--padded: '18446744073709551616' is not an integer"
+  ARGS sample examples/specs/fig1.nile --width 1 --height 1 --padded 18446744073709551616)

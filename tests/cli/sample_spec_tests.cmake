@@ -19,3 +19,8 @@ nile_cli_test(sample_nothing_to_sample EXIT 2 STDERR "FILE or --baseline" ARGS s
 nile_cli_test(sample_missing_file EXIT 1 STDERR "no/such.nile" ARGS sample no/such.nile --width 1 --height 1)
 nile_cli_test(sample_bad_spec EXIT 1 STDERR "^tests/specs/invalid/unknown_element.nile:[0-9]+:[0-9]+: error: "
   ARGS sample tests/specs/invalid/unknown_element.nile --width 1 --height 1)
+# --padded KEY...: two more columns per key, padded dimensions past the spec (the values are
+# checked against both samplers by cli.SpecAgreement).
+nile_cli_test(sample_spec_padded_columns EXIT 0 LINES 3
+  STDOUT "^px,py,s,film.x,film.y,light.x,light.y,d1.x,d1.y,bounce\\[0\\].x,bounce\\[0\\].y,bounce\\[1\\].x,bounce\\[1\\].y,bounce\\[2\\].x,bounce\\[2\\].y,padded\\(7\\).x,padded\\(7\\).y,padded\\(0\\).x,padded\\(0\\).y\n0,0,0${twelve_values},${num},${num},${num},${num}\n"
+  ARGS sample ${spec} --width 2 --height 1 --spp 1 --padded 7 0)

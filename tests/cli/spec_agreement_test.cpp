@@ -40,6 +40,9 @@ void append(std::string& row, const nile::any_value& v) {
     }, v);
 }
 
+/// The keys of the padded dimensions every request also asks for (`--padded`).
+constexpr std::uint64_t padded_keys[] = {0, 18446744073709551615ull};
+
 /// What `nile sample` is asked for; spp and seed 0 mean the spec's own.
 struct request {
     std::uint32_t width, height;
@@ -49,7 +52,8 @@ struct request {
 
 std::string arguments(const char* path, const request& q) {
     std::string a = std::string{"sample '"} + path + "' --width " + std::to_string(q.width) + " --height " +
-                    std::to_string(q.height) + " --passes " + std::to_string(q.passes);
+                    std::to_string(q.height) + " --passes " + std::to_string(q.passes) + " --padded";
+    for (const std::uint64_t key : padded_keys) a += ' ' + std::to_string(key);
     if (q.spp != 0) a += " --spp " + std::to_string(q.spp);
     if (q.seed != 0) a += " --seed " + std::to_string(q.seed);
     if (q.x0 != 0 || q.y0 != 0 || q.x1 != q.width || q.y1 != q.height)
@@ -70,6 +74,8 @@ std::string expected_csv(const Typed& typed, const nile::dynamic_sampler& dynami
         static constexpr const char* axes[] = {".x", ".y", ".z"};
         for (std::size_t a = 0; a <= first.get(entry).index(); ++a) csv += "," + entry.label + axes[a];
     }
+    for (const std::uint64_t key : padded_keys)
+        csv += ",padded(" + std::to_string(key) + ").x,padded(" + std::to_string(key) + ").y";
     csv += '\n';
     for (std::uint32_t y = q.y0; y < q.y1; ++y)
         for (std::uint32_t x = q.x0; x < q.x1; ++x) {
@@ -87,6 +93,12 @@ std::string expected_csv(const Typed& typed, const nile::dynamic_sampler& dynami
                     EXPECT_EQ(nile::test::value_bits(v), nile::test::value_bits(dsmp.get(entry)))
                         << entry.label << " at " << x << ", " << y << ", " << s;
                     append(csv, v);
+                }
+                for (const std::uint64_t key : padded_keys) {
+                    const nile::value2 v = smp.template padded<2>(key);
+                    EXPECT_EQ(nile::test::value_bits(v), nile::test::value_bits(dsmp.template padded<2>(key))) << "padded " << key;
+                    append(csv, v.x);
+                    append(csv, v.y);
                 }
                 csv += '\n';
             }
