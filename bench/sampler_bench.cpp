@@ -5,6 +5,7 @@
 #include "fig1_spec.hpp"
 #include "nile/load.hpp"
 #include "nile/sampler/sampler.hpp"
+#include "nile/sampler/sequential.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -84,6 +85,25 @@ void typed_padded2(benchmark::State& state) {
     per_sample(state, s, [](const auto& smp) { benchmark::DoNotOptimize(smp.template padded<2>(0x9e3779b9)); });
 }
 BENCHMARK(typed_padded2)->Name("typed/padded2");
+
+// The sequential adapter (sampler/sequential.hpp) on the same spec: the film and one 2D request
+// (the spec's start), per sample; compare typed/film plus typed/start.
+void typed_sequential(benchmark::State& state) {
+    const nile::sampler<NILE_ONE_ELEMENT_SPEC("start")> s{nile::image{side, side}, 1};
+    nile::sequential seq{s};
+    std::uint32_t p = 0;
+    for (auto _ : state) {
+        const std::uint32_t x = p % side, y = (p / side) % side;
+        ++p;
+        for (std::uint64_t i = 0; i < 16; ++i) {
+            seq.start_pixel_sample(x, y, i);
+            benchmark::DoNotOptimize(seq.get_pixel_2d());
+            benchmark::DoNotOptimize(seq.get_2d());
+        }
+    }
+    state.SetItemsProcessed(state.iterations() * 16);
+}
+BENCHMARK(typed_sequential)->Name("typed/sequential_film_and_2d");
 
 // The sequence's cost grows with the index's bytes (sequence/byte_tables.hpp), so the composite
 // runs at two image sizes: 64 x 64 (2-byte indices) and 1920 x 1080 (4-byte indices).
