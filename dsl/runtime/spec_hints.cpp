@@ -79,8 +79,29 @@ std::string allowed(const spec::parameter_info& p) {
     return std::string{kind} + " in [" + std::to_string(p.min) + ", " + std::to_string(p.max) + "]";
 }
 
+
 const spec::element_info* catalogue_entry(const spec::element& e) {
     return spec::find_by_name(spec::elements, e.kind.view());
+}
+
+/// A parameter of the spec and the element it belongs to.
+struct parameter_site {
+    const spec::element* owner = nullptr;
+    const spec::param* param = nullptr;
+
+    /// The owner's catalogue entry; null where there is no parameter or no catalogue element.
+    const spec::element_info* info() const { return owner != nullptr ? catalogue_entry(*owner) : nullptr; }
+};
+
+/// The first parameter `is_it` accepts, with its element; none when no parameter is.
+template <class Predicate>
+parameter_site parameter_where(const spec::spec_ast& ast, Predicate is_it) {
+    for (std::size_t i = 0; i < ast.element_count; ++i) {
+        const spec::element& e = ast.elements[i];
+        for (std::size_t k = e.first_param; k < e.first_param + e.param_count; ++k)
+            if (is_it(ast.params[k])) return {&e, &ast.params[k]};
+    }
+    return {};
 }
 
 /// The hint for ast.err, or "" when its position names nothing the registry describes.
@@ -99,33 +120,26 @@ std::string hint(const spec::spec_ast& ast) {
         for (std::size_t i = 0; i < ast.element_count; ++i)
             if (ast.elements[i].role_at == at) return names_hint(ast.elements[i].role.view(), "", {std::begin(spec::role_names), std::end(spec::role_names)});
         return "";
-    case spec::errc::unknown_parameter:
-        for (std::size_t i = 0; i < ast.element_count; ++i) {
-            const spec::element& e = ast.elements[i];
-            for (std::size_t k = e.first_param; k < e.first_param + e.param_count; ++k) {
-                if (ast.params[k].at != at) continue;
-                const spec::element_info* info = catalogue_entry(e);
-                if (info == nullptr) return "";
-                if (info->param_count == 0)
-                    return " '" + std::string{ast.params[k].key.view()} + "' (" + std::string{e.kind.view()} + " takes no parameters)";
-                return names_hint(ast.params[k].key.view(), "parameters of " + std::string{e.kind.view()}, parameter_names(*info));
-            }
-        }
-        return "";
-    case spec::errc::bad_value:
+    case spec::errc::unknown_parameter: {
+        const parameter_site site = parameter_where(ast, [&](const spec::param& p) { return p.at == at; });
+        const spec::element_info* info = site.info();
+        if (info == nullptr) return "";
+        const std::string given{site.param->key.view()}, kind{site.owner->kind.view()};
+        if (info->param_count == 0) return " '" + given + "' (" + kind + " takes no parameters)";
+        return names_hint(given, "parameters of " + kind, parameter_names(*info));
+    }
+    case spec::errc::bad_value: {
         for (std::size_t i = 0; i < ast.setting_count; ++i)
             if (ast.settings[i].val.at == at)
                 if (const auto* p = spec::find_by_name(spec::settings, ast.settings[i].key.view()))
                     return ": " + std::string{p->name} + " is " + allowed(*p);
-        for (std::size_t i = 0; i < ast.element_count; ++i) {
-            const spec::element& e = ast.elements[i];
-            for (std::size_t k = e.first_param; k < e.first_param + e.param_count; ++k)
-                if (ast.params[k].val.at == at)
-                    if (const spec::element_info* info = catalogue_entry(e))
-                        if (const auto* p = spec::detail::find_param(*info, ast.params[k].key.view()))
-                            return ": " + std::string{p->name} + " of " + std::string{e.kind.view()} + " is " + allowed(*p);
-        }
+        const parameter_site site = parameter_where(ast, [&](const spec::param& p) { return p.val.at == at; });
+        const spec::element_info* info = site.info();
+        if (info == nullptr) return "";
+        if (const auto* p = spec::detail::find_param(*info, site.param->key.view()))
+            return ": " + std::string{p->name} + " of " + std::string{site.owner->kind.view()} + " is " + allowed(*p);
         return "";
+    }
     default:
         return "";
     }

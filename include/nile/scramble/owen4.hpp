@@ -3,13 +3,20 @@
 // map per node (agl2.hpp), keyed by the full digit prefix with a depth sentinel (notes/elements.md §1.4).
 #pragma once
 
-#include "nile/core/hash.hpp"
 #include "nile/scramble/agl2.hpp"
 #include "nile/scramble/prefix_hash.hpp"
 
 #include <cstdint>
 
 namespace nile {
+
+/// The node step of every base-4 Owen scramble in nile (owen4_scramble and the Z-index's,
+/// zindex_scramble.hpp): the AGL(2,2) map of the node whose key (node_key of the digits above it)
+/// is `node`, picked by its node_hash under `seed_key`, so distinct nodes get independent maps.
+constexpr std::uint32_t owen4_node_map(std::uint64_t seed_key, std::uint64_t node,
+                                       agl2_maps maps = agl2_maps::all) noexcept {
+    return agl2_choice(static_cast<std::uint32_t>(node_hash(seed_key, node) >> 32), maps);
+}
 
 /// Base-4 Owen scramble of the first `digits` base-4 digits of v (digits in [0, 16]); later digits
 /// are returned unchanged. Digit k is bits (31 − 2k, 30 − 2k), the higher one the x bit (DESIGN §2).
@@ -28,18 +35,7 @@ namespace nile {
 /// `maps` restricts the node maps to the half-preserving ones (agl2.hpp) for elements that need
 /// static order at odd binary levels.
 constexpr std::uint32_t owen4_scramble(std::uint32_t v, std::uint64_t seed, int digits,
-                                       agl2_maps maps = agl2_maps::all) noexcept;
-
-/// The node step of every base-4 Owen scramble in nile (this one and the Z-index's,
-/// zindex_scramble.hpp): the AGL(2,2) map of the node whose key (node_key of the digits above it)
-/// is `node`, picked by its hash under `seed_key`. Distinct nodes have distinct keys, and the hash
-/// is bijective in the key, so their maps are independent.
-constexpr std::uint32_t owen4_node_map(std::uint64_t seed_key, std::uint64_t node,
                                        agl2_maps maps = agl2_maps::all) noexcept {
-    return agl2_choice(static_cast<std::uint32_t>(mix64(seed_key ^ node) >> 32), maps);
-}
-
-constexpr std::uint32_t owen4_scramble(std::uint32_t v, std::uint64_t seed, int digits, agl2_maps maps) noexcept {
     const std::uint64_t seed_key = prefix_seed_key(seed);
     std::uint32_t out = v;
     for (int k = 0; k < digits; ++k) {

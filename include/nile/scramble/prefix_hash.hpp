@@ -29,10 +29,13 @@ constexpr std::uint64_t prefix_node_key(std::uint32_t v, int bits) noexcept {
 /// node hashes on swapped nodes, i.e. related scrambles.
 constexpr std::uint64_t prefix_seed_key(std::uint64_t seed) noexcept { return mix64(seed); }
 
-/// 64 uniform bits for the depth-`bits` node that holds v. Bijective in the node key for a fixed
-/// seed, so distinct nodes never get the same hash.
+/// 64 uniform bits for the node with key `node` (node_key) under `seed_key`. Bijective in the key
+/// for a fixed seed, so distinct nodes never get the same hash.
+constexpr std::uint64_t node_hash(std::uint64_t seed_key, std::uint64_t node) noexcept { return mix64(seed_key ^ node); }
+
+/// node_hash of the depth-`bits` node that holds v.
 constexpr std::uint64_t prefix_node_hash(std::uint64_t seed_key, std::uint32_t v, int bits) noexcept {
-    return mix64(seed_key ^ prefix_node_key(v, bits));
+    return node_hash(seed_key, prefix_node_key(v, bits));
 }
 
 } // namespace nile

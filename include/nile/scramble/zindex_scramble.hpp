@@ -8,7 +8,6 @@
 #pragma once
 
 #include "nile/core/bits.hpp"
-#include "nile/core/hash.hpp"
 #include "nile/scramble/agl2.hpp"
 #include "nile/scramble/owen4.hpp"
 #include "nile/scramble/prefix_hash.hpp"
@@ -83,7 +82,7 @@ private:
 
     /// The flip of the lone lowest bit of z at odd log2 spp, keyed by every bit above it.
     constexpr std::uint64_t lone_flip(std::uint64_t z, std::uint64_t key) const noexcept {
-        return mix64(node_key(z >> 1, pass_bits_ - 1) ^ key) >> 63;
+        return node_hash(key, node_key(z >> 1, pass_bits_ - 1)) >> 63;
     }
 
     // Bytes (log2 spp <= 20, a pass <= 64 bits): the scramble lives in every sampler's Z-index.
