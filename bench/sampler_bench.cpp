@@ -75,7 +75,11 @@ BENCHMARK(typed_index_only)->Name("typed/index_only");
 // The film position alone, on top of the sample handle: its cost is the difference to index_only.
 void typed_film(benchmark::State& state) {
     const nile::sampler<NILE_ONE_ELEMENT_SPEC("start")> s{nile::image{side, side}, 1};
-    per_sample(state, s, [](const auto& smp) { benchmark::DoNotOptimize(smp.film()); });
+    per_sample(state, s, [](const auto& smp) {
+        // The index kept too: the film alone skips the Z-index in a pixel's first pass.
+        benchmark::DoNotOptimize(smp.index());
+        benchmark::DoNotOptimize(smp.film());
+    });
 }
 BENCHMARK(typed_film)->Name("typed/film");
 

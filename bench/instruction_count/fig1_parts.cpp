@@ -46,7 +46,9 @@ int main(int argc, char** argv) {
     // Each part is its own lambda, so that render is instantiated and inlined per part.
     if (part == "handle") render(s, pixels, [](const auto& smp) { keep(smp); });
     else if (part == "index") render(s, pixels, [](const auto& smp) { keep(smp.index()); });
-    else if (part == "film") render(s, pixels, [](const auto& smp) { keep(smp.film()); });
+    // The film with the index kept too, as every renderer's sample computes it: the film alone
+    // skips the Z-index in a pixel's first pass, so film minus index would count less than it costs.
+    else if (part == "film") render(s, pixels, [](const auto& smp) { keep(smp.index()), keep(smp.film()); });
     else if (part == "a") render(s, pixels, [](const auto& smp) { subspace<"a">(smp); });
     else if (part == "b") render(s, pixels, [](const auto& smp) { subspace<"b">(smp); });
     else if (part == "c") render(s, pixels, [](const auto& smp) { subspace<"c">(smp); });

@@ -23,6 +23,7 @@
 
 #include "nile/core/bits.hpp"
 #include "nile/core/hash.hpp"
+#include "nile/element/digits.hpp"
 #include "nile/scramble/fast_owen.hpp"
 
 #include <cstdint>
@@ -37,8 +38,11 @@ struct film_fixed {
 /// The film position of within-pixel sample `within` (= s mod spp) of a pixel with spp = 2^m
 /// (m <= 20), in the net keyed by `net_key` (film_net_key: one per pixel and pass).
 constexpr film_fixed film_position(std::uint64_t within, int log2_spp, std::uint64_t net_key) noexcept {
-    const std::uint32_t halves = outer_unshuffle(static_cast<std::uint32_t>(within));
-    const std::uint32_t cx = halves & 0xffffu, cy = halves >> 16;
+    // The cell is the Morton code's two axes. Read as a digit string (x bit first, the odd one),
+    // a Morton code splits into y then x: by four byte-table loads, half the instructions of an
+    // outer unshuffle.
+    const fixed2 axes = deinterleave(static_cast<std::uint32_t>(within));
+    const std::uint32_t cx = axes.y >> 16, cy = axes.x >> 16;
     const int x_bits = (log2_spp + 1) / 2, y_bits = log2_spp / 2;
     // Each axis in the bit-reversed domain of the hash (first digit = bit 0): the cell's digits key
     // the digits below them, which are the other axis's cell bits from the lowest up.

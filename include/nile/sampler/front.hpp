@@ -144,12 +144,14 @@ private:
     friend class sample_handle;
 
     pixel_handle(const sampler_front<Sampler>& sampler, zindex::pixel_key key)
-        : sampler_{&sampler}, key_{key}, values_{sampler.values_of(key)} {}
+        : sampler_{&sampler}, key_{key}, film_key_{sampler.core_.first_pass_film_key(key)},
+          values_{sampler.values_of(key)} {}
 
     sample_position position(std::uint64_t s) const { return sampler_->core_.position(key_, s); }
 
     const sampler_front<Sampler>* sampler_;
     zindex::pixel_key key_;
+    std::uint64_t film_key_; // the film net's key in the pixel's first pass
     pixel_values<Sampler::cached_dimensions> values_;
 };
 
@@ -159,7 +161,7 @@ template <class Sampler, class Pixel>
 class sample_handle {
 public:
     /// Position inside the pixel, [0, 1)².
-    value2 film() const noexcept { return front().core_.film(at_.s, at_.n); }
+    value2 film() const noexcept { return front().core_.film(at_, pixel().film_key_); }
 
     std::uint64_t index() const noexcept { return at_.n; }
 

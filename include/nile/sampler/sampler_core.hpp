@@ -142,9 +142,18 @@ public:
     const zindex& indexer() const noexcept { return zindex_; }
     std::uint64_t seed() const noexcept { return zindex_.seed(); }
 
-    value2 film(std::uint64_t s, std::uint64_t n) const noexcept {
+    /// The key of the film net of the pixel's first pass, which its pixel handle keeps: one mix
+    /// per pixel instead of one per sample.
+    std::uint64_t first_pass_film_key(const zindex::pixel_key& key) const noexcept {
+        return film_net_key(film_seed_, key.pass0_digits >> zindex_.log2_spp());
+    }
+
+    /// The film position of the sample at `at`, of the pixel whose first pass has the film key
+    /// first_pass_key.
+    value2 film(const sample_position& at, std::uint64_t first_pass_key) const noexcept {
         const int m = zindex_.log2_spp();
-        const film_fixed f = film_position(s & low_mask(m), m, film_net_key(film_seed_, n >> m));
+        const std::uint64_t key = at.first_pass ? first_pass_key : film_net_key(film_seed_, at.n >> m);
+        const film_fixed f = film_position(at.s & low_mask(m), m, key);
         return to_value(fixed2{f.x, f.y});
     }
 

@@ -26,8 +26,10 @@ using fig1_owning_sample = decltype(std::declval<const fig1&>().pixel(0, 0).samp
 // (the architecture issue's target; it was 448 when every sample copied its sampler and pixel).
 static_assert(sizeof(fig1_sample) <= 64);
 static_assert(sizeof(fig1_sample) == sizeof(void*) + sizeof(nile::sample_position));
-// The pixel handle refers to the sampler and keeps 12 bytes per SZ dimension the spec reads.
-static_assert(sizeof(fig1_pixel) == sizeof(void*) + sizeof(nile::zindex::pixel_key) + 12 * fig1::cached_dimensions);
+// The pixel handle refers to the sampler and keeps its film key and 12 bytes per SZ dimension the
+// spec reads.
+static_assert(sizeof(fig1_pixel) ==
+              sizeof(void*) + sizeof(nile::zindex::pixel_key) + 8 + 12 * fig1::cached_dimensions);
 // A sample of a temporary pixel handle holds that handle.
 static_assert(sizeof(fig1_owning_sample) == sizeof(fig1_pixel) + sizeof(nile::sample_position));
 static_assert(std::is_same_v<fig1_sample, fig1::sample_handle>);
