@@ -137,6 +137,37 @@ void dynamic_fig1(benchmark::State& state) {
 }
 BENCHMARK(dynamic_fig1)->Name("dynamic/fig1_composite")->Args({side, side})->Args({1920, 1080});
 
+// The cost per 2D request as a spec grows (D 2D requests per sample: the film and D - 1 `start`
+// subspaces, an array over SZ dimensions 0..D-2), at 16 and 256 spp: each iteration is one
+// pixel's samples, and items are 2D requests, so 1 / items_per_second is the time of one.
+#define NILE_SWEEP_SPEC(spp, last) "sampler sweep { spp " #spp "; dims 0.." #last " = start as s; }"
+
+template <nile::fixed_string Spec, std::uint64_t Spp, std::size_t Subspaces>
+void typed_sweep(benchmark::State& state) {
+    const nile::sampler<Spec> s{nile::image{side, side}, 1};
+    auto next = next_pixel(s);
+    for (auto _ : state) {
+        const auto px = next();
+        for (std::uint64_t i = 0; i < Spp; ++i) {
+            const auto smp = px.sample(i);
+            benchmark::DoNotOptimize(smp.film());
+            for (std::size_t k = 0; k < Subspaces; ++k) benchmark::DoNotOptimize(smp.template get<"s">(k));
+        }
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(Spp * (Subspaces + 1)));
+}
+
+#define NILE_SWEEP(d, spp, last)                                                                    \
+    BENCHMARK(typed_sweep<NILE_SWEEP_SPEC(spp, last), spp, d - 1>)->Name("typed/sweep/D" #d "/spp" #spp);
+NILE_SWEEP(2, 16, 0)
+NILE_SWEEP(8, 16, 6)
+NILE_SWEEP(16, 16, 14)
+NILE_SWEEP(64, 16, 62)
+NILE_SWEEP(2, 256, 0)
+NILE_SWEEP(8, 256, 6)
+NILE_SWEEP(16, 256, 14)
+NILE_SWEEP(64, 256, 62)
+
 // Only the pixel handles (ns per pixel): the pixel key, the cached sequence values and the
 // elements' shared parts, the per-pixel work the figures above amortise over 16 samples.
 template <class Sampler>

@@ -1,8 +1,10 @@
 // The Fig. 1 composite of bench/sampler_bench.cpp as a plain program, for counting instructions
 // (scripts/count-instructions): `fig1_parts PART PIXELS` renders PIXELS pixels of 16 samples of a
-// 64 x 64 image and takes, per sample, only PART: `handle` (the sample handle alone), `film`, one
-// subspace name, `index` (the composite index alone, the part of the handle the film reads), or `all` (the film and all eight subspaces, as the benchmark does). Counting two
-// pixel counts and subtracting cancels the start-up (spec tables, sequence tables).
+// 64 x 64 image and takes, per sample, only PART: `handle` (the sample handle alone), `film` (with
+// the index), one subspace name, `index` (the composite index alone), `all` (the film and all
+// eight subspaces, as the benchmark does) or `all_but_film` (the eight subspaces: `all` minus it
+// is what the film adds to a composite sample). Counting two pixel counts and subtracting cancels
+// the start-up (spec tables, sequence tables).
 #include "../fig1_spec.hpp"
 #include "nile/sampler/sampler.hpp"
 
@@ -20,8 +22,10 @@ void keep(const T& value) {
     asm volatile("" : : "g"(&value) : "memory");
 }
 
+// Not inlined, so that each part's loop compiles alone: inlined into main, every part's code would
+// depend on how many others main holds.
 template <class Take>
-void render(const fig1& s, long pixels, Take take) {
+[[gnu::noinline]] void render(const fig1& s, long pixels, Take take) {
     for (long p = 0; p < pixels; ++p) {
         const auto px = s.pixel(static_cast<std::uint32_t>(p % 64), static_cast<std::uint32_t>((p / 64) % 64));
         for (std::uint64_t i = 0; i < 16; ++i) take(px.sample(i));
@@ -37,7 +41,7 @@ void subspace(const fig1::sample_handle& smp) {
 
 int main(int argc, char** argv) {
     if (argc != 3) {
-        std::fprintf(stderr, "usage: fig1_parts handle|index|film|a|b|c|d|e|time|g|h|all PIXELS\n");
+        std::fprintf(stderr, "usage: fig1_parts handle|index|film|a|b|c|d|e|time|g|h|all|all_but_film PIXELS\n");
         return 2;
     }
     const std::string_view part = argv[1];
@@ -60,6 +64,11 @@ int main(int argc, char** argv) {
     else if (part == "all")
         render(s, pixels, [](const auto& smp) {
             keep(smp.film());
+            subspace<"a">(smp), subspace<"b">(smp), subspace<"c">(smp), subspace<"d">(smp);
+            subspace<"e">(smp), subspace<"time">(smp), subspace<"g">(smp), subspace<"h">(smp);
+        });
+    else if (part == "all_but_film")
+        render(s, pixels, [](const auto& smp) {
             subspace<"a">(smp), subspace<"b">(smp), subspace<"c">(smp), subspace<"d">(smp);
             subspace<"e">(smp), subspace<"time">(smp), subspace<"g">(smp), subspace<"h">(smp);
         });

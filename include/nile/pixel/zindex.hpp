@@ -79,10 +79,13 @@ public:
     /// The composite index n of sample s of the pixel. Samples past spp continue into later passes
     /// (fresh blocks, never a repeat); a pass beyond 64 bits is an error.
     std::uint64_t index(const pixel_key& key, std::uint64_t s) const {
-        check_sample(s);
-        if ((s >> log2_spp_) != 0) return scrambled(key.morton, s);
+        if ((s >> log2_spp_) != 0) { // pass 0 always fits: only later passes are checked
+            check_sample(s);
+            return scrambled(key.morton, s);
+        }
         const int below_top = log2_spp_ - scramble_.top_bits();
         const std::uint64_t top = ((key.pass0_top >> (4 * (s >> below_top))) & 15u) << below_top;
+        if (below_top == 0) return key.pass0_digits | top; // up to 16 spp the table holds every bit
         return key.pass0_digits | top | scramble_((key.morton << log2_spp_) | s, pass0_key_, 0, below_top);
     }
 
