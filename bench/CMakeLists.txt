@@ -1,8 +1,10 @@
-# Google Benchmark programs, one per layer (bench/<layer>_bench.cpp), and the plain program whose
+# Google Benchmark programs, one per layer (bench/<layer>_bench.cpp), and the plain programs whose
 # instructions scripts/count-instructions counts. The former switch themselves off when Google
 # Benchmark is not installed.
-add_executable(nile_fig1_parts instruction_count/fig1_parts.cpp)
-target_link_libraries(nile_fig1_parts PRIVATE nile::nile nile_warnings)
+foreach(program fig1_parts fig1_batch)
+  add_executable(nile_${program} instruction_count/${program}.cpp)
+  target_link_libraries(nile_${program} PRIVATE nile::nile nile_warnings)
+endforeach()
 
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)

@@ -3,6 +3,7 @@
 // sample of the Fig. 1 sampler (film plus eight elements). 64 x 64 pixels at 16 spp (and the
 // composite at 1920 x 1080 too), visited pixel by pixel as a renderer does.
 #include "fig1_spec.hpp"
+#include "pixels.hpp"
 #include "nile/load.hpp"
 #include "nile/sampler/sampler.hpp"
 #include "nile/sampler/sequential.hpp"
@@ -13,20 +14,10 @@
 
 namespace {
 
-constexpr std::uint32_t side = 64;
+using nile::bench::next_pixel;
+using nile::bench::side;
 
 #define NILE_ONE_ELEMENT_SPEC(element) "sampler one { spp 16; dim 0 = " element " as e; }"
-
-/// The image's pixels in scanline order, over and over: one per benchmark iteration.
-template <class Sampler>
-auto next_pixel(const Sampler& s) {
-    return [&s, width = std::uint64_t{s.frame().width}, pixels = std::uint64_t{s.frame().width} * s.frame().height,
-            pixel = std::uint64_t{0}]() mutable {
-        const auto px = s.pixel(static_cast<std::uint32_t>(pixel % width), static_cast<std::uint32_t>(pixel / width));
-        pixel = pixel + 1 == pixels ? 0 : pixel + 1;
-        return px;
-    };
-}
 
 template <class Sampler, class Get>
 void per_sample(benchmark::State& state, const Sampler& s, Get get) {
@@ -140,8 +131,6 @@ BENCHMARK(dynamic_fig1)->Name("dynamic/fig1_composite")->Args({side, side})->Arg
 // The cost per 2D request as a spec grows (D 2D requests per sample: the film and D - 1 `start`
 // subspaces, an array over SZ dimensions 0..D-2), at 16 and 256 spp: each iteration is one
 // pixel's samples, and items are 2D requests, so 1 / items_per_second is the time of one.
-#define NILE_SWEEP_SPEC(spp, last) "sampler sweep { spp " #spp "; dims 0.." #last " = start as s; }"
-
 template <nile::fixed_string Spec, std::uint64_t Spp, std::size_t Subspaces>
 void typed_sweep(benchmark::State& state) {
     const nile::sampler<Spec> s{nile::image{side, side}, 1};

@@ -4,7 +4,7 @@
 // the index), one subspace name, `index` (the composite index alone), `all` (the film and all
 // eight subspaces, as the benchmark does) or `all_but_film` (the eight subspaces: `all` minus it
 // is what the film adds to a composite sample). Counting two pixel counts and subtracting cancels
-// the start-up (spec tables, sequence tables).
+// the start-up (spec tables, sequence tables). fig1_batch.cpp counts the batch path.
 #include "../fig1_spec.hpp"
 #include "nile/sampler/sampler.hpp"
 

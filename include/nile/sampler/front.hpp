@@ -28,12 +28,15 @@
 #include "nile/sampler/subspace.hpp"
 #include "nile/spec/fixed_string.hpp"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 
 namespace nile {
 
@@ -43,6 +46,8 @@ template <class Sampler>
 class pixel_handle;
 template <class Sampler, class Pixel>
 class sample_handle;
+template <class Sampler>
+class sample_batch;
 
 namespace detail {
 
@@ -60,6 +65,15 @@ struct names_known_only_at_run_time {
     static_assert(Sampler::typed, "nile: get<\"name\">() needs a typed sampler (nile::sampler<spec>); a "
                                   "dynamic sampler's subspaces are named at run time: get(\"name\")");
     static constexpr bool reported = true;
+};
+
+/// Instantiated for each fill's output range: the assertion says what it must be.
+template <class Value, class Out>
+struct fill_output {
+    static_assert(std::is_convertible_v<Out&&, std::span<Value>>,
+                  "nile: fill<\"name\">'s out must be a contiguous range of the subspace's value type, what "
+                  "get<\"name\">() returns (e.g. a std::vector or std::span of it)");
+    static constexpr bool checked = true;
 };
 
 [[noreturn]] inline void throw_index_past_array(std::string_view name, std::size_t index, std::size_t count) {
@@ -95,6 +109,7 @@ private:
     friend pixel_handle<Impl>;
     template <class, class>
     friend class sample_handle;
+    friend sample_batch<Impl>;
 
     // What the handles ask of the sampler (the members listed above), through its front, which the
     // sampler lets in (templates, as the front is instantiated before the sampler is complete).
@@ -112,6 +127,10 @@ private:
     template <class Values>
     any_value evaluate(int binding, std::size_t element, const Values& values, const sample_position& at) const {
         return impl().evaluate(binding, element, values, at);
+    }
+    template <int Binding, class Values, class Value>
+    void fill(std::size_t element, const Values& values, std::span<const sample_position> at, Value* out) const {
+        impl().template fill<Binding>(element, values, at, out);
     }
 
     /// The subspace called `name`, checked to be an array (`indexed`) or not; the messages of a
@@ -138,14 +157,67 @@ public:
     /// Sample s of a temporary pixel handle, holding a copy of it.
     sample_handle<Sampler, pixel_handle> sample(std::uint64_t s) const&& { return {*this, position(s)}; }
 
+    /// Samples first .. first + count - 1 (count <= sample_batch::capacity) as one batch, which
+    /// refers to this pixel handle (which must outlive it); std::out_of_range where sample() would
+    /// throw for one of them, std::length_error for a count past the capacity.
+    sample_batch<Sampler> batch(std::uint64_t first, std::size_t count) const& { return {*this, first, count}; }
+    /// A batch of a temporary pixel handle would dangle: name the pixel handle first.
+    sample_batch<Sampler> batch(std::uint64_t first, std::size_t count) const&& = delete;
+
+    /// Samples first, first + 1, ... of the scalar subspace Name (typed samplers) into out, a
+    /// contiguous range of its value type: the batch path for one subspace, a batch at a time.
+    template <fixed_string Name, class Out>
+    void fill(std::uint64_t first, Out&& out) const {
+        constexpr subspace_location at = named_sample::template located<Name>();
+        if constexpr (at.found()) {
+            static_assert(!is_array(Sampler::ast.bindings[at.binding]),
+                          "nile: this subspace is an array: use fill<\"name\">(index, first, out)");
+            using value = decltype(std::declval<const named_sample&>().template get<Name>());
+            static_assert(detail::fill_output<value, Out>::checked);
+            for_each_batch(first, std::span<value>{out}, [](const auto& b, auto part) { b.template fill<Name>(part); });
+        }
+    }
+
+    /// Samples first, first + 1, ... of element `index` of the array subspace Name into out.
+    template <fixed_string Name, class Out>
+    void fill(std::size_t index, std::uint64_t first, Out&& out) const {
+        constexpr subspace_location at = named_sample::template located<Name>();
+        if constexpr (at.found()) {
+            static_assert(is_array(Sampler::ast.bindings[at.binding]),
+                          "nile: this subspace is not an array: use fill<\"name\">(first, out) without an index");
+            using value = decltype(std::declval<const named_sample&>().template get<Name>(index));
+            static_assert(detail::fill_output<value, Out>::checked);
+            for_each_batch(first, std::span<value>{out},
+                           [index](const auto& b, auto part) { b.template fill<Name>(index, part); });
+        }
+    }
+
+    /// The film positions of samples first, first + 1, ... into out.
+    void fill_film(std::uint64_t first, std::span<value2> out) const {
+        for_each_batch(first, out, [](const auto& b, auto part) { b.fill_film(part); });
+    }
+
 private:
     friend sampler_front<Sampler>;
     template <class, class>
     friend class sample_handle;
+    friend sample_batch<Sampler>;
 
     pixel_handle(const sampler_front<Sampler>& sampler, zindex::pixel_key key)
         : sampler_{&sampler}, key_{key}, film_key_{sampler.core_.first_pass_film_key(key)},
           values_{sampler.values_of(key)} {}
+
+    using named_sample = sample_handle<Sampler, const pixel_handle*>;
+
+    /// fill(batch, its part of out) for out's samples from `first`, a batch at a time.
+    template <class Value, class Fill>
+    void for_each_batch(std::uint64_t first, std::span<Value> out, Fill fill) const {
+        constexpr std::size_t most = sample_batch<Sampler>::capacity;
+        for (std::size_t done = 0; done < out.size(); done += most) {
+            const std::size_t n = out.size() - done < most ? out.size() - done : most;
+            fill(batch(first + done, n), out.subspan(done, n));
+        }
+    }
 
     sample_position position(std::uint64_t s) const { return sampler_->core_.position(key_, s); }
 
@@ -232,6 +304,7 @@ private:
     }
 
     friend pixel_handle<Sampler>;
+    friend sample_batch<Sampler>;
     static constexpr bool refers = std::is_pointer_v<Pixel>;
     static_assert(std::is_same_v<Pixel, const pixel_handle<Sampler>*> || std::is_same_v<Pixel, pixel_handle<Sampler>>);
 
@@ -247,6 +320,88 @@ private:
 
     Pixel pixel_;
     sample_position at_;
+};
+
+/// Consecutive samples of one pixel, their positions found once, whose subspaces and film fill
+/// callers' ranges: the batch path (DESIGN §7), bit for bit what each sample's get and film()
+/// give. Each fill runs the element's arithmetic in a loop the compiler vectorises across the
+/// samples, on the widest vector instructions the CPU has (sampler_core::fill,
+/// core/wide_loop.hpp). Refers to its pixel handle, which must outlive it.
+template <class Sampler>
+class sample_batch {
+public:
+    /// The most samples a batch holds: enough for the wide loop, 2 KiB of positions on the stack.
+    static constexpr std::size_t capacity = 64;
+
+    std::size_t size() const noexcept { return size_; }
+
+    /// The batch's samples of the scalar subspace Name (typed samplers) into out, a contiguous
+    /// range of size() values of its type; std::invalid_argument for another size.
+    template <fixed_string Name, class Out>
+    void fill(Out&& out) const {
+        constexpr subspace_location at = named_sample::template located<Name>();
+        if constexpr (at.found()) {
+            static_assert(!is_array(Sampler::ast.bindings[at.binding]),
+                          "nile: this subspace is an array: use fill<\"name\">(index, out)");
+            fill_binding<at.binding>(at.first, std::forward<Out>(out));
+        }
+    }
+
+    /// The batch's samples of element `index` of the array subspace Name into out;
+    /// std::out_of_range past the array's end.
+    template <fixed_string Name, class Out>
+    void fill(std::size_t index, Out&& out) const {
+        constexpr subspace_location at = named_sample::template located<Name>();
+        if constexpr (at.found()) {
+            static_assert(is_array(Sampler::ast.bindings[at.binding]),
+                          "nile: this subspace is not an array: use fill<\"name\">(out) without an index");
+            if (index >= at.count) detail::throw_index_past_array(Name.view(), index, at.count);
+            fill_binding<at.binding>(index, std::forward<Out>(out));
+        }
+    }
+
+    /// The batch's film positions into out (size() of them).
+    void fill_film(std::span<value2> out) const {
+        check_size(out.size());
+        front().core_.fill_film(positions(), pixel_->film_key_, out.data());
+    }
+
+private:
+    friend pixel_handle<Sampler>;
+    using named_sample = sample_handle<Sampler, const pixel_handle<Sampler>*>;
+
+    sample_batch(const pixel_handle<Sampler>& pixel, std::uint64_t first, std::size_t count)
+        : pixel_{&pixel}, size_{count} {
+        if (count > capacity)
+            throw std::length_error("nile: a batch holds at most " + std::to_string(capacity) + " samples, not " +
+                                    std::to_string(count));
+        if (count != 0 && count - 1 > ~std::uint64_t{0} - first)
+            throw std::out_of_range("nile: a batch of " + std::to_string(count) + " samples from sample " +
+                                    std::to_string(first) + " runs past sample 2^64 - 1");
+        for (std::size_t i = 0; i < count; ++i) at_[i] = pixel.position(first + i);
+    }
+
+    template <int Binding, class Out>
+    void fill_binding(std::size_t element, Out&& out) const {
+        using value = decltype(front().template evaluate<Binding>(element, pixel_->values_, at_[0]));
+        static_assert(detail::fill_output<value, Out>::checked);
+        const std::span<value> to{out};
+        check_size(to.size());
+        front().template fill<Binding>(element, pixel_->values_, positions(), to.data());
+    }
+
+    void check_size(std::size_t n) const {
+        if (n != size_)
+            throw std::invalid_argument("nile: fill's out holds " + std::to_string(n) + " values for a batch of " +
+                                        std::to_string(size_) + " samples");
+    }
+
+    std::span<const sample_position> positions() const noexcept { return {at_.data(), size_}; }
+    const sampler_front<Sampler>& front() const noexcept { return *pixel_->sampler_; }
+
+    const pixel_handle<Sampler>* pixel_;
+    std::size_t size_;
+    std::array<sample_position, capacity> at_; // the first size_ are the batch's
 };
 
 /// get<"name">(sample) as a free function, for use in templates.

@@ -19,6 +19,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <utility>
 
 namespace nile {
@@ -79,6 +80,13 @@ private:
         constexpr binding_facts f = facts[Binding];
         return this->core().template evaluate<f.pair>(detail::make_element<ast, ast.bindings[Binding].root, Binds...>(),
                                                       f.dimension(i), kept_seeds(f, seeds_[Binding]), v, at);
+    }
+
+    template <int Binding, class Value>
+    void fill(std::size_t i, const values& v, std::span<const sample_position> at, Value* out) const {
+        constexpr binding_facts f = facts[Binding];
+        this->core().template fill<f.pair>(detail::make_element<ast, ast.bindings[Binding].root, Binds...>(),
+                                           f.dimension(i), kept_seeds(f, seeds_[Binding]), v, at, out);
     }
 
     /// Binding `binding` chosen at run time (a get by entry or by a run-time name).

@@ -4,6 +4,7 @@
 
 #include "nile/core/bits.hpp"
 #include "nile/core/hash.hpp"
+#include "nile/core/wide_loop.hpp"
 #include "nile/element/element.hpp"
 #include "nile/pixel/film.hpp"
 #include "nile/pixel/zindex.hpp"
@@ -19,6 +20,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -152,9 +154,7 @@ public:
     /// first_pass_key.
     value2 film(const sample_position& at, std::uint64_t first_pass_key) const noexcept {
         const int m = zindex_.log2_spp();
-        const std::uint64_t key = at.first_pass ? first_pass_key : film_net_key(film_seed_, at.n >> m);
-        const film_fixed f = film_position(at.s & low_mask(m), m, key);
-        return to_value(fixed2{f.x, f.y});
+        return film_value(at.s, m, film_key(at, first_pass_key));
     }
 
     /// The seeds of the element at SZ dimension d, for a sampler to keep.
@@ -219,7 +219,79 @@ public:
         }
     }
 
+    /// The element at SZ dimension d (as evaluate) for the samples at `at` into out, bit for bit
+    /// what evaluate gives each: a chunk's inputs one sample at a time (the Z-index and the byte
+    /// tables are loads and branches), then the element over the chunk in a wide loop
+    /// (core/wide_loop.hpp), which the compiler vectorises.
+    template <bool Pair, class Element, std::size_t Capacity, class Value>
+    void fill(const Element& element, std::uint64_t d, const element_seeds* kept, const pixel_values<Capacity>& p,
+              std::span<const sample_position> at, Value* out) const {
+        const element_context c = context(d, kept);
+        for (std::size_t done = 0; done < at.size(); done += batch_chunk) {
+            const std::size_t count = at.size() - done < batch_chunk ? at.size() - done : batch_chunk;
+            std::array<element_inputs, batch_chunk> in;
+            for (std::size_t i = 0; i < count; ++i) in[i] = inputs_of<Pair>(element, d, c, p, at[done + i]);
+            Value* to = out + done;
+            wide_for(count, [&](std::size_t i) { to[i] = element_value<Pair>(element, in[i], c); });
+        }
+    }
+
+    /// What one sample of an element reads besides its context: the sequence value of its
+    /// dimension, a pair's of the next, a pixel_sharing element's shared part (packed).
+    struct element_inputs {
+        std::uint32_t v, w;
+        std::uint64_t shared;
+    };
+
+    /// The element's sample from its inputs (to_value'd): the part of evaluate that is arithmetic
+    /// alone, so fill runs it in a wide loop.
+    template <bool Pair, class Element>
+    static auto element_value(const Element& element, const element_inputs& in, const element_context& c) noexcept {
+        if constexpr (Pair) return to_value(element.sample(in.v, in.w, c));
+        else if constexpr (pixel_sharing<Element>)
+            return to_value(element.sample(in.v, c, unpack_shared<typename Element::shared_part>(in.shared)));
+        else return to_value(element.sample(in.v, c));
+    }
+
+    /// The film positions of the samples at `at` into out, as film gives each.
+    void fill_film(std::span<const sample_position> at, std::uint64_t first_pass_key, value2* out) const {
+        const int m = zindex_.log2_spp();
+        for (std::size_t done = 0; done < at.size(); done += batch_chunk) {
+            const std::size_t count = at.size() - done < batch_chunk ? at.size() - done : batch_chunk;
+            std::array<std::uint64_t, batch_chunk> net_key;
+            for (std::size_t i = 0; i < count; ++i) net_key[i] = film_key(at[done + i], first_pass_key);
+            value2* to = out + done;
+            const sample_position* from = at.data() + done;
+            wide_for(count, [&](std::size_t i) { to[i] = film_value(from[i].s, m, net_key[i]); });
+        }
+    }
+
 private:
+    template <bool Pair, class Element, std::size_t Capacity>
+    [[gnu::always_inline]] element_inputs inputs_of(const Element& element, std::uint64_t d, const element_context& c,
+                                                    const pixel_values<Capacity>& p,
+                                                    const sample_position& at) const noexcept {
+        element_inputs in{sequence_value(p, at, d), 0, 0};
+        if constexpr (Pair) in.w = sequence_value(p, at, d + 1);
+        else if constexpr (pixel_sharing<Element>)
+            in.shared = kept_in_pixel<Capacity>(at, d) ? p.shared(d) : pack_shared(element.shared(in.v, c));
+        return in;
+    }
+
+    /// The key of the film net of the sample at `at`'s pixel and pass.
+    std::uint64_t film_key(const sample_position& at, std::uint64_t first_pass_key) const noexcept {
+        return at.first_pass ? first_pass_key : film_net_key(film_seed_, at.n >> zindex_.log2_spp());
+    }
+
+    /// Sample s's film position in the net with this key, at spp = 2^m.
+    static value2 film_value(std::uint64_t s, int m, std::uint64_t net_key) noexcept {
+        const film_fixed f = film_position(s & low_mask(m), m, net_key);
+        return to_value(fixed2{f.x, f.y});
+    }
+
+    /// The samples a batch handles at a time: enough for the wide loop, small enough for the stack.
+    static constexpr std::size_t batch_chunk = 64;
+
     /// Whether the pixel's values hold dimension d for this sample: a cached dimension, in the
     /// pixel's first pass (later passes index other pixel parts).
     template <std::size_t Capacity>
