@@ -38,7 +38,7 @@ target_compile_options(nile_warnings INTERFACE
 
 add_subdirectory(dsl)
 include(dsl/python/python.cmake)
-add_subdirectory(tools) # data-table generators, built only by name
+add_subdirectory(tools) # data-table generators and measurements of the docs
 
 if(NILE_INSTALL)
   include(cmake/install.cmake)

@@ -72,6 +72,13 @@ if(NILE_BUILD_CLI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
 
+# The measurement program of docs/CHOOSING.md on a tiny configuration.
+if(TARGET nile_choosing)
+  add_test(NAME tools.choosing_smoke
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:nile_choosing> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/choosing
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/choosing_smoke.cmake)
+endif()
+
 # Projects that use nile as its users do: through its installed package and add_subdirectory.
 if(NILE_BUILD_CLI AND TARGET nile_runtime)
   add_subdirectory(consumer)

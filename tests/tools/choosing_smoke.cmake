@@ -1,0 +1,36 @@
+# nile_choosing (docs/CHOOSING.md) on 8 x 8 pixels, one seed, 4 to 256 spp, no plots: its CSV has
+# the header and one row per domain, integrand, sampler and spp, every error a positive number,
+# and on the smooth integrand start's per-pixel error at 256 spp is below the independent
+# baseline's (stratification must show; ten times below in the full run).
+set(out ${OUT})
+file(REMOVE_RECURSE ${out})
+execute_process(COMMAND ${PROGRAM} --out ${out} --pixels 8 --max-spp 256 --seeds 1 --no-plots
+  RESULT_VARIABLE code OUTPUT_VARIABLE tables ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "nile_choosing exited with ${code}:\n${err}")
+endif()
+file(STRINGS ${out}/choosing.csv lines)
+list(POP_FRONT lines header)
+if(NOT header STREQUAL "domain,integrand,sampler,spp,relative_rmse,block_relative_rmse")
+  message(FATAL_ERROR "unexpected header: ${header}")
+endif()
+# 12 samplers on the square, 3 on the triangle, 3 on the disc; 3 integrands; spp 4 .. 256.
+list(LENGTH lines rows)
+if(NOT rows EQUAL 378)
+  message(FATAL_ERROR "${rows} rows, expected (12 + 3 + 3) * 3 * 7 = 378")
+endif()
+set(number "[0-9.]+(e-?[0-9]+)?")
+foreach(line IN LISTS lines)
+  if(NOT line MATCHES "^(square|triangle|disc),(smooth|discontinuous|light),[^,]+,[0-9]+,${number},${number}$")
+    message(FATAL_ERROR "malformed row: ${line}")
+  endif()
+  if(line MATCHES "^square,smooth,(start|independent),256,([^,]+),")
+    set(${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+  endif()
+endforeach()
+if(NOT start OR NOT independent OR NOT start LESS independent)
+  message(FATAL_ERROR "square, smooth, 256 spp: start ${start}, not below independent ${independent}")
+endif()
+if(NOT tables MATCHES "\n\\| start \\| -?[0-9.]+ \\|")
+  message(FATAL_ERROR "the tables on stdout lack start's row:\n${tables}")
+endif()
