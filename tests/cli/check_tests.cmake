@@ -72,6 +72,11 @@ nile_cli_test(check.without_lint_is_silent EXIT 0
 nile_cli_test(check.lint_keeps_every_example_valid EXIT 0
   STDOUT "examples/specs/tutorial\\.nile: ok\n" STDERR "examples/specs/fig1\\.nile:18:3: warning: " LINES ${check_example_count}
   ARGS check --lint ${check_examples})
+# The recommended path-tracer spec (docs/CHOOSING.md) keeps its coupled subspaces off poor pairs:
+# not one warning.
+nile_cli_test(check.lint_path_tracer_is_silent EXIT 0
+  STDOUT "^examples/specs/path_tracer\\.nile: ok\n$" STDERR "^$"
+  ARGS check --lint examples/specs/path_tracer.nile)
 nile_cli_test(check.lint_keeps_errors EXIT 1
   STDOUT "^examples/specs/o2_pairs\\.nile: ok\n$"
   STDERR "tests/specs/invalid/bad_value\\.nile:3:7: error: bad value: spp is a power of two in \\[1, 1048576\\]\n"

@@ -132,6 +132,7 @@ TEST(SpecAgreement, TypedDynamicAndCliAgreeBitForBitOnEveryExampleSpec) {
     expect_agreement<examples::defaults>(examples::defaults_path);
     expect_agreement<examples::o2_pairs>(examples::o2_pairs_path);
     expect_agreement<examples::one_d_heavy>(examples::one_d_heavy_path);
+    expect_agreement<examples::path_tracer>(examples::path_tracer_path);
     expect_agreement<examples::bases>(examples::bases_path);
     expect_agreement<examples::second_band>(examples::second_band_path);
     expect_agreement<examples::sobol>(examples::sobol_path);
@@ -143,7 +144,7 @@ TEST(SpecAgreement, EveryExampleSpecIsCompared) {
     std::size_t specs = 0;
     for (const auto& file : std::filesystem::directory_iterator{std::filesystem::path{examples::fig1_path}.parent_path()})
         specs += file.path().extension() == ".nile";
-    EXPECT_EQ(specs, 9u);
+    EXPECT_EQ(specs, 10u);
 }
 
 } // namespace
