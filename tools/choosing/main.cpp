@@ -155,10 +155,11 @@ options parse(int argc, char** argv) {
 /// every spp measured when the run stops below 256.
 std::uint64_t fit_from(const options& o) { return o.max_spp >= 256 ? std::max<std::uint64_t>(64, o.min_spp) : o.min_spp; }
 
-/// The spp of the tables' columns: 16, 256 and the largest, those that were measured.
+/// The spp of the tables' columns, those of 16, 128, 256, 1024 and the largest that were measured:
+/// 128 is an odd power of two, where whitenet and jg differ from their neighbours.
 std::vector<std::uint64_t> table_spp(const options& o) {
     std::vector<std::uint64_t> out;
-    for (std::uint64_t s : {std::uint64_t{16}, std::uint64_t{256}, o.max_spp})
+    for (std::uint64_t s : {std::uint64_t{16}, std::uint64_t{128}, std::uint64_t{256}, std::uint64_t{1024}, o.max_spp})
         if (s >= o.min_spp && s <= o.max_spp && (out.empty() || out.back() != s)) out.push_back(s);
     return out;
 }
