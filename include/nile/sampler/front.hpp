@@ -1,6 +1,6 @@
 // The front both samplers share (DESIGN §7): the pixel and sample handles, every get with its
 // checks and messages, the film and the padded dimensions past the spec (padded.hpp), written
-// once. A sampler (the typed one, sampler.hpp, or the dynamic one, dynamic_sampler.hpp) derives
+// once; and the typed sampler's batch path (sample_batch: many samples of a subspace at once). A sampler (the typed one, sampler.hpp, or the dynamic one, dynamic_sampler.hpp) derives
 // from sampler_front<itself> and supplies only how to locate and evaluate a subspace:
 //
 //   static constexpr bool typed;                      // whether get<"name">() is offered
