@@ -85,7 +85,7 @@ inline dynamic_sampler spec_sampler(const dynamic_spec& spec, const std::string&
     if (const spec::error e = spp_override_error(spec.ast(), n))
         throw std::invalid_argument(std::string{names.spp} + " " + std::to_string(n) + " does not fit " + file + ":" +
                                     std::to_string(e.at.line) + ":" + std::to_string(e.at.column) + ": " +
-                                    std::string{spec::message(e.code)});
+                                    std::string{e.message()});
     return dynamic_sampler{spec, img, seed.value_or(defaults.seed), samples_per_pixel{n}};
 }
 

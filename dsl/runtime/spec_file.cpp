@@ -58,7 +58,7 @@ std::string source_and_caret(std::string_view source, std::size_t caret) {
 } // namespace
 
 std::string format_diagnostic(std::string_view file, std::string_view text, const spec::error& err) {
-    return format_diagnostic(file, text, err.at, spec::message(err.code));
+    return format_diagnostic(file, text, err.at, err.message());
 }
 
 std::string format_diagnostic(std::string_view file, std::string_view text, spec::location at,

@@ -104,6 +104,26 @@ parameter_site parameter_where(const spec::spec_ast& ast, Predicate is_it) {
     return {};
 }
 
+/// What a syntax error's statement was, where the parse got far enough to know it: " 'spp'" after
+/// "expected ';' after the setting", " of 'lens'" (or of its element, unnamed) after "... the
+/// binding". The statement is the last one the AST holds, unless the AST was full before it.
+std::string syntax_hint(const spec::spec_ast& ast) {
+    switch (ast.err.broken) {
+    case spec::rule::expected_semicolon_after_setting:
+        if (ast.setting_count == 0 || ast.setting_count == spec::capacity::settings) return "";
+        return " '" + std::string{ast.settings[ast.setting_count - 1].key.view()} + "'";
+    case spec::rule::expected_semicolon_after_binding: {
+        if (ast.binding_count == 0 || ast.binding_count == spec::capacity::bindings) return "";
+        const spec::binding& b = ast.bindings[ast.binding_count - 1];
+        if (b.named) return " of '" + std::string{b.subspace.view()} + "'";
+        if (b.root >= ast.element_count) return "";
+        return " of '" + std::string{ast.elements[b.root].kind.view()} + "'";
+    }
+    default:
+        return "";
+    }
+}
+
 /// The hint for ast.err, or "" when its position names nothing the registry describes.
 std::string hint(const spec::spec_ast& ast) {
     const spec::location at = ast.err.at;
@@ -140,6 +160,8 @@ std::string hint(const spec::spec_ast& ast) {
             return ": " + std::string{p->name} + " of " + std::string{site.owner->kind.view()} + " is " + allowed(*p);
         return "";
     }
+    case spec::errc::syntax_error:
+        return syntax_hint(ast);
     default:
         return "";
     }
@@ -148,7 +170,10 @@ std::string hint(const spec::spec_ast& ast) {
 } // namespace
 
 std::string describe_error(const spec::spec_ast& ast) {
-    return std::string{spec::message(ast.err.code)} + hint(ast);
+    const std::string h = hint(ast);
+    // A bad value's hint names the range itself, more exactly than the rule's words.
+    if (ast.err.code == spec::errc::bad_value && !h.empty()) return std::string{spec::message(ast.err.code)} + h;
+    return std::string{ast.err.message()} + h;
 }
 
 } // namespace nile::runtime

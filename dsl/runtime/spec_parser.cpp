@@ -1,6 +1,7 @@
 // The Spirit X3 grammar of the spec language (dsl/nile.ebnf). Semantic actions feed the shared
 // ast_builder in source order; an expectation point follows every token that commits to a rule,
-// so a syntax error lands on the first token that fits no rule, as in the constexpr parser.
+// so a syntax error lands on the first token that fits no rule, as in the constexpr parser, and
+// each point names what it expects (errors.hpp's rules) as the constexpr parser's does.
 #include "nile/runtime/spec_parser.hpp"
 
 #include "nile/element/catalogue_order.hpp"
@@ -30,6 +31,7 @@ struct parse_state {
     spec::lexeme first{};
     spec::lexeme second{};
     spec::location binding_at{};
+    spec::rule expected = spec::rule::expected_sampler; // of the expectation point last reached
 
     // Tokens arrive in text order, so each location continues from the last one: one pass over
     // the text in all rather than one from its start per token. An earlier offset (should a rule
@@ -56,6 +58,13 @@ struct nested_too_deep {};
 
 parse_state& state(const auto& ctx) { return x3::get<state_tag>(ctx).get(); }
 spec::lexeme token(const auto& ctx) { return state(ctx).lexeme_of(x3::_attr(ctx)); }
+
+/// `p`, an expectation point that expects `r`: it records r before trying p, so that when p fails
+/// (and the `>` before it throws) the last rule recorded is the one that failed.
+template <class Parser>
+auto need(spec::rule r, const Parser& p) {
+    return x3::eps[([r](auto& ctx) { state(ctx).expected = r; })] >> p;
+}
 
 // Tokens. A word is read by maximal munch and is a keyword only if it equals one, so keywords
 // match whole words (lexical.hpp).
@@ -101,12 +110,15 @@ const auto set_range = [](auto& ctx) {
 
 const x3::rule<struct setting_tag> setting = "setting";
 const auto setting_def = ident[([](auto& ctx) { state(ctx).key = x3::_attr(ctx); })] >
-                         value[([](auto& ctx) { state(ctx).build.add_setting(state(ctx).key, x3::_attr(ctx)); })] >
-                         ';';
+                         need(spec::rule::expected_setting_value,
+                              value[([](auto& ctx) { state(ctx).build.add_setting(state(ctx).key, x3::_attr(ctx)); })]) >
+                         need(spec::rule::expected_semicolon_after_setting, x3::lit(';'));
 
 const x3::rule<struct param_tag> param = "parameter";
-const auto param_def = ident[([](auto& ctx) { state(ctx).key = x3::_attr(ctx); })] > '=' >
-                       value[([](auto& ctx) { state(ctx).build.add_param(state(ctx).key, x3::_attr(ctx)); })];
+const auto param_def = ident[([](auto& ctx) { state(ctx).key = x3::_attr(ctx); })] >
+                       need(spec::rule::expected_equals_after_parameter, x3::lit('=')) >
+                       need(spec::rule::expected_parameter_value,
+                            value[([](auto& ctx) { state(ctx).build.add_param(state(ctx).key, x3::_attr(ctx)); })]);
 
 const x3::rule<struct element_tag> element = "element";
 const x3::rule<struct provider_tag> provider = "provider";
@@ -116,19 +128,28 @@ const auto element_def =
         parse_state& s = state(ctx);
         if (!s.build.open_element(x3::_attr(ctx), s.role)) throw nested_too_deep{};
     })] >
-    -('(' > param > *(',' > param) > ')') > -('{' > *provider > '}') >
+    -('(' > need(spec::rule::expected_parameter_name, param) >
+      *(',' > need(spec::rule::expected_parameter_name, param)) >
+      need(spec::rule::expected_comma_or_parenthesis, x3::lit(')'))) >
+    -('{' > *provider > need(spec::rule::expected_role, x3::lit('}'))) >
     x3::eps[([](auto& ctx) { state(ctx).build.close_element(); })];
 
-const auto provider_def = ident[([](auto& ctx) { state(ctx).role = x3::_attr(ctx); })] > '=' > element > ';';
+const auto provider_def = ident[([](auto& ctx) { state(ctx).role = x3::_attr(ctx); })] >
+                          need(spec::rule::expected_equals_after_role, x3::lit('=')) >
+                          need(spec::rule::expected_element_name, element) >
+                          need(spec::rule::expected_semicolon_after_provider, x3::lit(';'));
 
 // `dims` starts as dim and becomes dims_pair or dims_range at its separator.
-const auto target = x3::omit[(x3::raw[kw_dim][start_target(spec::target_kind::dim)] > digits[set_first]) |
-                    (x3::raw[kw_dims][start_target(spec::target_kind::dim)] > digits[set_first] >
-                     x3::omit[(x3::lit(',')[([](auto& ctx) { state(ctx).target = spec::target_kind::dims_pair; })] >
-                       digits[set_second]) |
-                      (x3::lit("..")[set_range] > digits[set_second])]) |
-                    (x3::raw[kw_pairs][start_target(spec::target_kind::pairs_range)] > digits[set_first] > ".." >
-                     digits[set_second])];
+const auto first_dimension = need(spec::rule::expected_dimension, digits[set_first]);
+const auto last_dimension = need(spec::rule::expected_last_dimension, digits[set_second]);
+const auto target = x3::omit[(x3::raw[kw_dim][start_target(spec::target_kind::dim)] > first_dimension) |
+                    (x3::raw[kw_dims][start_target(spec::target_kind::dim)] > first_dimension >
+                     need(spec::rule::expected_comma_or_range,
+                          x3::omit[(x3::lit(',')[([](auto& ctx) { state(ctx).target = spec::target_kind::dims_pair; })] >
+                                    last_dimension) |
+                                   (x3::lit("..")[set_range] > last_dimension)])) |
+                    (x3::raw[kw_pairs][start_target(spec::target_kind::pairs_range)] > first_dimension >
+                     need(spec::rule::expected_range_after_pairs, x3::lit("..")) > last_dimension)];
 
 const x3::rule<struct binding_tag> binding = "binding";
 const auto binding_def =
@@ -137,12 +158,19 @@ const auto binding_def =
         s.role = {};
         s.build.begin_binding(s.target, s.binding_at, s.first, s.second);
     })] >
-    '=' > element > -(kw_as > ident[([](auto& ctx) { state(ctx).build.subspace(x3::_attr(ctx)); })]) > ';';
+    need(spec::rule::expected_equals_after_dimensions, x3::lit('=')) >
+    need(spec::rule::expected_element_name, element) >
+    -(kw_as > need(spec::rule::expected_subspace_name,
+                   ident[([](auto& ctx) { state(ctx).build.subspace(x3::_attr(ctx)); })])) >
+    need(spec::rule::expected_semicolon_after_binding, x3::lit(';'));
 
 const x3::rule<struct spec_tag> spec_rule = "spec";
 const auto spec_rule_def = kw_sampler >
-                           ident[([](auto& ctx) { state(ctx).build.sampler(x3::_attr(ctx)); })] > '{' >
-                           *(setting | binding) > '}' > x3::eoi;
+                           need(spec::rule::expected_sampler_name,
+                                ident[([](auto& ctx) { state(ctx).build.sampler(x3::_attr(ctx)); })]) >
+                           need(spec::rule::expected_brace_after_sampler_name, x3::lit('{')) >
+                           *(setting | binding) > need(spec::rule::expected_statement, x3::lit('}')) >
+                           need(spec::rule::expected_end_after_sampler, x3::eoi);
 
 BOOST_SPIRIT_DEFINE(ident, value, setting, param, element, provider, binding, spec_rule)
 
@@ -165,7 +193,7 @@ spec::spec_ast parse_spec(std::string_view text) {
     }
     if (!ok) {
         // Since Boost 1.77 where() sits before the blanks that precede the offending token.
-        ast.err = {spec::errc::syntax_error, spec::locate(text, spec::skip_blank(text, failed_at))};
+        ast.err = {spec::errc::syntax_error, spec::locate(text, spec::skip_blank(text, failed_at)), st.expected};
         return ast;
     }
     ast.err = st.build.overflow();

@@ -9,9 +9,14 @@ nile_cli_test(check.all_examples EXIT 0
   STDOUT "examples/specs/tutorial\\.nile: ok\n" LINES ${check_example_count}
   ARGS check ${check_examples})
 nile_cli_test(check.syntax_error EXIT 1
-  STDERR "^tests/specs/invalid/syntax_error\\.nile:3:20: error: syntax error\n  dim 0 = start as ;\n                   \\^\n$"
+  STDERR "^tests/specs/invalid/syntax_error\\.nile:3:20: error: expected a subspace name after 'as'\n  dim 0 = start as ;\n                   \\^\n$"
  
   ARGS check tests/specs/invalid/syntax_error.nile)
+# A syntax error says what was expected after what: a missing ';' is reported at the next token,
+# naming the binding it should have ended.
+nile_cli_test(check.missing_semicolon_says_what_was_expected EXIT 1
+  STDERR "^tests/specs/invalid/syntax_error_missing_semicolon\\.nile:4:1: error: expected ';' after the binding of 'lens'\n}\n\\^\n$"
+  ARGS check tests/specs/invalid/syntax_error_missing_semicolon.nile)
 nile_cli_test(check.semantic_error EXIT 1
   STDERR "^tests/specs/invalid/unknown_element\\.nile:3:24: error: unknown element 'strat': did you mean 'start'\\? \\(elements: raw, start1, start, jg, cmj, bn, whitenet, triangle, disc, o2, sobol2\\)\n"
   ARGS check tests/specs/invalid/unknown_element.nile)
@@ -34,7 +39,7 @@ nile_cli_test(check.static_order_violation EXIT 1
   STDERR "^tests/specs/invalid/static_order_violation\\.nile:4:11: error: element violates static interval order\n  dim 1 = sobol2 as lens;\n          \\^\n$"
   ARGS check tests/specs/invalid/static_order_violation.nile)
 nile_cli_test(check.tab_and_crlf EXIT 1
-  STDERR "^tests/specs/invalid/syntax_error_crlf_tab\\.nile:3:19: error: syntax error\n\tdim 0 = start as\t;\n\t                \t\\^\n$"
+  STDERR "^tests/specs/invalid/syntax_error_crlf_tab\\.nile:3:19: error: expected a subspace name after 'as'\n\tdim 0 = start as\t;\n\t                \t\\^\n$"
   ARGS check tests/specs/invalid/syntax_error_crlf_tab.nile)
 # A UTF-8 byte order mark before the first line is skipped (it used to be a syntax error at 1:1).
 nile_cli_test(check.byte_order_mark EXIT 0
@@ -90,10 +95,10 @@ string(REPEAT " " 500000 spaces) # the line just under the 1 MiB a spec file hol
 file(WRITE ${diagnostics_dir}/long_line.nile "sampler long_line {${spaces}?${spaces}}\n")
 string(REPEAT " " 59 window) # CMake's regular expressions have no {n}
 nile_cli_test(check.long_line_is_cut_around_the_caret EXIT 1
-  STDERR "^[^\n]*/long_line\\.nile:1:500020: error: syntax error\n\\.\\.\\. ${window}\\?${window}\\.\\.\\.\n    ${window}\\^\n$"
+  STDERR "^[^\n]*/long_line\\.nile:1:500020: error: expected a setting, a binding \\(dim, dims, pairs\\) or '}'\n\\.\\.\\. ${window}\\?${window}\\.\\.\\.\n    ${window}\\^\n$"
   ARGS check ${diagnostics_dir}/long_line.nile)
 string(ASCII 1 127 255 binary)
 file(WRITE ${diagnostics_dir}/binary_bytes.nile "sampler binary_bytes {\n  spp ${binary};\n}\n")
 nile_cli_test(check.non_printable_bytes_are_escaped EXIT 1
-  STDERR "^[^\n]*/binary_bytes\\.nile:2:7: error: syntax error\n  spp \\\\x01\\\\x7f\\\\xff;\n      \\^\n$"
+  STDERR "^[^\n]*/binary_bytes\\.nile:2:7: error: expected a value \\(a number or a name\\) after the setting's name\n  spp \\\\x01\\\\x7f\\\\xff;\n      \\^\n$"
   ARGS check ${diagnostics_dir}/binary_bytes.nile)

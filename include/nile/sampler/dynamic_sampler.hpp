@@ -34,7 +34,7 @@ public:
     explicit dynamic_spec(const spec::spec_ast& ast) : ast_{std::make_shared<const spec::spec_ast>(ast)} {
         if (!ast.ok()) throw std::invalid_argument("nile: a dynamic sampler needs a valid spec");
         if (const spec::error e = spec::check<catalogue_order>(ast))
-            throw std::invalid_argument("nile: a dynamic sampler needs a valid spec: " + std::string{spec::message(e.code)} +
+            throw std::invalid_argument("nile: a dynamic sampler needs a valid spec: " + std::string{e.message()} +
                                         " (line " + std::to_string(e.at.line) + ", column " +
                                         std::to_string(e.at.column) + ")");
     }

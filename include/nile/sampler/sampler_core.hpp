@@ -228,7 +228,7 @@ private:
         (void)checked_log2_spp(spp);
         if (const spec::error e = spp_override_error<Rules>(ast, spp))
             throw std::invalid_argument("nile: spp " + std::to_string(spp) + " does not fit this spec: " +
-                                        std::string{spec::message(e.code)} + " (line " +
+                                        std::string{e.message()} + " (line " +
                                         std::to_string(e.at.line) + ", column " +
                                         std::to_string(e.at.column) + ")");
         return spp;

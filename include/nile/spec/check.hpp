@@ -58,6 +58,17 @@ namespace detail {
     return true;
 }
 
+/// The bad value's error at `at`: the rule says what a value of p must be.
+[[nodiscard]] constexpr error bad_value_of(const parameter_info& p, location at) noexcept {
+    switch (p.type) {
+    case value_type::power_of_two: return {errc::bad_value, at, rule::value_must_be_a_power_of_two};
+    case value_type::power_of_four: return {errc::bad_value, at, rule::value_must_be_a_power_of_four};
+    case value_type::choice: return {errc::bad_value, at, rule::value_must_be_one_of_the_choices};
+    case value_type::integer: break;
+    }
+    return {errc::bad_value, at, rule::value_must_be_an_integer_in_range};
+}
+
 /// The value a setting has in the spec, or null when it is not given.
 [[nodiscard]] constexpr const value* setting_value(const spec_ast& ast, std::string_view key) noexcept {
     for (std::size_t i = 0; i < ast.setting_count; ++i)
@@ -163,7 +174,7 @@ template <class Rules>
             if (ast.params[k].key == p.key)
                 return {errc::duplicate_parameter, p.at};
         if (!value_fits(*pi, p.val))
-            return {errc::bad_value, p.val.at};
+            return bad_value_of(*pi, p.val.at);
     }
     for (std::size_t j = index + 1; j < ast.element_count; ++j) {
         const element& child = ast.elements[j];
@@ -224,13 +235,13 @@ template <class Rules>
     const binding& b = ast.bindings[index];
     const bool has_second = b.target != target_kind::dim;
     if (b.first.overflow)
-        return {errc::bad_value, b.first.at};
+        return {errc::bad_value, b.first.at, rule::dimension_must_fit_64_bits};
     if (has_second && b.second.overflow)
-        return {errc::bad_value, b.second.at};
+        return {errc::bad_value, b.second.at, rule::dimension_must_fit_64_bits};
     const std::uint64_t lo = b.first.value;
     const std::uint64_t hi = has_second ? b.second.value : lo;
     if (hi < lo)
-        return {errc::bad_value, b.second.at};
+        return {errc::bad_value, b.second.at, rule::last_dimension_must_not_be_below_the_first};
     if (hi >= ctx.sequence->dimensions)
         return {errc::dimension_out_of_range, b.at};
     const bool any_pair = ctx.sequence->every_aligned_pair;
@@ -291,7 +302,7 @@ template <class StaticOrder = static_order_unchecked>
             if (ast.settings[k].key == s.key)
                 return {errc::duplicate_setting, s.at};
         if (!detail::value_fits(*info, s.val))
-            return {errc::bad_value, s.val.at};
+            return detail::bad_value_of(*info, s.val.at);
     }
     check_context ctx;
     if (const value* v = detail::setting_value(ast, "sequence"))

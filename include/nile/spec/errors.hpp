@@ -55,6 +55,88 @@ enum class errc { // int: clang prints a char-typed code as a character in stati
     return "unknown error";
 }
 
+// X(code, rule, message): the rules an error of one code can break, where the code alone would
+// leave the reader to guess which (each syntax error says what was expected where; each bad value
+// what the value must be). The compile-time diagnostic is a type named after the rule
+// (diagnose.hpp), the run-time one starts with its message. Every other error breaks the one rule
+// its code names.
+#define NILE_SPEC_RULES(X)                                                                         \
+    X(syntax_error, expected_sampler, "expected 'sampler' and the sampler's name at the start of "   \
+                                      "the spec")                                                  \
+    X(syntax_error, expected_sampler_name, "expected the sampler's name after 'sampler'")          \
+    X(syntax_error, expected_brace_after_sampler_name, "expected '{' after the sampler's name")    \
+    X(syntax_error, expected_statement, "expected a setting, a binding (dim, dims, pairs) or '}'") \
+    X(syntax_error, expected_end_after_sampler, "expected the end of the spec after the sampler's " \
+                                                "'}'")                                             \
+    X(syntax_error, expected_setting_value, "expected a value (a number or a name) after the "      \
+                                            "setting's name")                                      \
+    X(syntax_error, expected_semicolon_after_setting, "expected ';' after the setting")            \
+    X(syntax_error, expected_dimension, "expected a dimension number after 'dim', 'dims' or "       \
+                                        "'pairs'")                                                 \
+    X(syntax_error, expected_comma_or_range, "expected ',' or '..' after the first dimension of "   \
+                                             "'dims'")                                             \
+    X(syntax_error, expected_range_after_pairs, "expected '..' after the first dimension of "       \
+                                                "'pairs'")                                         \
+    X(syntax_error, expected_last_dimension, "expected a dimension number after ',' or '..'")      \
+    X(syntax_error, expected_equals_after_dimensions, "expected '=' after the binding's "            \
+                                                      "dimensions")                                \
+    X(syntax_error, expected_element_name, "expected an element name after '='")                   \
+    X(syntax_error, expected_subspace_name, "expected a subspace name after 'as'")                 \
+    X(syntax_error, expected_semicolon_after_binding, "expected ';' after the binding")            \
+    X(syntax_error, expected_parameter_name, "expected a parameter name after '(' or ','")         \
+    X(syntax_error, expected_equals_after_parameter, "expected '=' after the parameter's name")    \
+    X(syntax_error, expected_parameter_value, "expected a value (a number or a name) after the "    \
+                                              "parameter's '='")                                   \
+    X(syntax_error, expected_comma_or_parenthesis, "expected ',' or ')' after the parameter's "     \
+                                                   "value")                                        \
+    X(syntax_error, expected_role, "expected a provider role (order, sequence, jitter) or '}' in "  \
+                                   "the element's braces")                                         \
+    X(syntax_error, expected_equals_after_role, "expected '=' after the provider's role")          \
+    X(syntax_error, expected_semicolon_after_provider, "expected ';' after the provider")          \
+    X(bad_value, value_must_be_a_power_of_two, "bad value: it must be a power of two in the "       \
+                                               "setting's or parameter's range")                   \
+    X(bad_value, value_must_be_a_power_of_four, "bad value: it must be a power of four in the "     \
+                                                "parameter's range")                               \
+    X(bad_value, value_must_be_an_integer_in_range, "bad value: it must be an integer in the "      \
+                                                    "setting's or parameter's range")              \
+    X(bad_value, value_must_be_one_of_the_choices, "bad value: it must be one of the setting's or " \
+                                                   "parameter's choices")                          \
+    X(bad_value, dimension_must_fit_64_bits, "bad value: a dimension number larger than 64 bits "   \
+                                             "hold")                                               \
+    X(bad_value, last_dimension_must_not_be_below_the_first, "bad value: the range's last "         \
+                                                             "dimension is below its first")
+
+enum class rule {
+    none, // the one rule of the error's code
+#define NILE_SPEC_RULE_ENUM(code, name, text) name,
+    NILE_SPEC_RULES(NILE_SPEC_RULE_ENUM)
+#undef NILE_SPEC_RULE_ENUM
+};
+
+/// The code whose rule it is (errc::none for rule::none).
+[[nodiscard]] constexpr errc code_of(rule r) noexcept {
+    switch (r) {
+    case rule::none: return errc::none;
+#define NILE_SPEC_RULE_CODE(code, name, text)                                                      \
+    case rule::name: return errc::code;
+        NILE_SPEC_RULES(NILE_SPEC_RULE_CODE)
+#undef NILE_SPEC_RULE_CODE
+    }
+    return errc::none;
+}
+
+/// The human message of a rule ("" for rule::none).
+[[nodiscard]] constexpr std::string_view message(rule r) noexcept {
+    switch (r) {
+    case rule::none: return "";
+#define NILE_SPEC_RULE_MESSAGE(code, name, text)                                                   \
+    case rule::name: return text;
+        NILE_SPEC_RULES(NILE_SPEC_RULE_MESSAGE)
+#undef NILE_SPEC_RULE_MESSAGE
+    }
+    return "";
+}
+
 /// The identifier of an error code ("unknown_element"), as tests and spec files name it.
 [[nodiscard]] constexpr std::string_view code_name(errc code) noexcept {
     switch (code) {
@@ -78,6 +160,12 @@ struct location {
 struct error {
     errc code = errc::none;
     location at{};
+    rule broken = rule::none; // which of its code's rules, where the code has several
+
+    /// The rule's message, else the code's.
+    [[nodiscard]] constexpr std::string_view message() const noexcept {
+        return broken != rule::none ? spec::message(broken) : spec::message(code);
+    }
 
     constexpr explicit operator bool() const noexcept { return code != errc::none; }
     friend constexpr bool operator==(const error&, const error&) = default;

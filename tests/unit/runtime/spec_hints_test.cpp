@@ -56,9 +56,19 @@ TEST(SpecHints, BadValuesSayWhatIsAllowed) {
     EXPECT_EQ(message_of("sampler s { dim 0 = disc(base = jg) as a; }"), "bad value: base of disc is one of start, cmj");
 }
 
+// A syntax error says what was expected after what; a missing ';' names the statement it ends.
+TEST(SpecHints, SyntaxErrorsSayWhatWasExpected) {
+    EXPECT_EQ(message_of("sampler s { dim 0 = start as ; }"), "expected a subspace name after 'as'");
+    EXPECT_EQ(message_of("sampler s { dim 0 = start as lens\n}"), "expected ';' after the binding of 'lens'");
+    EXPECT_EQ(message_of("sampler s { dims 2..3 = start\n}"), "expected ';' after the binding of 'start'");
+    EXPECT_EQ(message_of("sampler s { spp 16 dim 0 = start; }"), "expected ';' after the setting 'spp'");
+    EXPECT_EQ(message_of("sampler s { dim 0 = ; }"), "expected an element name after '='");
+    EXPECT_EQ(message_of("sampler s { dim 0 = jg { order = start }; }"), "expected ';' after the provider");
+    EXPECT_EQ(message_of("sampler s {"), "expected a setting, a binding (dim, dims, pairs) or '}'");
+}
+
 TEST(SpecHints, OtherErrorsKeepTheirMessage) {
     EXPECT_EQ(message_of("sampler s { dim 0 = start as a; dim 0 = start as b; }"), "a dimension is bound twice");
-    EXPECT_EQ(message_of("sampler s { dim 0 = start as ; }"), "syntax error");
 }
 
 } // namespace

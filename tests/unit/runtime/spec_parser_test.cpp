@@ -125,13 +125,24 @@ TEST(SpecParsers, AgreeOnAwkwardInputs) {
         "sampler s {\r\n  dim 0 = start\r\n}",
         "sampler s { dim 1 = a_very_long_element_name_beyond_32_chars; }",
         "sampler s { dim 1 = a_very_long_element_name_beyond_32_chars; ; }",
+        // One input per syntax rule not reached above: both parsers name the same rule.
+        "sampler s { dim x = start; }",
+        "sampler s { pairs 0.. = o2; }",
+        "sampler s { dim 0 start; }",
+        "sampler s { dim 0 = start as lens\n}",
+        "sampler s { dim 0 = bn(a 1); }",
+        "sampler s { dim 0 = bn(a = ); }",
+        "sampler s { dim 0 = jg { ; }; }",
+        "sampler s { dim 0 = jg { order = ; }; }",
+        "sampler s { spp 16 dim 0 = start; }",
     };
     for (const std::string& c : cases) {
         const spec_ast x3 = nile::runtime::parse_spec(c);
         const spec_ast ce = parse_checked(c);
         EXPECT_TRUE(x3 == ce) << '"' << c << "\": x3 " << code_name(x3.err.code) << ' ' << x3.err.at.line << ':'
-                              << x3.err.at.column << ", constexpr " << code_name(ce.err.code) << ' ' << ce.err.at.line
-                              << ':' << ce.err.at.column;
+                              << x3.err.at.column << " (" << x3.err.message() << "), constexpr "
+                              << code_name(ce.err.code) << ' ' << ce.err.at.line << ':' << ce.err.at.column << " ("
+                              << ce.err.message() << ')';
     }
 }
 

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -85,6 +86,24 @@ TEST(Check, EachErrorKindAtItsToken) {
         const error e = first_error(with(c.body));
         EXPECT_EQ(code_name(e.code), code_name(c.code)) << c.body;
         EXPECT_EQ(e.at, c.at) << c.body;
+    }
+}
+
+// A bad value says what the value must be, by the setting's or parameter's type.
+TEST(Check, ABadValueNamesTheRuleItBreaks) {
+    const std::pair<const char*, rule> cases[] = {
+        {"spp 24;", rule::value_must_be_a_power_of_two},
+        {"spp sz;", rule::value_must_be_a_power_of_two},
+        {"dim 0 = bn(resolution = 8);", rule::value_must_be_a_power_of_four},
+        {"seed 18446744073709551616;", rule::value_must_be_an_integer_in_range},
+        {"sequence halton;", rule::value_must_be_one_of_the_choices},
+        {"dim 99999999999999999999 = start;", rule::dimension_must_fit_64_bits},
+        {"dims 5..3 = start;", rule::last_dimension_must_not_be_below_the_first},
+    };
+    for (const auto& [body, broken] : cases) {
+        const error e = first_error(with(body));
+        EXPECT_EQ(e.code, errc::bad_value) << body;
+        EXPECT_EQ(e.broken, broken) << body << ": " << e.message();
     }
 }
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
 
 namespace {
@@ -62,35 +63,56 @@ TEST(Parser, BuildsTheAstInSourceOrder) {
 struct syntax_case {
     const char* text;
     location at;
+    rule expected;
 };
 
-TEST(Parser, SyntaxErrorsLandOnTheFirstTokenThatFitsNoRule) {
+// Each syntax error names what was expected there; every rule of errc::syntax_error is reached.
+TEST(Parser, SyntaxErrorsLandOnTheFirstTokenThatFitsNoRuleAndSayWhatWasExpected) {
     const syntax_case cases[] = {
-        {"", {1, 1}},
-        {"  # nothing\n", {2, 1}},
-        {"sampler", {1, 8}},
-        {"sampler s", {1, 10}},
-        {"sampler s {", {1, 12}},
-        {"sampler s { dim0 = start; }", {1, 18}},    // dim0 is a setting name
-        {"sampler s { as 1; }", {1, 13}},            // a keyword cannot start a statement
-        {"sampler s { dims 1.2 = o2; }", {1, 19}},   // '.' alone is no token
-        {"sampler s { dims 1 2 = o2; }", {1, 20}},   // ',' or '..' expected
-        {"sampler s { pairs 0, 1 = o2; }", {1, 20}}, // pairs takes a range only
-        {"sampler s { dim 0 = ; }", {1, 21}},
-        {"sampler s { dim 0 = bn(); }", {1, 24}},
-        {"sampler s { dim 0 = bn(a = 1,); }", {1, 30}},
-        {"sampler s { dim 0 = jg { order start; }; }", {1, 32}},
-        {"sampler s { dim 0 = jg { order = start }; }", {1, 40}},
-        {"sampler s { spp dim; }", {1, 17}},
-        {"sampler s { spp 16 }", {1, 20}},
-        {"sampler s { } x", {1, 15}},
-        {"sampler s { spp 16; }\n}", {2, 1}},
-        {"sampler s { spp \x80; }", {1, 17}},
+        {"", {1, 1}, rule::expected_sampler},
+        {"  # nothing\n", {2, 1}, rule::expected_sampler},
+        {"sampler", {1, 8}, rule::expected_sampler_name},
+        {"sampler dim {}", {1, 9}, rule::expected_sampler_name},
+        {"sampler s", {1, 10}, rule::expected_brace_after_sampler_name},
+        {"sampler s {", {1, 12}, rule::expected_statement},
+        {"sampler s { dim0 = start; }", {1, 18}, rule::expected_setting_value}, // dim0 is a setting name
+        {"sampler s { as 1; }", {1, 13}, rule::expected_statement}, // a keyword cannot start a statement
+        {"sampler s { dim x = start; }", {1, 17}, rule::expected_dimension},
+        {"sampler s { dims 1.2 = o2; }", {1, 19}, rule::expected_comma_or_range}, // '.' alone is no token
+        {"sampler s { dims 1 2 = o2; }", {1, 20}, rule::expected_comma_or_range},
+        {"sampler s { dims 0, = o2; }", {1, 21}, rule::expected_last_dimension},
+        {"sampler s { pairs 0, 1 = o2; }", {1, 20}, rule::expected_range_after_pairs}, // a range only
+        {"sampler s { pairs 0.. = o2; }", {1, 23}, rule::expected_last_dimension},
+        {"sampler s { dim 0 start; }", {1, 19}, rule::expected_equals_after_dimensions},
+        {"sampler s { dim 0 = ; }", {1, 21}, rule::expected_element_name},
+        {"sampler s { dim 0 = start as ; }", {1, 30}, rule::expected_subspace_name},
+        {"sampler s { dim 0 = start as lens }", {1, 35}, rule::expected_semicolon_after_binding},
+        {"sampler s { dim 0 = start\n}", {2, 1}, rule::expected_semicolon_after_binding},
+        {"sampler s { dim 0 = bn(); }", {1, 24}, rule::expected_parameter_name},
+        {"sampler s { dim 0 = bn(a = 1,); }", {1, 30}, rule::expected_parameter_name},
+        {"sampler s { dim 0 = bn(a 1); }", {1, 26}, rule::expected_equals_after_parameter},
+        {"sampler s { dim 0 = bn(a = ); }", {1, 28}, rule::expected_parameter_value},
+        {"sampler s { dim 0 = bn(a = 1 b = 2); }", {1, 30}, rule::expected_comma_or_parenthesis},
+        {"sampler s { dim 0 = jg { ; }; }", {1, 26}, rule::expected_role},
+        {"sampler s { dim 0 = jg { order start; }; }", {1, 32}, rule::expected_equals_after_role},
+        {"sampler s { dim 0 = jg { order = ; }; }", {1, 34}, rule::expected_element_name},
+        {"sampler s { dim 0 = jg { order = start }; }", {1, 40}, rule::expected_semicolon_after_provider},
+        {"sampler s { spp dim; }", {1, 17}, rule::expected_setting_value},
+        {"sampler s { spp 16 }", {1, 20}, rule::expected_semicolon_after_setting},
+        {"sampler s { } x", {1, 15}, rule::expected_end_after_sampler},
+        {"sampler s { spp 16; }\n}", {2, 1}, rule::expected_end_after_sampler},
+        {"sampler s { spp \x80; }", {1, 17}, rule::expected_setting_value},
     };
+    std::set<rule> reached;
     for (const auto& c : cases) {
         const spec_ast ast = parse_syntax(c.text);
-        EXPECT_EQ(ast.err.code, errc::syntax_error) << c.text;
-        EXPECT_EQ(ast.err.at, c.at) << c.text;
+        EXPECT_EQ(ast.err, (error{errc::syntax_error, c.at, c.expected})) << c.text << ": " << ast.err.message();
+        reached.insert(ast.err.broken);
+    }
+    for (int r = 1; code_of(static_cast<rule>(r)) != errc::none; ++r) {
+        if (code_of(static_cast<rule>(r)) == errc::syntax_error) {
+            EXPECT_TRUE(reached.count(static_cast<rule>(r))) << message(static_cast<rule>(r));
+        }
     }
 }
 
@@ -110,7 +132,7 @@ TEST(Parser, CapacityErrorsLandOnTheTokenThatDoesNotFit) {
 
 TEST(Parser, ASyntaxErrorAfterACapacityOverflowWins) {
     const std::string long_name(capacity::name_length + 1, 'x');
-    EXPECT_EQ(parse_syntax("sampler " + long_name + " { ; }").err, (error{errc::syntax_error, {1, 45}}));
+    EXPECT_EQ(parse_syntax("sampler " + long_name + " { ; }").err, (error{errc::syntax_error, {1, 45}, rule::expected_statement}));
 }
 
 TEST(Parser, IntegerOverflowIsKeptForTheChecks) {
@@ -118,7 +140,7 @@ TEST(Parser, IntegerOverflowIsKeptForTheChecks) {
     ASSERT_TRUE(ast.ok());
     EXPECT_TRUE(ast.settings[0].val.integer.overflow);
     EXPECT_EQ(parse(std::string_view("sampler s { seed 99999999999999999999; }")).err,
-              (error{errc::bad_value, {1, 18}}));
+              (error{errc::bad_value, {1, 18}, rule::value_must_be_an_integer_in_range}));
 }
 
 } // namespace

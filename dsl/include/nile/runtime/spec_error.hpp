@@ -17,7 +17,7 @@ public:
     /// one line after "error: " (the error code's message when not given).
     spec_error(std::string file, spec::error err, const std::string& diagnostic, std::string message = {})
         : std::runtime_error(diagnostic), file_(std::move(file)), error_(err),
-          message_(message.empty() ? std::string{spec::message(err.code)} : std::move(message)) {}
+          message_(message.empty() ? std::string{err.message()} : std::move(message)) {}
 
     [[nodiscard]] const std::string& file() const noexcept { return file_; }
     [[nodiscard]] std::uint32_t line() const noexcept { return error_.at.line; }
