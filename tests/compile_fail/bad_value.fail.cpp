@@ -1,5 +1,5 @@
-// NILE_EXPECT: spec_error_at<nile::spec::errc::bad_value, 2, 7>
-// A spec with an spp that is not a power of two must not compile; the static assertion names the error and its position.
+// NILE_EXPECT: nile::spec::value_must_be_a_power_of_two_at<2, 7>.*NILE spec: bad value: it must be a power of two|NILE spec: bad value: it must be a power of two.*nile::spec::value_must_be_a_power_of_two_at<2, 7>
+// A spec with an spp that is not a power of two must not compile; the static assertion, in a type named after the rule, states the rule and its position.
 #include "nile/spec/diagnose.hpp"
 
 #ifdef NILE_COMPILE_FAIL_CONTROL

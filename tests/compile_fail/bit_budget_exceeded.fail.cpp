@@ -1,5 +1,5 @@
-// NILE_EXPECT: spec_error_at<nile::spec::errc::bit_budget_exceeded, 3, 3>
-// A spec with more order and design digits than CMJ has must not compile; the static assertion names the error and its position.
+// NILE_EXPECT: nile::spec::bit_budget_exceeded_at<3, 3>.*NILE spec: bit budget exceeded|NILE spec: bit budget exceeded.*nile::spec::bit_budget_exceeded_at<3, 3>
+// A spec with more order and design digits than CMJ has must not compile; the static assertion, in a type named after the rule, states the rule and its position.
 #include "nile/spec/diagnose.hpp"
 
 #ifdef NILE_COMPILE_FAIL_CONTROL

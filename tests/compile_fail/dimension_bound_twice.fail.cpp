@@ -1,5 +1,5 @@
-// NILE_EXPECT: spec_error_at<nile::spec::errc::dimension_bound_twice, 3, 3>
-// A spec with a dimension bound twice must not compile; the static assertion names the error and its position.
+// NILE_EXPECT: nile::spec::dimension_bound_twice_at<3, 3>.*NILE spec: a dimension is bound twice|NILE spec: a dimension is bound twice.*nile::spec::dimension_bound_twice_at<3, 3>
+// A spec with a dimension bound twice must not compile; the static assertion, in a type named after the rule, states the rule and its position.
 #include "nile/spec/diagnose.hpp"
 
 #ifdef NILE_COMPILE_FAIL_CONTROL

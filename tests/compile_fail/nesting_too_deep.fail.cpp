@@ -1,4 +1,4 @@
-// NILE_EXPECT: spec_error_at<nile::spec::errc::capacity_exceeded, 2, 219>
+// NILE_EXPECT: nile::spec::capacity_exceeded_at<2, 219>.*NILE spec: spec larger than the parser.s capacity|NILE spec: spec larger than the parser.s capacity.*nile::spec::capacity_exceeded_at<2, 219>
 // Elements nest at most 16 levels (capacity::nesting): the constexpr parser stops at the 17th,
 // a capacity error at its name, rather than recurse on (past the compiler's constexpr depth).
 #include "nile/spec/diagnose.hpp"

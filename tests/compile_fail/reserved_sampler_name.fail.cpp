@@ -1,4 +1,4 @@
-// NILE_EXPECT: spec_error_at<nile::spec::errc::reserved_sampler_name, 1, 9>
+// NILE_EXPECT: nile::spec::reserved_sampler_name_at<1, 9>.*NILE spec: sampler name is a C\+\+ macro or reserved identifier|NILE spec: sampler name is a C\+\+ macro or reserved identifier.*nile::spec::reserved_sampler_name_at<1, 9>
 // A sampler named like a macro (here `linux`, which gcc and clang predefine under -std=gnu++20)
 // must not compile, as `nile compile` refuses it: its header would not compile.
 #include "nile/spec/diagnose.hpp"

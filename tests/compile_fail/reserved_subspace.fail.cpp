@@ -1,5 +1,5 @@
-// NILE_EXPECT: spec_error_at<nile::spec::errc::reserved_subspace, 2, 20>
-// A spec with the reserved subspace name film must not compile; the static assertion names the error and its position.
+// NILE_EXPECT: nile::spec::reserved_subspace_at<2, 20>.*NILE spec: subspace name is reserved|NILE spec: subspace name is reserved.*nile::spec::reserved_subspace_at<2, 20>
+// A spec with the reserved subspace name film must not compile; the static assertion, in a type named after the rule, states the rule and its position.
 #include "nile/spec/diagnose.hpp"
 
 #ifdef NILE_COMPILE_FAIL_CONTROL

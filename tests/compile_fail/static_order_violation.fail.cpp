@@ -1,4 +1,4 @@
-// NILE_EXPECT: spec_error_at<nile::spec::errc::static_order_violation, 2, 11>
+// NILE_EXPECT: nile::spec::static_order_violation_at<2, 11>.*NILE spec: element violates static interval order|NILE spec: element violates static interval order.*nile::spec::static_order_violation_at<2, 11>
 // A C++ spec that binds sobol2 must not compile once the catalogue's static-order hook checks it.
 #include "nile/element/catalogue_order.hpp"
 #include "nile/spec/diagnose.hpp"

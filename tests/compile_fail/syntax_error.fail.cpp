@@ -1,5 +1,5 @@
-// NILE_EXPECT: spec_error_at<nile::spec::errc::syntax_error, 2, 19>
-// A spec with a missing subspace name after as must not compile; the static assertion names the error and its position.
+// NILE_EXPECT: nile::spec::expected_subspace_name_at<2, 19>.*NILE spec: expected a subspace name after .as.|NILE spec: expected a subspace name after .as..*nile::spec::expected_subspace_name_at<2, 19>
+// A spec with a missing subspace name after as must not compile; the static assertion, in a type named after the rule, states the rule and its position.
 #include "nile/spec/diagnose.hpp"
 
 #ifdef NILE_COMPILE_FAIL_CONTROL

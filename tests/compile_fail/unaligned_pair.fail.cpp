@@ -1,5 +1,5 @@
-// NILE_EXPECT: spec_error_at<nile::spec::errc::unaligned_pair, 2, 3>
-// A spec with an O2 pair on unaligned dimensions must not compile; the static assertion names the error and its position.
+// NILE_EXPECT: nile::spec::unaligned_pair_at<2, 3>.*NILE spec: not an aligned pair of dimensions|NILE spec: not an aligned pair of dimensions.*nile::spec::unaligned_pair_at<2, 3>
+// A spec with an O2 pair on unaligned dimensions must not compile; the static assertion, in a type named after the rule, states the rule and its position.
 #include "nile/spec/diagnose.hpp"
 
 #ifdef NILE_COMPILE_FAIL_CONTROL

@@ -1,5 +1,5 @@
-// NILE_EXPECT: spec_error_at<nile::spec::errc::unknown_element, 2, 11>
-// A spec with a misspelt element must not compile; the static assertion names the error and its position.
+// NILE_EXPECT: nile::spec::unknown_element_at<2, 11>.*NILE spec: unknown element|NILE spec: unknown element.*nile::spec::unknown_element_at<2, 11>
+// A spec with a misspelt element must not compile; the static assertion, in a type named after the rule, states the rule and its position.
 #include "nile/spec/diagnose.hpp"
 
 #ifdef NILE_COMPILE_FAIL_CONTROL

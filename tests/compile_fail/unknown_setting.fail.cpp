@@ -1,5 +1,5 @@
-// NILE_EXPECT: spec_error_at<nile::spec::errc::unknown_setting, 2, 3>
-// A spec with an unknown setting must not compile; the static assertion names the error and its position.
+// NILE_EXPECT: nile::spec::unknown_setting_at<2, 3>.*NILE spec: unknown setting|NILE spec: unknown setting.*nile::spec::unknown_setting_at<2, 3>
+// A spec with an unknown setting must not compile; the static assertion, in a type named after the rule, states the rule and its position.
 #include "nile/spec/diagnose.hpp"
 
 #ifdef NILE_COMPILE_FAIL_CONTROL
