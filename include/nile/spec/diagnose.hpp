@@ -22,37 +22,49 @@ namespace nile::spec {
 template <std::uint32_t Line, std::uint32_t Column>
 inline constexpr bool at_line_and_column = false;
 
-// One type per error code and one per rule of errors.hpp; instantiating one fails its assertion.
-#define NILE_SPEC_ERROR_TYPE(name, text)                                                           \
+// One type per rule of errors.hpp and one per error code; instantiating one fails its assertion.
+#define NILE_SPEC_RULE_TYPE(code, name, text)                                                      \
     template <std::uint32_t Line, std::uint32_t Column>                                            \
     struct name##_at {                                                                             \
         static_assert(at_line_and_column<Line, Column>, "NILE spec: " text);                       \
         static constexpr bool reported = true;                                                     \
     };
-#define NILE_SPEC_RULE_TYPE(code, name, text) NILE_SPEC_ERROR_TYPE(name, text)
-NILE_SPEC_ERRORS(NILE_SPEC_ERROR_TYPE)
+#define NILE_SPEC_ERROR_TYPE(name, text) NILE_SPEC_RULE_TYPE(name, name, text)
 NILE_SPEC_RULES(NILE_SPEC_RULE_TYPE)
-#undef NILE_SPEC_RULE_TYPE
+NILE_SPEC_ERRORS(NILE_SPEC_ERROR_TYPE)
 #undef NILE_SPEC_ERROR_TYPE
+#undef NILE_SPEC_RULE_TYPE
 
-/// Instantiates the type of the rule E broke (of its code, where the code has one rule): a
-/// compile error for any error, true for none.
-template <error E>
-consteval bool report() {
-#define NILE_SPEC_RULE_REPORT(code, name, text)                                                    \
-    if constexpr (E.broken == rule::name)                                                          \
-        return name##_at<E.at.line, E.at.column>::reported;                                        \
-    else
-#define NILE_SPEC_ERROR_REPORT(name, text)                                                         \
-    if constexpr (E.code == errc::name)                                                            \
-        return name##_at<E.at.line, E.at.column>::reported;                                        \
-    else
-    NILE_SPEC_RULES(NILE_SPEC_RULE_REPORT)
-    NILE_SPEC_ERRORS(NILE_SPEC_ERROR_REPORT)
-    return true;
-#undef NILE_SPEC_ERROR_REPORT
-#undef NILE_SPEC_RULE_REPORT
-}
+/// Reports nothing: the rule type of errc::none.
+struct no_error {
+    static constexpr bool reported = true;
+};
+
+/// The type of an error code's one rule.
+template <errc Code, std::uint32_t Line, std::uint32_t Column>
+struct code_type {
+    using type = no_error;
+};
+#define NILE_SPEC_CODE_TYPE(name, text)                                                            \
+    template <std::uint32_t Line, std::uint32_t Column>                                            \
+    struct code_type<errc::name, Line, Column> {                                                   \
+        using type = name##_at<Line, Column>;                                                      \
+    };
+NILE_SPEC_ERRORS(NILE_SPEC_CODE_TYPE)
+#undef NILE_SPEC_CODE_TYPE
+
+/// The type of the rule an error broke (its code's where the code has one rule). Naming it does
+/// not instantiate it; naming its `reported` does, where the spec is checked, so that is the
+/// one error and the next line of the instantiation is the user's.
+template <rule Rule, errc Code, std::uint32_t Line, std::uint32_t Column>
+struct rule_type : code_type<Code, Line, Column> {};
+#define NILE_SPEC_RULE_TYPE_OF(code, name, text)                                                   \
+    template <errc Code, std::uint32_t Line, std::uint32_t Column>                                 \
+    struct rule_type<rule::name, Code, Line, Column> {                                             \
+        using type = name##_at<Line, Column>;                                                      \
+    };
+NILE_SPEC_RULES(NILE_SPEC_RULE_TYPE_OF)
+#undef NILE_SPEC_RULE_TYPE_OF
 
 /// A spec that must be valid: `checked_spec<"...">::ast` is its AST, and naming it with a bad
 /// spec is a compile error at the user's line. The typed sampler builds on this; StaticOrder is
@@ -60,7 +72,7 @@ consteval bool report() {
 template <fixed_string Text, class StaticOrder = static_order_unchecked>
 struct checked_spec {
     static constexpr spec_ast ast = parse<StaticOrder>(Text.view());
-    static_assert(report<ast.err>());
+    static_assert(rule_type<ast.err.broken, ast.err.code, ast.err.at.line, ast.err.at.column>::type::reported);
 };
 
 /// The AST of a valid spec (a compile error otherwise).
