@@ -1,4 +1,4 @@
-// NILE_EXPECT: this subspace is an array: use get<.name.>\(index\)
+// NILE_EXPECT: this subspace is an array: use get<.+name.+>\(index\)
 // An array subspace asked for without an index must not compile, with the static assertion saying
 // how to ask for it.
 #include "nile/sampler/sampler.hpp"

@@ -1,4 +1,4 @@
-// NILE_EXPECT: this subspace is not an array: use get<.name.>\(\) without an index
+// NILE_EXPECT: this subspace is not an array: use get<.+name.+>\(\) without an index
 // A scalar subspace asked for with an index must not compile, with the static assertion saying
 // how to ask for it.
 #include "one_subspace.hpp"

@@ -1,4 +1,4 @@
-// NILE_EXPECT: get<.name.>\(\) needs a typed sampler
+// NILE_EXPECT: get<.+name.+>\(\) needs a typed sampler
 // The front's get<"name">() is the typed sampler's: a dynamic sampler's sample says to name the
 // subspace at run time instead; the control does.
 #include "nile/sampler/dynamic_sampler.hpp"

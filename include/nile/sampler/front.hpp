@@ -23,6 +23,7 @@
 #include "nile/pixel/image.hpp"
 #include "nile/pixel/zindex.hpp"
 #include "nile/sampler/layout.hpp"
+#include "nile/sampler/name_diagnostic.hpp"
 #include "nile/sampler/padded.hpp"
 #include "nile/sampler/sampler_core.hpp"
 #include "nile/sampler/subspace.hpp"
@@ -45,14 +46,6 @@ template <class Sampler, class Pixel>
 class sample_handle;
 
 namespace detail {
-
-/// Instantiated for a name the spec does not define: the compiler prints the name. (The condition
-/// depends on Name so that it fails only here, and it holds for no name, the empty one included.)
-template <fixed_string Name>
-struct no_subspace_named {
-    static_assert(Name.size() == ~std::size_t{0}, "nile: the spec defines no subspace of this name");
-    static constexpr bool reported = true;
-};
 
 /// Instantiated when get<"name">() is asked of a sampler whose spec is read at run time.
 template <class Sampler>
@@ -224,7 +217,8 @@ private:
             return {};
         } else {
             constexpr subspace_location at = find_subspace(Sampler::ast, Name.view());
-            if constexpr (!at.found()) static_assert(detail::no_subspace_named<Name>::reported);
+            if constexpr (!at.found())
+                detail::no_subspace_named<detail::name_of<Name>, detail::subspaces_of<Sampler::ast>>();
             return at;
         }
     }

@@ -1,0 +1,91 @@
+// The compile-time diagnostic of get<"name">() for a name the spec does not define: the name asked
+// for and every name the spec defines, as types whose template arguments are characters, which
+// g++ 12 and clang 14 both print as text (`name<'l', 'e', 'n', 's'>`), where clang prints a
+// fixed_string argument as character codes.
+#pragma once
+
+#include "nile/sampler/layout.hpp"
+#include "nile/spec/ast.hpp"
+#include "nile/spec/fixed_string.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+
+namespace nile::detail {
+
+/// A name as a type.
+template <char... C>
+struct name {};
+
+/// The names a spec defines, as a type.
+template <class... Names>
+struct subspaces {};
+
+/// A subspace's name: its `as` name (one for a named array), else `d<dim>`.
+struct subspace_name {
+    char text[spec::capacity::name_length]{}; // "d" and a 64-bit dimension take 21
+    std::size_t size = 0;
+};
+
+constexpr std::size_t subspace_name_count(const spec::spec_ast& ast) noexcept {
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < ast.binding_count; ++i)
+        count += ast.bindings[i].named ? 1 : element_count(ast.bindings[i]);
+    return count;
+}
+
+/// Name n of the spec, in binding order.
+constexpr subspace_name nth_subspace_name(const spec::spec_ast& ast, std::size_t n) noexcept {
+    subspace_name out;
+    for (std::size_t i = 0; i < ast.binding_count; ++i) {
+        const spec::binding& b = ast.bindings[i];
+        const std::size_t here = b.named ? 1 : element_count(b);
+        if (n >= here) {
+            n -= here;
+            continue;
+        }
+        if (b.named) {
+            for (const char c : b.subspace.view()) out.text[out.size++] = c;
+            return out;
+        }
+        char digits[20]{};
+        std::size_t count = 0;
+        for (std::uint64_t d = element_dimension(b, n); count == 0 || d != 0; d /= 10) digits[count++] = static_cast<char>('0' + d % 10);
+        out.text[out.size++] = 'd';
+        while (count > 0) out.text[out.size++] = digits[--count];
+        return out;
+    }
+    return out;
+}
+
+template <const spec::spec_ast& Ast, std::size_t N, std::size_t... I>
+auto nth_name_type(std::index_sequence<I...>) -> name<nth_subspace_name(Ast, N).text[I]...>;
+
+template <const spec::spec_ast& Ast, std::size_t... N>
+auto names_type(std::index_sequence<N...>)
+    -> subspaces<decltype(nth_name_type<Ast, N>(std::make_index_sequence<nth_subspace_name(Ast, N).size>{}))...>;
+
+template <spec::fixed_string Name, std::size_t... I>
+auto asked_type(std::index_sequence<I...>) -> name<Name.data[I]...>;
+
+/// The names of the spec whose AST is Ast.
+template <const spec::spec_ast& Ast>
+using subspaces_of = decltype(names_type<Ast>(std::make_index_sequence<subspace_name_count(Ast)>{}));
+
+/// Name as a type.
+template <spec::fixed_string Name>
+using name_of = decltype(asked_type<Name>(std::make_index_sequence<Name.size()>{}));
+
+template <class Asked, class Defined>
+inline constexpr bool spec_defines = false;
+
+/// Called for a name the spec does not define: either compiler's first line shows both types.
+template <class Asked, class Defined>
+consteval void no_subspace_named() {
+    static_assert(spec_defines<Asked, Defined>,
+                  "nile: get<\"name\">(): the spec defines no subspace of this name (the first type "
+                  "spells the name asked for, the second the spec's subspaces)");
+}
+
+} // namespace nile::detail
