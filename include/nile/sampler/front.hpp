@@ -199,6 +199,22 @@ public:
         return front().evaluate(entry.binding, entry.index, pixel().values_, at_);
     }
 
+    /// The gets by a name chosen at run time, as the value type T the caller expects (value1,
+    /// value2 or value3): std::invalid_argument "subspace 'lens' holds a value2 (a 2D point);
+    /// get_as asked for a value1 (a 1D value)" where the subspace holds another.
+    template <class T>
+    T get_as(std::string_view name) const {
+        return value_as<T>(get(name), name);
+    }
+    template <class T>
+    T get_as(std::string_view name, std::size_t index) const {
+        return value_as<T>(get(name, index), name, index);
+    }
+    template <class T>
+    T get_as(const subspace_entry& entry) const {
+        return value_as<T>(get(entry), entry.label);
+    }
+
     /// `Dims` (1 or 2) dimensions past the spec for any 64-bit key (padded.hpp): per pixel and
     /// key a (0,m,1)/(0,m,2)-net in s for each pass; a pure function of (pixel, s, seed, key).
     template <int Dims>

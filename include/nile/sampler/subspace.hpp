@@ -14,12 +14,34 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 
 namespace nile {
 
 /// A subspace value whose arity is known only at run time.
 using any_value = std::variant<value1, value2, value3>;
+
+/// Whether T is a value type an any_value holds.
+template <class T>
+inline constexpr bool is_subspace_value =
+    std::is_same_v<T, value1> || std::is_same_v<T, value2> || std::is_same_v<T, value3>;
+
+/// The value of subspace `label` (`bounce[3]` for element 3 of an array `bounce`, where `index`
+/// is 3) as the type T the caller expects; std::invalid_argument naming the type it holds and T
+/// where they differ, where std::get would say only "wrong index for variant".
+template <class T>
+T value_as(const any_value& v, std::string_view label, std::size_t index = ~std::size_t{0}) {
+    static_assert(is_subspace_value<T>, "nile: get_as<T>() takes nile::value1, nile::value2 or nile::value3");
+    if constexpr (is_subspace_value<T>) // else the assertion is the one error
+        if (const T* t = std::get_if<T>(&v)) return *t;
+    constexpr std::string_view types[] = {"value1 (a 1D value)", "value2 (a 2D point)", "value3 (a 3D point)"};
+    constexpr std::size_t asked = std::is_same_v<T, value1> ? 0 : std::is_same_v<T, value2> ? 1 : 2;
+    std::string name{label};
+    if (index != ~std::size_t{0}) name += '[' + std::to_string(index) + ']';
+    throw std::invalid_argument("nile: subspace '" + name + "' holds a " + std::string{types[v.index()]} +
+                                "; get_as asked for a " + std::string{types[asked]});
+}
 
 /// One subspace as a tool lists it: `light`, `d5`, `bounce[3]`. `digest` is its binding's
 /// binding_digest, by which a sampler tells an entry of another spec at a glance.

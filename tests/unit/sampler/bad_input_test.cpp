@@ -3,12 +3,14 @@
 #include "nile/load.hpp"
 #include "nile/runtime/spec_parser.hpp"
 #include "nile/sampler/sampler.hpp"
+#include "nile/sampler/subspace_list.hpp"
 #include "support/message_of.hpp"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 #include <string>
+#include <variant>
 
 namespace {
 
@@ -125,6 +127,30 @@ TEST(SamplerBadInput, ForeignSubspaceEntriesAreRejected) {
     beyond = own.back();
     beyond.index = 4; // bounce[3] is the last
     EXPECT_THROW((void)typed_sample.get(beyond), std::invalid_argument);
+}
+
+// get_as<T> returns the value as T where the subspace holds a T, and otherwise says which type it
+// holds and which was asked for (std::get says only "wrong index for variant"), in both samplers.
+TEST(SamplerBadInput, GetAsTheWrongValueTypeNamesBothTypes) {
+    const demo typed{nile::image{2, 2}};
+    const nile::dynamic_sampler dynamic{nile::load_text(demo_text), nile::image{2, 2}};
+    const auto typed_sample = typed.pixel(1, 1).sample(3);
+    const auto dynamic_sample = dynamic.pixel(1, 1).sample(3);
+    EXPECT_EQ(dynamic_sample.get_as<nile::value2>("light"), std::get<nile::value2>(dynamic_sample.get("light")));
+    EXPECT_EQ(typed_sample.get_as<nile::value2>("area"), typed_sample.get<"area">());
+    EXPECT_EQ(dynamic_sample.get_as<nile::value2>("bounce", 2), std::get<nile::value2>(dynamic_sample.get("bounce", 2)));
+    const auto entries = nile::list_subspaces(dynamic.ast());
+    EXPECT_EQ(dynamic_sample.get_as<nile::value2>(entries[1]), std::get<nile::value2>(dynamic_sample.get(entries[1])));
+    const auto names_both_types = [&](const auto& smp) {
+        EXPECT_EQ(message_of<std::invalid_argument>([&] { (void)smp.template get_as<nile::value1>("area"); }),
+                  "nile: subspace 'area' holds a value2 (a 2D point); get_as asked for a value1 (a 1D value)");
+        EXPECT_EQ(message_of<std::invalid_argument>([&] { (void)smp.template get_as<nile::value3>("bounce", 3); }),
+                  "nile: subspace 'bounce[3]' holds a value2 (a 2D point); get_as asked for a value3 (a 3D point)");
+        EXPECT_EQ(message_of<std::invalid_argument>([&] { (void)smp.template get_as<nile::value1>(entries[0]); }),
+                  "nile: subspace 'light' holds a value2 (a 2D point); get_as asked for a value1 (a 1D value)");
+    };
+    names_both_types(typed_sample);
+    names_both_types(dynamic_sample);
 }
 
 TEST(SamplerBadInput, ADynamicSpecNeedsAValidAst) {
