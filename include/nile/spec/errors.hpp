@@ -8,7 +8,7 @@
 namespace nile::spec {
 
 // X(code, message). A macro because static_assert needs its message as a literal
-// (see spec_error_at in diagnose.hpp); everything else reads the table through message().
+// (see the rule types in diagnose.hpp); everything else reads the table through message().
 #define NILE_SPEC_ERRORS(X)                                                                        \
     X(syntax_error, "syntax error")                                                                \
     X(unknown_setting, "unknown setting")                                                          \
