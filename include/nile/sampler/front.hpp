@@ -23,6 +23,7 @@
 #include "nile/pixel/image.hpp"
 #include "nile/pixel/zindex.hpp"
 #include "nile/sampler/layout.hpp"
+#include "nile/sampler/name_diagnostic.hpp"
 #include "nile/sampler/padded.hpp"
 #include "nile/sampler/sampler_core.hpp"
 #include "nile/sampler/subspace.hpp"
@@ -50,14 +51,6 @@ template <class Sampler>
 class sample_batch;
 
 namespace detail {
-
-/// Instantiated for a name the spec does not define: the compiler prints the name. (The condition
-/// depends on Name so that it fails only here, and it holds for no name, the empty one included.)
-template <fixed_string Name>
-struct no_subspace_named {
-    static_assert(Name.size() == ~std::size_t{0}, "nile: the spec defines no subspace of this name");
-    static constexpr bool reported = true;
-};
 
 /// Instantiated when get<"name">() is asked of a sampler whose spec is read at run time.
 template <class Sampler>
@@ -280,6 +273,22 @@ public:
         return front().evaluate(entry.binding, entry.index, pixel().values_, at_);
     }
 
+    /// The gets by a name chosen at run time, as the value type T the caller expects (value1,
+    /// value2 or value3): std::invalid_argument "subspace 'lens' holds a value2 (a 2D point);
+    /// get_as asked for a value1 (a 1D value)" where the subspace holds another.
+    template <class T>
+    T get_as(std::string_view name) const {
+        return value_as<T>(get(name), name);
+    }
+    template <class T>
+    T get_as(std::string_view name, std::size_t index) const {
+        return value_as<T>(get(name, index), name, index);
+    }
+    template <class T>
+    T get_as(const subspace_entry& entry) const {
+        return value_as<T>(get(entry), entry.label);
+    }
+
     /// `Dims` (1 or 2) dimensions past the spec for any 64-bit key (padded.hpp): per pixel and
     /// key a (0,m,1)/(0,m,2)-net in s for each pass; a pure function of (pixel, s, seed, key).
     template <int Dims>
@@ -298,7 +307,8 @@ private:
             return {};
         } else {
             constexpr subspace_location at = find_subspace(Sampler::ast, Name.view());
-            if constexpr (!at.found()) static_assert(detail::no_subspace_named<Name>::reported);
+            if constexpr (!at.found())
+                detail::no_subspace_named<detail::name_of<Name>, detail::subspaces_of<Sampler::ast>>();
             return at;
         }
     }
