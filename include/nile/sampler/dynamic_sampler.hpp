@@ -85,7 +85,7 @@ private:
         values v = core().pixel<cached_dimensions>(key, cached_);
         for (std::size_t b = 0; b < ast().binding_count; ++b) {
             const binding_slot& slot = slots_[b];
-            if (slot.share != nullptr) slot.share(slot.element.get(), core(), facts_[b], slot.seeds, cached_, v);
+            if (slot.share != nullptr) slot.share(slot.element.get(), core(), facts_[b], slot.seeds.data(), cached_, v);
         }
         return v;
     }
@@ -95,28 +95,28 @@ private:
         const binding_slot& slot = slots_[b];
         const binding_facts& facts = facts_[b];
         any_value out;
-        slot.evaluate(slot.element.get(), core(), facts.dimension(i), kept_seeds(facts, slot.seeds), v, at, out);
+        slot.evaluate(slot.element.get(), core(), facts.dimension(i), slot.seeds[i], v, at, out);
         return out;
     }
 
     // What the sampler keeps of each binding, built once: its element object with its providers
     // (type-erased), the function that evaluates it through the same sampler_core::evaluate as in
     // the typed sampler, the one that keeps its shared part in a pixel's values (null for elements
-    // that are not pixel_sharing), and its seeds if it is scalar, as the typed
-    // sampler keeps them. Plain function pointers: a get makes one indirect call. The evaluator
+    // that are not pixel_sharing), and the seeds of each of its elements, as the typed sampler
+    // keeps them. Plain function pointers: a get makes one indirect call. The evaluator
     // writes its value into the caller's any_value rather than returning it: a std::variant
     // returned in registers is built with narrow stores and reloaded whole, a store-forwarding
     // stall that cost the dynamic `raw` get about 8 ns (docs/BENCHMARKS.md). The facts are a
     // table of their own, which check_entry reads.
-    using evaluator = void (*)(const void*, const sampler_core&, std::uint64_t, const element_seeds*, const values&,
+    using evaluator = void (*)(const void*, const sampler_core&, std::uint64_t, const element_seeds&, const values&,
                                const sample_position&, any_value&);
-    using sharer = void (*)(const void*, const sampler_core&, const binding_facts&, const element_seeds&, std::size_t,
+    using sharer = void (*)(const void*, const sampler_core&, const binding_facts&, const element_seeds*, std::size_t,
                             values&);
     struct binding_slot {
         std::shared_ptr<const void> element;
         evaluator evaluate;
         sharer share;
-        element_seeds seeds;
+        std::vector<element_seeds> seeds; // of each of the binding's elements
     };
     struct binding_bank {
         std::vector<binding_slot> slots;
@@ -124,14 +124,14 @@ private:
     };
 
     template <class Element, bool Pair>
-    static void evaluate_as(const void* element, const sampler_core& core, std::uint64_t d, const element_seeds* kept,
+    static void evaluate_as(const void* element, const sampler_core& core, std::uint64_t d, const element_seeds& seeds,
                             const values& v, const sample_position& at, any_value& out) {
-        out = core.evaluate<Pair>(*static_cast<const Element*>(element), d, kept, v, at);
+        out = core.evaluate<Pair>(*static_cast<const Element*>(element), d, seeds, v, at);
     }
 
     template <class Element>
     static void share_as(const void* element, const sampler_core& core, const binding_facts& facts,
-                         const element_seeds& seeds, std::size_t count, values& v) {
+                         const element_seeds* seeds, std::size_t count, values& v) {
         core.share(*static_cast<const Element*>(element), facts, seeds, count, v);
     }
 
@@ -142,8 +142,8 @@ private:
             bank->facts.push_back(facts);
             bank->slots.push_back(visit_dynamic_element(ast, ast.bindings[i].root, [&](const auto& element) {
                 using element_type = std::decay_t<decltype(element)>;
-                binding_slot slot{std::make_shared<const element_type>(element), nullptr, nullptr,
-                                  facts.scalar() ? seeds_of.seeds(facts.first) : element_seeds{}};
+                binding_slot slot{std::make_shared<const element_type>(element), nullptr, nullptr, {}};
+                for (std::size_t k = 0; k < facts.count; ++k) slot.seeds.push_back(seeds_of.seeds(facts.dimension(k)));
                 if constexpr (pair_element<element_type>)
                     if (facts.pair) slot.evaluate = &evaluate_as<element_type, true>;
                 if constexpr (dim_element<element_type>) {

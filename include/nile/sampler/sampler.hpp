@@ -2,7 +2,7 @@
 // The spec is parsed and checked while the program compiles, each subspace's element is a type,
 // and get<"name">() computes that subspace only: one Z-index, one SZ dimension (two for a pair),
 // one element. The handles are the front both samplers share (front.hpp); nothing allocates. The
-// sampler keeps each scalar subspace's seeds and the pixel handle its pixel's sequence values
+// sampler keeps every element's seeds and the pixel handle its pixel's sequence values
 // (sampler_core.hpp), which get would otherwise derive on every call.
 #pragma once
 
@@ -43,13 +43,21 @@ public:
     /// A sample of a named pixel handle (front.hpp: lifetimes).
     using sample_handle = nile::sample_handle<typed_sampler, const pixel_handle*>;
 
+    /// Where each binding's elements' seeds start in the sampler's table of them.
+    static constexpr std::array<std::size_t, ast.binding_count + 1> seed_offsets = [] {
+        std::array<std::size_t, ast.binding_count + 1> out{};
+        for (std::size_t i = 0; i < ast.binding_count; ++i) out[i + 1] = out[i] + facts[i].count;
+        return out;
+    }();
+
     explicit typed_sampler(image img) : typed_sampler(img, defaults.seed) {}
     typed_sampler(image img, std::uint64_t seed) : typed_sampler(img, seed, samples_per_pixel{defaults.spp}) {}
     typed_sampler(image img, std::uint64_t seed, samples_per_pixel spp)
         : sampler_front<typed_sampler>{sampler_core{ast, sequence_of<defaults.sequence>::tables(), img, seed, spp.value,
                                                   detail::sampler_rules<Binds...>{}}} {
-        for (std::size_t i = 0; i < ast.binding_count; ++i)
-            if (facts[i].scalar()) seeds_[i] = this->core().seeds(facts[i].first);
+        for (std::size_t b = 0; b < ast.binding_count; ++b)
+            for (std::size_t i = 0; i < facts[b].count; ++i)
+                seeds_[seed_offsets[b] + i] = this->core().seeds(facts[b].dimension(i));
     }
 
 private:
@@ -72,21 +80,21 @@ private:
     template <int Binding>
     void share(values& v) const {
         this->core().share(detail::make_element<ast, ast.bindings[Binding].root, Binds...>(), facts[Binding],
-                           seeds_[Binding], cached_dimensions, v);
+                           &seeds_[seed_offsets[Binding]], cached_dimensions, v);
     }
 
     template <int Binding>
     auto evaluate(std::size_t i, const values& v, const sample_position& at) const {
         constexpr binding_facts f = facts[Binding];
         return this->core().template evaluate<f.pair>(detail::make_element<ast, ast.bindings[Binding].root, Binds...>(),
-                                                      f.dimension(i), kept_seeds(f, seeds_[Binding]), v, at);
+                                                      f.dimension(i), seeds_[seed_offsets[Binding] + i], v, at);
     }
 
     template <int Binding, class Value>
     void fill(std::size_t i, const values& v, std::span<const sample_position> at, Value* out) const {
         constexpr binding_facts f = facts[Binding];
         this->core().template fill<f.pair>(detail::make_element<ast, ast.bindings[Binding].root, Binds...>(),
-                                           f.dimension(i), kept_seeds(f, seeds_[Binding]), v, at, out);
+                                           f.dimension(i), seeds_[seed_offsets[Binding] + i], v, at, out);
     }
 
     /// Binding `binding` chosen at run time (a get by entry or by a run-time name).
@@ -100,7 +108,7 @@ private:
         return out;
     }
 
-    std::array<element_seeds, ast.binding_count> seeds_{}; // of the scalar bindings
+    std::array<element_seeds, seed_offsets.back()> seeds_{}; // of every element, binding by binding
 };
 
 namespace detail {

@@ -40,7 +40,7 @@ constexpr spec::error spp_override_error(const spec::spec_ast& ast, std::uint64_
 }
 
 /// The seeds of the element bound to one SZ dimension and of its providers: constant for a
-/// sampler, so the samplers derive them once for each scalar subspace.
+/// sampler, so the samplers derive them once for every element of every binding (seeds()).
 struct element_seeds {
     std::uint64_t element = 0;
     provider_seeds providers{};
@@ -115,12 +115,6 @@ Part unpack_shared(std::uint64_t word) noexcept {
     return std::bit_cast<Part>(bytes); // a Part need not be default-constructible
 }
 
-/// The seeds a sampler keeps for a binding's elements: its `seeds` if it is scalar, else none
-/// (evaluate and share then derive each element's from its dimension).
-constexpr const element_seeds* kept_seeds(const binding_facts& f, const element_seeds& seeds) noexcept {
-    return f.scalar() ? &seeds : nullptr;
-}
-
 /// Where a sample lies: its sample number s in its pixel, its composite index n and, in the
 /// pixel's first pass, n's bits below log2 spp. With its pixel's values, all a get reads.
 struct sample_position {
@@ -179,16 +173,16 @@ public:
     }
 
     /// Keeps in p the shared parts of a binding's elements (of type Element) at its dimensions
-    /// below `count`, the ones p keeps, each from its seeds as evaluate finds them (kept_seeds).
-    /// Pairs, and elements that are not pixel_sharing, keep nothing.
+    /// below `count`, the ones p keeps, element i from seeds[i], the binding's seeds. Pairs, and
+    /// elements that are not pixel_sharing, keep nothing.
     template <class Element, std::size_t Capacity>
-    void share(const Element& element, const binding_facts& f, const element_seeds& seeds, std::size_t count,
+    void share(const Element& element, const binding_facts& f, const element_seeds* seeds, std::size_t count,
                pixel_values<Capacity>& p) const {
         if constexpr (pixel_sharing<Element>) {
             if (f.pair) return;
             for (std::size_t i = 0; i < f.count && f.dimension(i) < count; ++i) {
                 const std::uint64_t d = f.dimension(i);
-                p.set_shared(d, pack_shared(element.shared(p.high(d), context(d, kept_seeds(f, seeds)))));
+                p.set_shared(d, pack_shared(element.shared(p.high(d), context(seeds[i]))));
             }
         }
     }
@@ -200,13 +194,12 @@ public:
         return {s, n, n & low_mask(m), (s >> m) == 0};
     }
 
-    /// The element at SZ dimension d (the first of a pair, Pair) for the sample at `at` of the
-    /// pixel with values p, from its seeds when the sampler keeps them (`kept`), else from seeds
-    /// derived here.
+    /// The element at SZ dimension d (the first of a pair, Pair), whose seeds are `seeds`, for
+    /// the sample at `at` of the pixel with values p.
     template <bool Pair, class Element, std::size_t Capacity>
-    auto evaluate(const Element& element, std::uint64_t d, const element_seeds* kept, const pixel_values<Capacity>& p,
+    auto evaluate(const Element& element, std::uint64_t d, const element_seeds& seeds, const pixel_values<Capacity>& p,
                   const sample_position& at) const {
-        const element_context c = context(d, kept);
+        const element_context c = context(seeds);
         if constexpr (Pair) {
             return to_value(element.sample(sequence_value(p, at, d), sequence_value(p, at, d + 1), c));
         } else if constexpr (pixel_sharing<Element>) {
@@ -224,9 +217,9 @@ public:
     /// tables are loads and branches), then the element over the chunk in a wide loop
     /// (core/wide_loop.hpp), which the compiler vectorises.
     template <bool Pair, class Element, std::size_t Capacity, class Value>
-    void fill(const Element& element, std::uint64_t d, const element_seeds* kept, const pixel_values<Capacity>& p,
+    void fill(const Element& element, std::uint64_t d, const element_seeds& seeds, const pixel_values<Capacity>& p,
               std::span<const sample_position> at, Value* out) const {
-        const element_context c = context(d, kept);
+        const element_context c = context(seeds);
         for (std::size_t done = 0; done < at.size(); done += batch_chunk) {
             const std::size_t count = at.size() - done < batch_chunk ? at.size() - done : batch_chunk;
             std::array<element_inputs, batch_chunk> in;
@@ -299,9 +292,8 @@ private:
         return d < Capacity && at.first_pass;
     }
 
-    element_context context(std::uint64_t d, const element_seeds* kept) const noexcept {
-        return kept != nullptr ? element_context{zindex_.log2_spp(), kept->element, &kept->providers}
-                               : element_context{zindex_.log2_spp(), dimension_seed(seed_key_, d)};
+    element_context context(const element_seeds& seeds) const noexcept {
+        return {zindex_.log2_spp(), seeds.element, &seeds.providers};
     }
 
     template <class Rules>

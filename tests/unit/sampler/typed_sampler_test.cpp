@@ -106,8 +106,8 @@ static_assert(nile::sampler<"sampler one { dim 0 = start; }">::cached_dimensions
 
 static_assert(std::is_trivially_copyable_v<demo>);
 // Small: the shared core (Z-index, seed keys, the sequence's tables) and the kept seeds of each
-// binding, nothing more.
+// element of each binding, nothing more.
 static_assert(sizeof(nile::sampler_core) <= 72 && sizeof(nile::element_seeds) <= 40);
-static_assert(sizeof(demo) == sizeof(nile::sampler_core) + demo::ast.binding_count * sizeof(nile::element_seeds));
+static_assert(sizeof(demo) == sizeof(nile::sampler_core) + demo::seed_offsets.back() * sizeof(nile::element_seeds));
 
 } // namespace
