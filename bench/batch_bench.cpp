@@ -41,14 +41,7 @@ void typed_sweep_batch(benchmark::State& state) {
 
 #define NILE_SWEEP_BATCH(d, spp, last)                                                              \
     BENCHMARK(typed_sweep_batch<NILE_SWEEP_SPEC(spp, last), spp, d - 1>)->Name("typed/sweep_batch/D" #d "/spp" #spp);
-NILE_SWEEP_BATCH(2, 16, 0)
-NILE_SWEEP_BATCH(8, 16, 6)
-NILE_SWEEP_BATCH(16, 16, 14)
-NILE_SWEEP_BATCH(64, 16, 62)
-NILE_SWEEP_BATCH(2, 256, 0)
-NILE_SWEEP_BATCH(8, 256, 6)
-NILE_SWEEP_BATCH(16, 256, 14)
-NILE_SWEEP_BATCH(64, 256, 62)
+NILE_SWEEP_CELLS(NILE_SWEEP_BATCH)
 
 // The composite through the batch path: a pixel's film and eight subspaces, 16 samples each.
 void typed_fig1_batch(benchmark::State& state) {

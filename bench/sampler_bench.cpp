@@ -148,14 +148,7 @@ void typed_sweep(benchmark::State& state) {
 
 #define NILE_SWEEP(d, spp, last)                                                                    \
     BENCHMARK(typed_sweep<NILE_SWEEP_SPEC(spp, last), spp, d - 1>)->Name("typed/sweep/D" #d "/spp" #spp);
-NILE_SWEEP(2, 16, 0)
-NILE_SWEEP(8, 16, 6)
-NILE_SWEEP(16, 16, 14)
-NILE_SWEEP(64, 16, 62)
-NILE_SWEEP(2, 256, 0)
-NILE_SWEEP(8, 256, 6)
-NILE_SWEEP(16, 256, 14)
-NILE_SWEEP(64, 256, 62)
+NILE_SWEEP_CELLS(NILE_SWEEP)
 
 // Only the pixel handles (ns per pixel): the pixel key, the cached sequence values and the
 // elements' shared parts, the per-pixel work the figures above amortise over 16 samples.
