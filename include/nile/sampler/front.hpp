@@ -1,7 +1,8 @@
 // The front both samplers share (DESIGN §7): the pixel and sample handles, every get with its
 // checks and messages, the film and the padded dimensions past the spec (padded.hpp), written
-// once; and the typed sampler's batch path (sample_batch: many samples of a subspace at once). A sampler (the typed one, sampler.hpp, or the dynamic one, dynamic_sampler.hpp) derives
-// from sampler_front<itself> and supplies only how to locate and evaluate a subspace:
+// once; and the typed sampler's batch path (sample_batch: many samples of a subspace at once). A
+// sampler (the typed one, sampler.hpp, or the dynamic one, dynamic_sampler.hpp) derives from
+// sampler_front<itself> and supplies only how to locate and evaluate a subspace:
 //
 //   static constexpr bool typed;                      // whether get<"name">() is offered
 //   static constexpr std::size_t cached_dimensions;   // the SZ dimensions a pixel handle keeps
@@ -340,8 +341,8 @@ private:
 template <class Sampler>
 class sample_batch {
 public:
-    /// The most samples a batch holds: enough for the wide loop, 2 KiB of positions on the stack.
-    static constexpr std::size_t capacity = 64;
+    /// The most samples a batch holds (2 KiB of positions): as many as sampler_core's fills take.
+    static constexpr std::size_t capacity = sampler_core::batch_capacity;
 
     std::size_t size() const noexcept { return size_; }
 

@@ -200,33 +200,25 @@ public:
     auto evaluate(const Element& element, std::uint64_t d, const element_seeds& seeds, const pixel_values<Capacity>& p,
                   const sample_position& at) const {
         const element_context c = context(seeds);
-        if constexpr (Pair) {
-            return to_value(element.sample(sequence_value(p, at, d), sequence_value(p, at, d + 1), c));
-        } else if constexpr (pixel_sharing<Element>) {
-            const std::uint32_t v = sequence_value(p, at, d);
-            const auto part = kept_in_pixel<Capacity>(at, d) ? unpack_shared<typename Element::shared_part>(p.shared(d))
-                                                             : element.shared(v, c);
-            return to_value(element.sample(v, c, part));
-        } else {
-            return to_value(element.sample(sequence_value(p, at, d), c));
-        }
+        return element_value<Pair>(element, inputs_of<Pair>(element, d, c, p, at), c);
     }
 
-    /// The element at SZ dimension d (as evaluate) for the samples at `at` into out, bit for bit
-    /// what evaluate gives each: a chunk's inputs one sample at a time (the Z-index and the byte
-    /// tables are loads and branches), then the element over the chunk in a wide loop
-    /// (core/wide_loop.hpp), which the compiler vectorises.
+    /// The most samples fill and fill_film take at once (a sample_batch's capacity): enough for
+    /// the wide loop, small enough for the stack.
+    static constexpr std::size_t batch_capacity = 64;
+
+    /// The element at SZ dimension d (as evaluate) for the samples at `at` (at most
+    /// batch_capacity) into out, bit for bit what evaluate gives each: their inputs one sample at
+    /// a time (the Z-index and the byte tables are loads and branches), then the element over
+    /// them in a wide loop (core/wide_loop.hpp), which the compiler vectorises.
     template <bool Pair, class Element, std::size_t Capacity, class Value>
     void fill(const Element& element, std::uint64_t d, const element_seeds& seeds, const pixel_values<Capacity>& p,
               std::span<const sample_position> at, Value* out) const {
+        assert(at.size() <= batch_capacity);
         const element_context c = context(seeds);
-        for (std::size_t done = 0; done < at.size(); done += batch_chunk) {
-            const std::size_t count = at.size() - done < batch_chunk ? at.size() - done : batch_chunk;
-            std::array<element_inputs, batch_chunk> in;
-            for (std::size_t i = 0; i < count; ++i) in[i] = inputs_of<Pair>(element, d, c, p, at[done + i]);
-            Value* to = out + done;
-            wide_for(count, [&](std::size_t i) { to[i] = element_value<Pair>(element, in[i], c); });
-        }
+        std::array<element_inputs, batch_capacity> in;
+        for (std::size_t i = 0; i < at.size(); ++i) in[i] = inputs_of<Pair>(element, d, c, p, at[i]);
+        wide_for(at.size(), [&](std::size_t i) { out[i] = element_value<Pair>(element, in[i], c); });
     }
 
     /// What one sample of an element reads besides its context: the sequence value of its
@@ -246,17 +238,14 @@ public:
         else return to_value(element.sample(in.v, c));
     }
 
-    /// The film positions of the samples at `at` into out, as film gives each.
+    /// The film positions of the samples at `at` (at most batch_capacity) into out, as film gives
+    /// each.
     void fill_film(std::span<const sample_position> at, std::uint64_t first_pass_key, value2* out) const {
+        assert(at.size() <= batch_capacity);
         const int m = zindex_.log2_spp();
-        for (std::size_t done = 0; done < at.size(); done += batch_chunk) {
-            const std::size_t count = at.size() - done < batch_chunk ? at.size() - done : batch_chunk;
-            std::array<std::uint64_t, batch_chunk> net_key;
-            for (std::size_t i = 0; i < count; ++i) net_key[i] = film_key(at[done + i], first_pass_key);
-            value2* to = out + done;
-            const sample_position* from = at.data() + done;
-            wide_for(count, [&](std::size_t i) { to[i] = film_value(from[i].s, m, net_key[i]); });
-        }
+        std::array<std::uint64_t, batch_capacity> net_key;
+        for (std::size_t i = 0; i < at.size(); ++i) net_key[i] = film_key(at[i], first_pass_key);
+        wide_for(at.size(), [&](std::size_t i) { out[i] = film_value(at[i].s, m, net_key[i]); });
     }
 
 private:
@@ -281,9 +270,6 @@ private:
         const film_fixed f = film_position(s & low_mask(m), m, net_key);
         return to_value(fixed2{f.x, f.y});
     }
-
-    /// The samples a batch handles at a time: enough for the wide loop, small enough for the stack.
-    static constexpr std::size_t batch_chunk = 64;
 
     /// Whether the pixel's values hold dimension d for this sample: a cached dimension, in the
     /// pixel's first pass (later passes index other pixel parts).
