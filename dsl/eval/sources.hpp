@@ -12,6 +12,7 @@
 
 #include "nile/baseline/by_name.hpp"
 #include "nile/core/fixed_point.hpp"
+#include "nile/element/catalogue.hpp"
 #include "scene.hpp"
 #include "simulator.hpp"
 #include "nile/sampler/dynamic_sampler.hpp"
@@ -28,8 +29,22 @@
 
 namespace nile::eval {
 
-/// The elements of the NILE configurations, in the paper's order.
-inline constexpr std::array<std::string_view, 6> nile_elements{"start", "jg", "cmj", "bn", "o2", "whitenet"};
+/// Whether a catalogue element makes a NILE configuration: it fills a 2D subspace of the unit
+/// square and keeps static interval order (not the 1D elements, disc, triangle or sobol2).
+constexpr bool fills_the_square(const spec::element_info& e) noexcept {
+    return e.base == 4 && e.square && catalogue_rules::first_violation(e.name) == 0;
+}
+
+/// The elements of the NILE configurations, in the catalogue's order.
+inline constexpr auto nile_elements = [] {
+    constexpr auto count = static_cast<std::size_t>(
+        std::count_if(catalogue_rules::elements.begin(), catalogue_rules::elements.end(), fills_the_square));
+    std::array<std::string_view, count> names{};
+    std::size_t k = 0;
+    for (const spec::element_info& e : catalogue_rules::elements)
+        if (fills_the_square(e)) names[k++] = e.name;
+    return names;
+}();
 
 /// Every sampler the harness knows: nile-<element> and the baselines.
 inline std::vector<std::string> sampler_names() {

@@ -3,6 +3,7 @@
 // reject.
 #include "nile/runtime/spec_hints.hpp"
 
+#include "nile/element/catalogue.hpp"
 #include "nile/spec/check.hpp"
 #include "nile/spec/errors.hpp"
 #include "nile/spec/registry.hpp"
@@ -52,10 +53,10 @@ std::string names_hint(std::string_view given, std::string_view what, const std:
     return out + ")";
 }
 
-template <class T, std::size_t N>
-std::vector<std::string_view> names_of(const T (&table)[N]) {
+template <class Table>
+std::vector<std::string_view> names_of(const Table& table) {
     std::vector<std::string_view> out;
-    for (const T& e : table) out.push_back(e.name);
+    for (const auto& e : table) out.push_back(e.name);
     return out;
 }
 
@@ -81,7 +82,7 @@ std::string allowed(const spec::parameter_info& p) {
 
 
 const spec::element_info* catalogue_entry(const spec::element& e) {
-    return spec::find_by_name(spec::elements, e.kind.view());
+    return catalogue_rules::find_element(e.kind.view());
 }
 
 /// A parameter of the spec and the element it belongs to.
@@ -134,7 +135,7 @@ std::string hint(const spec::spec_ast& ast) {
         return "";
     case spec::errc::unknown_element:
         for (std::size_t i = 0; i < ast.element_count; ++i)
-            if (ast.elements[i].at == at) return names_hint(ast.elements[i].kind.view(), "elements", names_of(spec::elements));
+            if (ast.elements[i].at == at) return names_hint(ast.elements[i].kind.view(), "elements", names_of(catalogue_rules::elements));
         return "";
     case spec::errc::unknown_role:
         for (std::size_t i = 0; i < ast.element_count; ++i)

@@ -4,7 +4,7 @@
 // each point names what it expects (errors.hpp's rules) as the constexpr parser's does.
 #include "nile/runtime/spec_parser.hpp"
 
-#include "nile/element/catalogue_order.hpp"
+#include "nile/element/catalogue.hpp"
 #include "nile/spec/builder.hpp"
 #include "nile/spec/check.hpp"
 #include "nile/spec/lexical.hpp"
@@ -198,7 +198,7 @@ spec::spec_ast parse_spec(std::string_view text) {
     }
     ast.err = st.build.overflow();
     if (ast.ok())
-        ast.err = spec::check<catalogue_order>(ast);
+        ast.err = spec::check<catalogue_rules>(ast);
     return ast;
 }
 

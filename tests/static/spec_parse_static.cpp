@@ -1,5 +1,6 @@
 // The constexpr front end, checked while compiling: valid specs parse (also through checked_ast),
 // bad ones return their error value, so this translation unit compiles when all hold.
+#include "support/catalogue_spec.hpp"
 #include "nile/spec/diagnose.hpp"
 
 #include "example_specs.hpp" // generated from examples/specs/*.nile
@@ -7,6 +8,9 @@
 namespace {
 
 using namespace nile::spec;
+using nile::test::check;
+using nile::test::checked_ast;
+using nile::test::parse;
 
 constexpr spec_ast fig1 = parse<nile::test::examples::fig1>();
 static_assert(fig1.ok());

@@ -28,6 +28,12 @@ template <digit_map Order = start, digit_map Sequence = start, digit_map Jitter 
 struct cmj {
     static constexpr int digit_base = 4;
     static constexpr order_proof order = order_proof::by_construction;
+    static constexpr spec::element_declaration spec_entry{
+        .name = "cmj",
+        .role_mask = spec::roles({spec::role::order, spec::role::sequence, spec::role::jitter}),
+        .design = spec::design_rule::order_digit_count};
+    template <class O, class S, class J>
+    using with_providers = cmj<O, S, J>;
 
     [[no_unique_address]] Order order_provider{};
     [[no_unique_address]] Sequence sequence_provider{};

@@ -94,4 +94,10 @@ constexpr value2 concentric_disc(fixed2 p) noexcept {
 template <class Base = cmj<>>
 using disc = square_map<Base, concentric_disc>;
 
+// The default base is the one measured better (docs/RESULTS.md): CMJ (the lens's defocus 6 %
+// lower than on StART).
+template <>
+inline constexpr spec::element_declaration mapped_entry<concentric_disc>{
+    .name = "disc", .params = {base_parameter(1)}, .param_count = 1, .design = spec::design_rule::of_base};
+
 } // namespace nile::element

@@ -6,6 +6,7 @@
 #include "nile/core/hash.hpp"
 #include "nile/element/digits.hpp"
 #include "nile/element/value.hpp"
+#include "nile/spec/registry.hpp"
 
 #include <array>
 #include <concepts>
@@ -89,6 +90,16 @@ concept pair_element = requires(const E& e, std::uint32_t v0, std::uint32_t v1, 
     { E::order } -> std::convertible_to<order_proof>;
     { to_value(e.sample(v0, v1, c)) } -> std::same_as<value3>;
 };
+
+/// A catalogue element (catalogue.hpp) also declares itself to the spec language:
+///  - `spec_entry`, a spec::element_declaration: its name, the provider roles it accepts, its
+///    parameters (a choice parameter names catalogue elements: disc's and triangle's `base`) and
+///    where its design digits come from;
+///  - with providers or an element-valued parameter, `with_providers<A...>`: its template with
+///    these arguments, the providers of its roles in role order, then the chosen elements;
+///  - a constructor (or aggregate) taking its integer parameters in declaration order, then those
+///    providers and elements; default-constructed, it is the spec's element with no parameters
+///    and no providers given (sampler/element_factory.hpp builds every element by this rule).
 
 /// What can act as a provider (any catalogue element but o2 and sobol2, or a provider chosen at
 /// run time): `digits(V, context)` is its map from V's digit string to

@@ -22,6 +22,10 @@ template <digit_map Order = start, digit_map Jitter = start>
 struct jg {
     static constexpr int digit_base = 4;
     static constexpr order_proof order = order_proof::by_construction;
+    static constexpr spec::element_declaration spec_entry{
+        .name = "jg", .role_mask = spec::roles({spec::role::order, spec::role::jitter})};
+    template <class O, class J>
+    using with_providers = jg<O, J>;
 
     [[no_unique_address]] Order order_provider{};
     [[no_unique_address]] Jitter jitter_provider{};

@@ -37,6 +37,8 @@ constexpr gf2_matrix32 o2_level_shifts(std::uint32_t second) noexcept {
 struct o2 {
     static constexpr int digit_base = 4;
     static constexpr order_proof order = order_proof::linear;
+    static constexpr spec::element_declaration spec_entry{
+        .name = "o2", .params = {spec::seed_parameter}, .param_count = 1};
 
     /// Over V's binary digits: column j = digit j (0 = the first), word bit 31 = the first output
     /// digit. Base-4 digit k of V adds the level-k shifts of ξ's generators a = (1/2, 1/2) (its

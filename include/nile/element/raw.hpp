@@ -13,6 +13,7 @@ namespace nile::element {
 struct raw {
     static constexpr int digit_base = 2;
     static constexpr order_proof order = order_proof::linear;
+    static constexpr spec::element_declaration spec_entry{.name = "raw"};
     /// Over V's binary digits: column j = digit j (0 = the first), word bit 31 = the first output
     /// digit (static_order.hpp checks it).
     static constexpr gf2_matrix32 matrix = gf2_identity();

@@ -13,6 +13,7 @@ namespace nile::element {
 struct sobol2 {
     static constexpr int digit_base = 4;
     static constexpr order_proof order = order_proof::violated;
+    static constexpr spec::element_declaration spec_entry{.name = "sobol2"};
     /// Over V's binary digits: column j = digit j (0 = the first), word bit 31 = the first output
     /// digit of that axis.
     static constexpr gf2_matrix32 matrix_x = gf2_identity();

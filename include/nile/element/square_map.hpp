@@ -22,12 +22,29 @@ struct shared_part_of<Base> {
 };
 } // namespace detail
 
+/// A mapped element's entry in the spec language, declared by each map's header (triangle.hpp,
+/// disc.hpp): its name, its `base` parameter (base_parameter) and the design rule of_base.
+template <auto Map>
+inline constexpr spec::element_declaration mapped_entry{};
+
+/// The `base` parameter of a mapped element: which square element it maps, with that element's
+/// default providers; `fallback` is the index of the default among the choices.
+constexpr spec::parameter_info base_parameter(std::uint64_t fallback) noexcept {
+    return {"base", spec::value_type::choice, 0, 0, fallback, false, {"start", "cmj"}};
+}
+
 template <class Base, auto Map>
 struct square_map : detail::shared_part_of<Base> {
     static constexpr int digit_base = 4;
     static constexpr order_proof order = order_proof::by_construction;
+    static constexpr spec::element_declaration spec_entry = mapped_entry<Map>;
+    template <class B>
+    using with_providers = square_map<B, Map>;
 
     [[no_unique_address]] Base base{};
+
+    constexpr square_map() = default;
+    constexpr explicit square_map(Base b) noexcept : base{b} {}
 
     constexpr auto sample(std::uint32_t v, const element_context& c) const noexcept { return Map(base.sample(v, c)); }
 

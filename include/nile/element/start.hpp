@@ -19,6 +19,7 @@ namespace nile::element {
 struct start {
     static constexpr int digit_base = 4;
     static constexpr order_proof order = order_proof::by_construction;
+    static constexpr spec::element_declaration spec_entry{.name = "start"};
 
     constexpr std::uint32_t digits(std::uint32_t v, const element_context& c) const noexcept {
         return fast_owen4_half_scrambler{c.seed}(v);

@@ -16,6 +16,7 @@ namespace nile::element {
 struct start1 {
     static constexpr int digit_base = 2;
     static constexpr order_proof order = order_proof::by_construction;
+    static constexpr spec::element_declaration spec_entry{.name = "start1"};
 
     constexpr std::uint32_t digits(std::uint32_t v, const element_context& c) const noexcept {
         return fast_owen_scrambler{static_cast<std::uint32_t>(c.seed)}(v);

@@ -49,4 +49,10 @@ constexpr value2 basu_owen_point(fixed2 p) noexcept {
 template <class Base = start>
 using triangle = square_map<Base, basu_owen_point>;
 
+// The default base is the one measured better (docs/RESULTS.md): StART (the triangle light 1–3 %
+// lower than on CMJ, within the errors).
+template <>
+inline constexpr spec::element_declaration mapped_entry<basu_owen_point>{
+    .name = "triangle", .params = {base_parameter(0)}, .param_count = 1, .design = spec::design_rule::of_base};
+
 } // namespace nile::element

@@ -47,6 +47,13 @@ constexpr void dyadic_net_point(int m, int k0, std::uint32_t& x, std::uint32_t& 
     }
 }
 
+namespace detail {
+/// The spec parameter: the net's size, by default the sampler's spp, at most 4^8 (a
+/// namespace-scope constant, as bn_resolution).
+inline constexpr spec::parameter_info whitenet_points{"points", spec::value_type::power_of_four, 1,
+                                                      std::uint64_t{1} << 16, 0, true, {}};
+} // namespace detail
+
 /// `points` (a power of 4 up to 4^8, the largest net whose order and design digits fit V's 32
 /// bits; 0 = the design spp, rounded up to a power of 4 and capped there) and `seed` (which, with
 /// the element's own seed, keys the flags) are the spec parameters.
@@ -55,6 +62,14 @@ class whitenet {
 public:
     static constexpr int digit_base = 4;
     static constexpr order_proof order = order_proof::by_construction;
+    static constexpr spec::element_declaration spec_entry{
+        .name = "whitenet",
+        .role_mask = spec::roles({spec::role::jitter}),
+        .params = {detail::whitenet_points, spec::seed_parameter},
+        .param_count = 2,
+        .design = spec::design_rule::log4_of_param};
+    template <class J>
+    using with_providers = whitenet<J>;
 
     constexpr explicit whitenet(std::uint32_t points = 0, std::uint64_t seed = 0, Jitter jitter = {})
         : points_{points}, seed_{seed}, jitter_{jitter} {

@@ -3,6 +3,7 @@
 // provider), and the typed sampler builds the type where the spec names it.
 #pragma once
 
+#include "nile/element/catalogue.hpp"
 #include "nile/element/element.hpp"
 #include "nile/spec/check.hpp"
 #include "nile/spec/fixed_string.hpp"
@@ -21,7 +22,7 @@ struct bind {
     static_assert(spec::is_identifier(Name.view()),
                   "nile::bind: the name must be an identifier (letters, digits, _; not starting with a "
                   "digit), as a spec writes element names");
-    static_assert(spec::find_by_name(spec::elements, Name.view()) == nullptr,
+    static_assert(catalogue_rules::find_element(Name.view()) == nullptr,
                   "nile::bind: the name is a catalogue element's: choose another name for your element");
     static_assert(std::is_default_constructible_v<Element>,
                   "nile::bind: the element must be default-constructible (elements are small values)");
@@ -45,19 +46,7 @@ struct bind {
     using element_type = Element;
     static constexpr spec::fixed_string name = Name;
 
-    static constexpr spec::element_info info = [] {
-        spec::element_info e;
-        e.name = name.view();
-        e.binding = dim_element<Element> && pair_element<Element> ? spec::binds::both
-                    : pair_element<Element>                       ? spec::binds::pair
-                                                                   : spec::binds::dim;
-        e.base = static_cast<std::uint8_t>(Element::digit_base);
-        e.digits = Element::digit_base == 4 ? 16 : 32;
-        e.static_order = Element::order != order_proof::violated && digit_map<Element>;
-        if constexpr (dim_element<Element>)
-            e.square = std::is_same_v<decltype(std::declval<const Element&>().sample(0u, element_context{})), fixed2>;
-        return e;
-    }();
+    static constexpr spec::element_info info = element_info_of<Element>(spec::element_declaration{.name = name.view()});
 };
 
 namespace detail {
@@ -89,10 +78,10 @@ struct sampler_rules : spec::static_order_unchecked {
     static_assert(distinct_bind_names<Binds...>(),
                   "nile::sampler<spec, ...>: two binds have the same name: give each user element its own");
 
-    static constexpr const spec::element_info* find_element([[maybe_unused]] std::string_view n) noexcept {
+    static constexpr const spec::element_info* find_element(std::string_view n) noexcept {
         const spec::element_info* found = nullptr;
         (void)((n == Binds::info.name && (found = &Binds::info, true)) || ...);
-        return found;
+        return found != nullptr ? found : catalogue_rules::find_element(n);
     }
 };
 

@@ -4,7 +4,7 @@
 // values equal the typed sampler's bit for bit for the same spec, image and seed.
 #pragma once
 
-#include "nile/element/catalogue_order.hpp"
+#include "nile/element/catalogue.hpp"
 #include "nile/sampler/dynamic_elements.hpp"
 #include "nile/sampler/front.hpp"
 #include "nile/sampler/layout.hpp"
@@ -33,7 +33,7 @@ public:
     /// hand, is checked here, not trusted.
     explicit dynamic_spec(const spec::spec_ast& ast) : ast_{std::make_shared<const spec::spec_ast>(ast)} {
         if (!ast.ok()) throw std::invalid_argument("nile: a dynamic sampler needs a valid spec");
-        if (const spec::error e = spec::check<catalogue_order>(ast))
+        if (const spec::error e = spec::check<catalogue_rules>(ast))
             throw std::invalid_argument("nile: a dynamic sampler needs a valid spec: " + std::string{e.message()} +
                                         " (line " + std::to_string(e.at.line) + ", column " +
                                         std::to_string(e.at.column) + ")");

@@ -1,26 +1,18 @@
-// From a spec's element node to the element object: the catalogue name picks the type, nested
-// providers become its template arguments (StART where the spec names none), parameters its
-// constructor arguments. The typed sampler's element bank; dynamic_elements.hpp mirrors it at run
-// time, and the typed/dynamic equality tests hold the two together.
+// From a spec's element node to the element object, for every catalogue element alike: the name
+// picks the type in the catalogue (element/catalogue.hpp), nested providers become its template
+// arguments (StART where the spec names none), an element-valued parameter (disc's and triangle's
+// `base`) another one, the integer parameters its constructor arguments. build_element is that
+// rule, once; a node says how it reads the spec: at compile time for the typed sampler (here) or
+// at run time for the dynamic one (dynamic_elements.hpp).
 //
-// The type-level part, finding a user's element among the sampler's bind types, is a Boost.Hana
-// search over the type list of the binds. The catalogue needs none: the checked spec is a
-// constexpr value, so each binding's element type falls out of `if constexpr` on that value and a
-// `get` builds its element in place (elements are empty or a few words); no tuple of elements is
-// ever formed. The Fig. 1 sampler's compile time is in docs/BENCHMARKS.md.
+// The typed node runs in constant evaluation: the checked spec is a constexpr value, so each
+// binding's element type and value fall out of it, and a `get` builds its element in place
+// (elements are empty or a few words); no tuple of elements is ever formed. A catalogue element
+// is found by its index in the list (catalogue_rules::index), a user's element among the sampler's bind
+// types by a Boost.Hana search. The Fig. 1 sampler's compile time is in docs/BENCHMARKS.md.
 #pragma once
 
-#include "nile/element/bn.hpp"
-#include "nile/element/cmj.hpp"
-#include "nile/element/disc.hpp"
-#include "nile/element/jg.hpp"
-#include "nile/element/o2.hpp"
-#include "nile/element/raw.hpp"
-#include "nile/element/sobol2.hpp"
-#include "nile/element/start.hpp"
-#include "nile/element/start1.hpp"
-#include "nile/element/triangle.hpp"
-#include "nile/element/whitenet.hpp"
+#include "nile/element/catalogue.hpp"
 #include "nile/spec/ast.hpp"
 #include "nile/spec/check.hpp"
 #include "nile/spec/registry.hpp"
@@ -30,9 +22,14 @@
 #include <boost/hana/tuple.hpp>
 #include <boost/hana/type.hpp>
 
+#include <array>
+#include <bit>
+#include <concepts>
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 
 namespace nile::detail {
 
@@ -50,17 +47,124 @@ constexpr std::uint16_t provider_node(const spec::spec_ast& ast, std::uint16_t p
     return ast.element_count;
 }
 
+/// The roles element E accepts, in role order: the order of its providers as template arguments.
+template <class E>
+inline constexpr auto roles_of = [] {
+    constexpr unsigned mask = E::spec_entry.role_mask;
+    std::array<spec::role, static_cast<std::size_t>(std::popcount(mask))> roles{};
+    std::size_t k = 0;
+    for (unsigned r = 0; r < std::size(spec::role_names); ++r)
+        if ((mask >> r) & 1u) roles[k++] = static_cast<spec::role>(r);
+    return roles;
+}();
+
+/// The indices of E's parameters that are (choice) or are not (integer) element-valued: an
+/// element's choice parameters name catalogue elements.
+template <class E, bool Choice>
+inline constexpr auto parameters_of = [] {
+    constexpr std::size_t count = [] {
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < E::spec_entry.param_count; ++i)
+            n += (E::spec_entry.params[i].type == spec::value_type::choice) == Choice;
+        return n;
+    }();
+    std::array<std::size_t, count> indices{};
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < E::spec_entry.param_count; ++i)
+        if ((E::spec_entry.params[i].type == spec::value_type::choice) == Choice) indices[k++] = i;
+    return indices;
+}();
+
+/// A spec integer on its way into an element's constructor, which takes its own integer type: the
+/// spec checks have held the value to the parameter's range.
+struct integer_argument {
+    std::uint64_t value;
+    template <std::integral T>
+    constexpr operator T() const noexcept { return static_cast<T>(value); }
+};
+
+/// E with these providers and chosen elements as its template arguments (E itself without any).
+template <class E, class... Arguments>
+struct rebind {
+    using type = typename E::template with_providers<Arguments...>;
+};
+template <class E>
+struct rebind<E> {
+    using type = E;
+};
+
+template <class E, std::size_t K, class Node, class F, class... Chosen>
+constexpr decltype(auto) choose_elements(const Node& node, F& f, Chosen... chosen) {
+    if constexpr (K == parameters_of<E, true>.size())
+        return f(chosen...);
+    else
+        return node.template element<E, parameters_of<E, true>[K]>(
+            [&](auto next) -> decltype(auto) { return choose_elements<E, K + 1>(node, f, chosen..., next); });
+}
+
+/// Catalogue element E as spec node `node` configures it, passed to f. The node supplies
+///  - `node.template integer<E, I>()`: integer parameter I's value;
+///  - `node.template providers<E>(k)`: k(providers...), the providers of roles_of<E>;
+///  - `node.template element<E, I>(k)`: k(element), the element that choice parameter I names,
+///    with its default providers;
+///  - `provider_type<P>`: how a provider of type P is held.
+/// The element is E::with_providers<providers..., chosen elements...> constructed from (integer
+/// parameters..., providers..., chosen elements...): element.hpp's convention for catalogue elements.
+template <class E, class Node, class F>
+constexpr decltype(auto) build_element(const Node& node, F&& f) {
+    return node.template providers<E>([&](auto... providers) -> decltype(auto) {
+        auto construct = [&](auto... chosen) -> decltype(auto) {
+            using T = typename rebind<E, typename Node::template provider_type<decltype(providers)>...,
+                                      decltype(chosen)...>::type;
+            return [&]<std::size_t... I>(std::index_sequence<I...>) -> decltype(auto) {
+                return f(T{integer_argument{node.template integer<E, parameters_of<E, false>[I]>()}..., providers...,
+                           chosen...});
+            }(std::make_index_sequence<parameters_of<E, false>.size()>{});
+        };
+        return choose_elements<E, 0>(node, construct);
+    });
+}
+
 template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
 constexpr auto make_element();
 
-template <const spec::spec_ast& Ast, std::uint16_t Node, spec::role Role, class... Binds>
-constexpr auto make_provider() {
-    constexpr std::uint16_t child = provider_node(Ast, Node, Role);
-    if constexpr (child == Ast.element_count)
-        return default_provider{};
-    else
-        return make_element<Ast, child, Binds...>();
-}
+/// A spec node read at compile time: everything it yields is a constant.
+template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
+struct typed_node {
+    /// Providers are const members: the same values, and g++ 12 compiles the Fig. 1 composite to
+    /// 24 fewer instructions per sample with them (2,078 against 2,102, docs/BENCHMARKS.md).
+    template <class P>
+    using provider_type = const P;
+
+    template <class E, std::size_t I>
+    static constexpr std::uint64_t integer() noexcept {
+        return spec::detail::integer_parameter(Ast, Node, E::spec_entry.params[I]);
+    }
+
+    template <class E, class K>
+    static constexpr decltype(auto) providers(K&& k) {
+        return [&]<std::size_t... R>(std::index_sequence<R...>) -> decltype(auto) {
+            return k(provider<roles_of<E>[R]>()...);
+        }(std::make_index_sequence<roles_of<E>.size()>{});
+    }
+
+    template <class E, std::size_t I, class K>
+    static constexpr decltype(auto) element(K&& k) {
+        constexpr std::size_t chosen =
+            catalogue_rules::index(spec::detail::choice_parameter(Ast, Node, E::spec_entry.params[I]));
+        return k(typename element_at<chosen, catalogue>::type{});
+    }
+
+private:
+    template <spec::role Role>
+    static constexpr auto provider() {
+        constexpr std::uint16_t child = provider_node(Ast, Node, Role);
+        if constexpr (child == Ast.element_count)
+            return default_provider{};
+        else
+            return make_element<Ast, child, Binds...>();
+    }
+};
 
 /// The bind named like element `Node`: hana::just(hana::type_c<bind>), or hana::nothing when the
 /// node names a catalogue element.
@@ -71,62 +175,19 @@ constexpr auto find_bind() {
     });
 }
 
-/// The square element a disc or triangle maps: its `base` parameter, with default providers.
-template <const spec::spec_ast& Ast, std::uint16_t Node>
-constexpr auto make_square_base() {
-    if constexpr (spec::detail::choice_parameter(Ast, Node, "base") == "cmj")
-        return element::cmj<>{};
-    else
-        return element::start{};
-}
-
-// Parameters go through constexpr locals: a get builds its element in place, so a lookup by name
-// left to run time would run in every get (it once cost the Fig. 1 composite about 20 %).
+/// The element of node `Node`: a user's bound element, or the catalogue's, built in constant
+/// evaluation so that a get reads no parameter by name at run time (that once cost the Fig. 1
+/// composite about 20 %).
 template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
 constexpr auto make_element() {
-    using spec::role;
-    using spec::detail::integer_parameter;
-    constexpr std::string_view kind = Ast.elements[Node].kind.view();
     constexpr auto bound = find_bind<Ast, Node, Binds...>();
+    constexpr std::size_t listed = catalogue_rules::index(Ast.elements[Node].kind.view());
     if constexpr (boost::hana::is_just(bound)) {
         return typename std::remove_reference_t<decltype(bound.value())>::type::element_type{};
-    } else if constexpr (kind == "raw") {
-        return element::raw{};
-    } else if constexpr (kind == "start1") {
-        return element::start1{};
-    } else if constexpr (kind == "start") {
-        return element::start{};
-    } else if constexpr (kind == "jg") {
-        // Template arguments spelled out: clang 14 has no class template argument deduction for
-        // aggregates.
-        constexpr auto order = make_provider<Ast, Node, role::order, Binds...>();
-        constexpr auto jitter = make_provider<Ast, Node, role::jitter, Binds...>();
-        return element::jg<decltype(order), decltype(jitter)>{order, jitter};
-    } else if constexpr (kind == "cmj") {
-        constexpr auto order = make_provider<Ast, Node, role::order, Binds...>();
-        constexpr auto sequence = make_provider<Ast, Node, role::sequence, Binds...>();
-        constexpr auto jitter = make_provider<Ast, Node, role::jitter, Binds...>();
-        return element::cmj<decltype(order), decltype(sequence), decltype(jitter)>{order, sequence, jitter};
-    } else if constexpr (kind == "bn") {
-        constexpr auto jitter = make_provider<Ast, Node, role::jitter, Binds...>();
-        constexpr auto resolution = static_cast<std::uint32_t>(integer_parameter(Ast, Node, "resolution"));
-        return element::bn<decltype(jitter)>{resolution, jitter};
-    } else if constexpr (kind == "whitenet") {
-        constexpr auto jitter = make_provider<Ast, Node, role::jitter, Binds...>();
-        constexpr auto points = static_cast<std::uint32_t>(integer_parameter(Ast, Node, "points"));
-        constexpr std::uint64_t seed = integer_parameter(Ast, Node, "seed");
-        return element::whitenet<decltype(jitter)>{points, seed, jitter};
-    } else if constexpr (kind == "triangle" || kind == "disc") {
-        constexpr auto base = make_square_base<Ast, Node>();
-        if constexpr (kind == "triangle")
-            return element::triangle<std::remove_const_t<decltype(base)>>{{}, base};
-        else
-            return element::disc<std::remove_const_t<decltype(base)>>{{}, base};
-    } else if constexpr (kind == "o2") {
-        constexpr std::uint64_t seed = integer_parameter(Ast, Node, "seed");
-        return element::o2{seed};
-    } else if constexpr (kind == "sobol2") {
-        return element::sobol2{};
+    } else if constexpr (listed < catalogue::size) {
+        using E = typename element_at<listed, catalogue>::type;
+        constexpr auto element = build_element<E>(typed_node<Ast, Node, Binds...>{}, [](auto e) { return e; });
+        return element;
     } else {
         static_assert(unsupported_element<std::integral_constant<std::uint16_t, Node>>,
                       "nile: this element has no C++ implementation");

@@ -5,6 +5,7 @@
 #include "nile/core/bits.hpp"
 #include "nile/core/hash.hpp"
 #include "nile/core/wide_loop.hpp"
+#include "nile/element/catalogue.hpp"
 #include "nile/element/element.hpp"
 #include "nile/pixel/film.hpp"
 #include "nile/pixel/zindex.hpp"
@@ -34,7 +35,7 @@ struct samples_per_pixel {
 /// The error that spp, replacing the spec's own, causes under `Rules` (the bit budget re-checked),
 /// or none when spp is the spec's. What a sampler constructed with spp reports, for callers (the
 /// nile tool) that want to report it first, with the spec's file.
-template <class Rules = spec::static_order_unchecked>
+template <class Rules = catalogue_rules>
 constexpr spec::error spp_override_error(const spec::spec_ast& ast, std::uint64_t spp) noexcept {
     return spp == settings_of(ast).spp ? spec::error{} : spec::check<Rules>(ast, spp);
 }
@@ -129,7 +130,7 @@ public:
     /// Throws std::invalid_argument when spp is not a valid design spp or, differing from the
     /// spec's own, breaks the spec's bit budget under `Rules` (the typed sampler's rules know its
     /// bound user elements). `sequence` is the tables of the spec's sequence (sequence_of).
-    template <class Rules = spec::static_order_unchecked>
+    template <class Rules = catalogue_rules>
     sampler_core(const spec::spec_ast& ast, const sequence_tables& sequence, image img, std::uint64_t seed,
                  std::uint64_t spp, Rules = {})
         : zindex_{img, rechecked_spp<Rules>(ast, spp), seed, settings_of(ast).pixels},

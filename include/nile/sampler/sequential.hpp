@@ -12,6 +12,7 @@
 #pragma once
 
 #include "nile/core/hash.hpp"
+#include "nile/element/catalogue.hpp"
 #include "nile/element/value.hpp"
 #include "nile/pixel/image.hpp"
 #include "nile/sampler/front.hpp"
@@ -79,7 +80,7 @@ private:
     /// triangle, a user element the catalogue does not describe) only by name.
     static domain domain_of(const spec::spec_ast& ast, const subspace_entry& e) {
         const spec::element_info* info =
-            spec::find_by_name(spec::elements, ast.elements[ast.bindings[e.binding].root].kind.view());
+            catalogue_rules::find_element(ast.elements[ast.bindings[e.binding].root].kind.view());
         if (e.pair || info == nullptr || info->binding != spec::binds::dim) return domain::other;
         if (info->base == 2) return domain::one_d;
         return info->square ? domain::two_d : domain::other;

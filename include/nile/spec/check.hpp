@@ -25,12 +25,15 @@ struct check_context {
     unsigned m = 4; // log2(spp): the number of order bits
 };
 
-/// The static-interval-order check needs the elements' code (DESIGN §4), so it is a hook: a type
-/// with `static constexpr error check(const spec_ast&, std::size_t binding, const check_context&)`,
-/// returning errc::static_order_violation at the binding's location for a violating element. The
-/// spec layer alone checks nothing here. The same type may also add elements that the catalogue
-/// does not know (user elements bound in C++) with `static constexpr const element_info*
-/// find_element(std::string_view)`, returning null for names it does not add.
+/// The checks read the elements from their rules, a type with
+///  - `static constexpr const element_info* find_element(std::string_view)`: the element a name
+///    stands for, or null (element/catalogue.hpp's catalogue_rules knows the catalogue; a typed
+///    sampler's rules add the user elements bound in C++);
+///  - `static constexpr error check(const spec_ast&, std::size_t binding, const check_context&)`:
+///    the static-interval-order check, which needs the elements' code (DESIGN §4), returning
+///    errc::static_order_violation at the binding's location for a violating element.
+/// The spec layer names no element; static_order_unchecked is the hook for rules that check
+/// static order elsewhere (the typed sampler checks the element types themselves).
 struct static_order_unchecked {
     static constexpr error check(const spec_ast&, std::size_t, const check_context&) noexcept { return {}; }
 };
@@ -94,20 +97,18 @@ namespace detail {
     return nullptr;
 }
 
-/// Integer parameter `key` of catalogue element node `index`: the spec's value, else the registry's
-/// default (0 where the default follows spp, which the elements read as "the design spp").
+/// Integer parameter p of element node `index`: the spec's value, else p's default (0 where the
+/// default follows spp, which the elements read as "the design spp").
 [[nodiscard]] constexpr std::uint64_t integer_parameter(const spec_ast& ast, std::size_t index,
-                                                      std::string_view key) noexcept {
-    if (const value* v = given_parameter(ast, index, key)) return v->integer.value;
-    return find_param(*find_by_name(elements, ast.elements[index].kind.view()), key)->fallback;
+                                                      const parameter_info& p) noexcept {
+    if (const value* v = given_parameter(ast, index, p.name)) return v->integer.value;
+    return p.fallback;
 }
 
-/// Choice parameter `key` of catalogue element node `index`: the spec's identifier, else the
-/// registry's default choice.
+/// Choice parameter p of element node `index`: the spec's identifier, else p's default choice.
 [[nodiscard]] constexpr std::string_view choice_parameter(const spec_ast& ast, std::size_t index,
-                                                         std::string_view key) noexcept {
-    if (const value* v = given_parameter(ast, index, key)) return v->word.view();
-    const parameter_info& p = *find_param(*find_by_name(elements, ast.elements[index].kind.view()), key);
+                                                         const parameter_info& p) noexcept {
+    if (const value* v = given_parameter(ast, index, p.name)) return v->word.view();
     return p.choices[p.fallback];
 }
 
@@ -117,28 +118,28 @@ namespace detail {
     return e.base == 4 ? (ctx.m + 1) / 2 : ctx.m;
 }
 
+/// The element called `name`, as the rules know it: the catalogue's, or a user element bound in C++.
+template <class Rules>
+[[nodiscard]] constexpr const element_info* find_element(std::string_view name) noexcept {
+    return Rules::find_element(name);
+}
+
+template <class Rules>
 [[nodiscard]] constexpr unsigned design_digits(const spec_ast& ast, std::size_t index, const element_info& e,
                                                const check_context& ctx) noexcept {
     switch (e.design) {
     case design_rule::none: return 0;
     case design_rule::order_digit_count: return order_digits(e, ctx);
     case design_rule::log4_of_param: break;
-    case design_rule::of_base:
-        return design_digits(ast, index, *find_by_name(elements, choice_parameter(ast, index, e.params[e.design_param].name)), ctx);
+    case design_rule::of_base: {
+        const element_info& base = *find_element<Rules>(choice_parameter(ast, index, e.params[e.design_param]));
+        return design_digits<Rules>(ast, index, base, ctx);
+    }
     }
     const parameter_info& p = e.params[e.design_param];
     const value* given = given_parameter(ast, index, p.name);
     const std::uint64_t resolution = given ? given->integer.value : p.defaults_to_spp ? ctx.spp : p.fallback;
     return (static_cast<unsigned>(std::countr_zero(resolution)) + 1) / 2;
-}
-
-/// The element called `name`: one the rules add (a user element bound in C++), else the catalogue's.
-template <class Rules>
-[[nodiscard]] constexpr const element_info* find_element(std::string_view name) noexcept {
-    if constexpr (requires { Rules::find_element(name); })
-        if (const element_info* e = Rules::find_element(name))
-            return e;
-    return find_by_name(elements, name);
 }
 
 /// The design digits of all providers nested (at any depth) below `index`.
@@ -149,7 +150,7 @@ template <class Rules>
     for (std::size_t j = index + 1; j < ast.element_count; ++j)
         if (ast.elements[j].parent == index) {
             const element_info& e = *find_element<Rules>(ast.elements[j].kind.view());
-            sum += design_digits(ast, j, e, ctx) + provider_design_digits<Rules>(ast, j, ctx);
+            sum += design_digits<Rules>(ast, j, e, ctx) + provider_design_digits<Rules>(ast, j, ctx);
         }
     return sum;
 }
@@ -259,14 +260,14 @@ template <class Rules>
     return {};
 }
 
-template <class StaticOrder>
+template <class Rules>
 [[nodiscard]] constexpr error check_binding(const spec_ast& ast, std::size_t index, const check_context& ctx) noexcept {
     const binding& b = ast.bindings[index];
     if (const error e = check_target(ast, index, ctx))
         return e;
-    if (const error e = check_element<StaticOrder>(ast, b.root, nullptr))
+    if (const error e = check_element<Rules>(ast, b.root, nullptr))
         return e;
-    const element_info& info = *find_element<StaticOrder>(ast.elements[b.root].kind.view());
+    const element_info& info = *find_element<Rules>(ast.elements[b.root].kind.view());
     const bool pair = is_pair_target(b.target);
     if ((pair && info.binding == binds::dim) || (!pair && info.binding == binds::pair))
         return {errc::binding_kind_mismatch, b.at};
@@ -275,11 +276,11 @@ template <class StaticOrder>
     for (std::size_t k = 0; k < index; ++k)
         if (same_subspace_name(ast.bindings[k], b))
             return {errc::duplicate_subspace, b.named ? b.subspace_at : b.at};
-    const unsigned used = order_digits(info, ctx) + design_digits(ast, b.root, info, ctx) +
-                          provider_design_digits<StaticOrder>(ast, b.root, ctx);
+    const unsigned used = order_digits(info, ctx) + design_digits<Rules>(ast, b.root, info, ctx) +
+                          provider_design_digits<Rules>(ast, b.root, ctx);
     if (used > info.digits)
         return {errc::bit_budget_exceeded, b.at};
-    return StaticOrder::check(ast, index, ctx);
+    return Rules::check(ast, index, ctx);
 }
 
 } // namespace detail
@@ -287,7 +288,7 @@ template <class StaticOrder>
 /// The first semantic error of a syntactically valid spec. `spp` (0: the spec's own) replaces the
 /// spec's spp, as a sampler constructed with another spp does, so the bit budget is re-checked;
 /// an invalid replacement is errc::bad_value at {0, 0}.
-template <class StaticOrder = static_order_unchecked>
+template <class Rules>
 [[nodiscard]] constexpr error check(const spec_ast& ast, std::uint64_t spp = 0) noexcept {
     if (is_cpp_keyword(ast.sampler.view()))
         return {errc::keyword_sampler_name, ast.sampler_at};
@@ -316,7 +317,7 @@ template <class StaticOrder = static_order_unchecked>
     }
     ctx.m = static_cast<unsigned>(std::countr_zero(ctx.spp));
     for (std::size_t i = 0; i < ast.binding_count; ++i)
-        if (const error e = detail::check_binding<StaticOrder>(ast, i, ctx))
+        if (const error e = detail::check_binding<Rules>(ast, i, ctx))
             return e;
     return {};
 }

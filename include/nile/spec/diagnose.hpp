@@ -67,16 +67,16 @@ NILE_SPEC_RULES(NILE_SPEC_RULE_TYPE_OF)
 #undef NILE_SPEC_RULE_TYPE_OF
 
 /// A spec that must be valid: `checked_spec<"...">::ast` is its AST, and naming it with a bad
-/// spec is a compile error at the user's line. The typed sampler builds on this; StaticOrder is
-/// where the element layer plugs in the static-interval-order check.
-template <fixed_string Text, class StaticOrder = static_order_unchecked>
+/// spec is a compile error at the user's line. The typed sampler builds on this; Rules name the
+/// elements and check their static interval order (check.hpp).
+template <fixed_string Text, class Rules>
 struct checked_spec {
-    static constexpr spec_ast ast = parse<StaticOrder>(Text.view());
+    static constexpr spec_ast ast = parse<Rules>(Text.view());
     static_assert(rule_type<ast.err.broken, ast.err.code, ast.err.at.line, ast.err.at.column>::type::reported);
 };
 
 /// The AST of a valid spec (a compile error otherwise).
-template <fixed_string Text, class StaticOrder = static_order_unchecked>
-inline constexpr const spec_ast& checked_ast = checked_spec<Text, StaticOrder>::ast;
+template <fixed_string Text, class Rules>
+inline constexpr const spec_ast& checked_ast = checked_spec<Text, Rules>::ast;
 
 } // namespace nile::spec

@@ -13,19 +13,20 @@
 namespace nile::spec {
 
 /// The AST of `text`, or the first syntax, capacity or semantic error in `err` (in that order).
-template <class StaticOrder = static_order_unchecked>
+/// Rules name the elements (check.hpp; the catalogue's are element/catalogue.hpp's catalogue_rules).
+template <class Rules>
 [[nodiscard]] constexpr spec_ast parse(std::string_view text) noexcept {
     spec_ast ast = parse_syntax(text);
     if (ast.ok())
-        ast.err = check<StaticOrder>(ast);
+        ast.err = check<Rules>(ast);
     return ast;
 }
 
 /// The same at compile time, for a spec written as a C++ string literal; line 1, column 1 is the
 /// literal's first character.
-template <fixed_string Text, class StaticOrder = static_order_unchecked>
+template <fixed_string Text, class Rules>
 [[nodiscard]] consteval spec_ast parse() noexcept {
-    return parse<StaticOrder>(Text.view());
+    return parse<Rules>(Text.view());
 }
 
 } // namespace nile::spec

@@ -1,6 +1,7 @@
-// The registry the semantic checks read: the settings of a sampler, the sequences, and the element
-// catalogue of DESIGN §4 (how each element binds, its digits, parameters and provider roles).
-// The element code itself arrives with the elements; this table states what the language needs.
+// The registry the semantic checks read: the settings of a sampler, the sequences, and the
+// vocabulary in which elements describe themselves to the language (how an element binds, its
+// digits, parameters and provider roles). The element catalogue itself is element/catalogue.hpp:
+// the checks receive it through their rules, so the spec layer names no element.
 #pragma once
 
 #include <cstddef>
@@ -66,63 +67,48 @@ enum class design_rule : std::uint8_t {
                        // triangle's base: none for start, cmj's code digits for cmj)
 };
 
-struct element_info {
+/// What an element tells the spec language beyond what its type shows (DESIGN §4): its name, the
+/// provider roles it accepts, its parameters and where its design digits come from. Each catalogue
+/// element declares one as `spec_entry`; element/catalogue.hpp adds what the type itself says.
+struct element_declaration {
     std::string_view name;
-    binds binding = binds::dim;
-    std::uint8_t base = 4;    // digit base: 2 for 1D elements, 4 for 2D ones
-    std::uint8_t digits = 16; // how many base-`base` digits of V it reads (32 bits either way)
-    design_rule design = design_rule::none;
-    std::uint8_t design_param = 0;
-    std::uint8_t role_mask = 0; // bit r: accepts role r
-    bool static_order = true;   // can act as a provider (DESIGN §4: all but o2 and sobol2)
+    std::uint8_t role_mask = 0; // bit r: accepts role r; the providers are its template arguments, in role order
     parameter_info params[2]{};
     std::uint8_t param_count = 0;
-    bool square = true; // samples in the unit square: only such elements may be providers (a
-                        // host takes its finest jitter bits from its jitter provider's sample)
+    design_rule design = design_rule::none;
+    std::uint8_t design_param = 0;
 
     [[nodiscard]] constexpr bool accepts(role r) const noexcept {
         return (role_mask >> static_cast<unsigned>(r)) & 1u;
     }
 };
 
-namespace detail {
-inline constexpr std::uint8_t roles(std::initializer_list<role> rs) noexcept {
+/// An element as the checks see it: its declaration and the facts its type implies.
+struct element_info : element_declaration {
+    binds binding = binds::dim;
+    std::uint8_t base = 4;    // digit base: 2 for 1D elements, 4 for 2D ones
+    std::uint8_t digits = 16; // how many base-`base` digits of V it reads (32 bits either way)
+    bool static_order = true; // can act as a provider: a digit map keeping static order (DESIGN §4;
+                              // not o2, sobol2, or disc and triangle, whose samples leave the square)
+    bool square = true; // samples in the unit square: only such elements may be providers (a
+                        // host takes its finest jitter bits from its jitter provider's sample)
+};
+
+[[nodiscard]] constexpr std::uint8_t roles(std::initializer_list<role> rs) noexcept {
     std::uint8_t m = 0;
     for (role r : rs)
         m = static_cast<std::uint8_t>(m | (1u << static_cast<unsigned>(r)));
     return m;
 }
-inline constexpr parameter_info seed_param{"seed", value_type::integer, 0, ~std::uint64_t{0}, 0, false, {}};
-/// The square element a disc or triangle maps, defaulting to choice `fallback` (0 start, 1 cmj).
-constexpr parameter_info base_param(std::uint64_t fallback) noexcept {
-    return {"base", value_type::choice, 0, 0, fallback, false, {"start", "cmj"}};
-}
-} // namespace detail
 
-// The catalogue of DESIGN §4. o2 and sobol2 may not act as providers: o2 needs V unscrambled and
-// sobol2 lacks static interval order (it exists so the static-order check has something to reject).
-inline constexpr element_info elements[] = {
-    {"raw", binds::dim, 2, 32, design_rule::none, 0, 0, true, {}, 0},
-    {"start1", binds::dim, 2, 32, design_rule::none, 0, 0, true, {}, 0},
-    {"start", binds::dim, 4, 16, design_rule::none, 0, 0, true, {}, 0},
-    {"jg", binds::dim, 4, 16, design_rule::none, 0, detail::roles({role::order, role::jitter}), true, {}, 0},
-    {"cmj", binds::dim, 4, 16, design_rule::order_digit_count, 0,
-     detail::roles({role::order, role::sequence, role::jitter}), true, {}, 0},
-    {"bn", binds::dim, 4, 16, design_rule::log4_of_param, 0, detail::roles({role::jitter}), true,
-     {{"resolution", value_type::power_of_four, 4, std::uint64_t{1} << 16, 16, false, {}}}, 1},
-    {"whitenet", binds::dim, 4, 16, design_rule::log4_of_param, 0, detail::roles({role::jitter}), true,
-     {{"points", value_type::power_of_four, 1, max_spp, 0, true, {}}, detail::seed_param}, 2},
-    // The default bases are the ones measured better (docs/RESULTS.md): CMJ for the lens's disc
-    // (defocus 6 % lower), StART for the triangle (the triangle light 1–3 % lower, within errors).
-    {"triangle", binds::dim, 4, 16, design_rule::of_base, 0, 0, true, {detail::base_param(0)}, 1, false},
-    {"disc", binds::dim, 4, 16, design_rule::of_base, 0, 0, true, {detail::base_param(1)}, 1, false},
-    {"o2", binds::both, 2, 32, design_rule::none, 0, 0, false, {detail::seed_param}, 1},
-    {"sobol2", binds::dim, 4, 16, design_rule::none, 0, 0, false, {}, 0},
-};
+/// The seed parameter of an element with its own randomisation (whitenet, o2).
+inline constexpr parameter_info seed_parameter{"seed", value_type::integer, 0, ~std::uint64_t{0}, 0, false, {}};
 
-template <class T, std::size_t N>
-[[nodiscard]] constexpr const T* find_by_name(const T (&table)[N], std::string_view name) noexcept {
-    for (const T& entry : table)
+/// The entry of a table (an array of entries with a `name`) called `name`, or null.
+template <class Table>
+[[nodiscard]] constexpr auto find_by_name(const Table& table, std::string_view name) noexcept
+    -> decltype(&table[0]) {
+    for (const auto& entry : table)
         if (entry.name == name)
             return &entry;
     return nullptr;

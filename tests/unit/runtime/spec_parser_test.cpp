@@ -1,4 +1,4 @@
-#include "nile/element/catalogue_order.hpp"
+#include "nile/element/catalogue.hpp"
 #include "nile/load.hpp"
 #include "nile/runtime/spec_parser.hpp"
 #include "nile/spec/parse.hpp"
@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 using namespace nile::spec;
 
 // The constexpr parser with the checks the X3 parser runs, static interval order included.
-spec_ast parse_checked(std::string_view text) { return parse<nile::catalogue_order>(text); }
+spec_ast parse_checked(std::string_view text) { return parse<nile::catalogue_rules>(text); }
 
 const fs::path repo = fs::path(__FILE__).parent_path().parent_path().parent_path().parent_path();
 

@@ -159,7 +159,7 @@ TEST(SamplerBadInput, ADynamicSpecNeedsAValidAst) {
     EXPECT_THROW((void)nile::dynamic_spec{bad}, std::invalid_argument);
     // An AST whose parse skipped the static-order hook, or that was edited after its checks, is
     // checked again rather than trusted.
-    const nile::spec::spec_ast unchecked = nile::spec::parse<"sampler d { dim 0 = sobol2 as x; }">();
+    const nile::spec::spec_ast unchecked = nile::spec::parse<"sampler d { dim 0 = sobol2 as x; }", nile::detail::sampler_rules<>>();
     ASSERT_TRUE(unchecked.ok());
     EXPECT_NE(message_of<std::invalid_argument>([&] { (void)nile::dynamic_spec{unchecked}; }).find("static interval order"),
               std::string::npos);

@@ -70,6 +70,6 @@ static_assert(nile::bind<"mine", quadrant_walk>::info.binding == nile::spec::bin
 static_assert(nile::bind<"mine", quadrant_walk>::info.base == 4);
 static_assert(nile::bind<"mine", quadrant_walk>::info.static_order);
 // Without the bind, the spec does not know the name.
-static_assert(nile::spec::parse<"sampler s { dim 0 = mine; }">().err.code == nile::spec::errc::unknown_element);
+static_assert(nile::spec::parse<"sampler s { dim 0 = mine; }", nile::detail::sampler_rules<>>().err.code == nile::spec::errc::unknown_element);
 
 } // namespace

@@ -1,7 +1,8 @@
+#include "support/catalogue_spec.hpp"
 #include "nile/spec/check.hpp"
 #include "nile/spec/parse.hpp"
 
-#include "nile/element/catalogue_order.hpp"
+#include "nile/element/catalogue.hpp"
 
 #include "example_specs.hpp" // generated from examples/specs/*.nile
 
@@ -13,6 +14,9 @@
 namespace {
 
 using namespace nile::spec;
+using nile::test::check;
+using nile::test::checked_ast;
+using nile::test::parse;
 
 error first_error(std::string_view text) { return parse(text).err; }
 
@@ -45,6 +49,8 @@ TEST(Check, EachErrorKindAtItsToken) {
         {"dim 0 = bn(resolution = 131072);", errc::bad_value, {2, 25}},
         {"dim 0 = bn(resolution = big);", errc::bad_value, {2, 25}},
         {"dim 0 = whitenet(points = 8);", errc::bad_value, {2, 27}},
+        // The largest net whose order and design digits fit V: 4^8 points.
+        {"spp 1; dim 0 = whitenet(points = 262144);", errc::bad_value, {2, 34}},
         {"dim 0 = jg { shuffle = start; };", errc::unknown_role, {2, 14}},
         {"dim 0 = jg { sequence = start; };", errc::role_not_accepted, {2, 14}},
         {"dim 0 = start { order = start; };", errc::role_not_accepted, {2, 17}},
@@ -177,12 +183,19 @@ TEST(Check, WhitenetPointsDefaultToTheSpp) {
     EXPECT_FALSE(check(parse(with("dim 0 = whitenet(points = 16);")), 1 << 20));
 }
 
-// The element layer plugs its static-interval-order check in here (element/catalogue_order.hpp).
+/// The catalogue's elements without its static-order hook.
+struct unhooked_catalogue : static_order_unchecked {
+    static constexpr const element_info* find_element(std::string_view name) noexcept {
+        return nile::catalogue_rules::find_element(name);
+    }
+};
+
+// The element layer plugs its static-interval-order check in here (element/catalogue.hpp).
 TEST(Check, TheStaticOrderHookRunsAfterTheRegistryChecks) {
     constexpr std::string_view text = "sampler s { dim 0 = start; dim 1 = sobol2; }";
-    EXPECT_TRUE(parse(text).ok());
-    EXPECT_EQ(parse<nile::catalogue_order>(text).err, (error{errc::static_order_violation, {1, 36}}));
-    EXPECT_EQ(parse<nile::catalogue_order>("sampler s { dim 1 = sobol2 as film; }").err.code, errc::reserved_subspace);
+    EXPECT_TRUE(nile::spec::parse<unhooked_catalogue>(text).ok());
+    EXPECT_EQ(nile::spec::parse<nile::catalogue_rules>(text).err, (error{errc::static_order_violation, {1, 36}}));
+    EXPECT_EQ(nile::spec::parse<nile::catalogue_rules>("sampler s { dim 1 = sobol2 as film; }").err.code, errc::reserved_subspace);
 }
 
 } // namespace

@@ -1,3 +1,4 @@
+#include "support/catalogue_spec.hpp"
 #include "nile/spec/parse.hpp"
 #include "nile/spec/parser.hpp"
 
@@ -9,6 +10,9 @@
 namespace {
 
 using namespace nile::spec;
+using nile::test::check;
+using nile::test::checked_ast;
+using nile::test::parse;
 
 TEST(Parser, BuildsTheAstInSourceOrder) {
     const spec_ast ast = parse_syntax(R"(sampler demo {

@@ -1,3 +1,6 @@
+// The registry the spec checks see: the catalogue's elements (element/catalogue.hpp) with their
+// declared and derived facts, and the settings and sequences.
+#include "nile/element/catalogue.hpp"
 #include "nile/spec/registry.hpp"
 
 #include <boost/random/detail/sobol_table.hpp>
@@ -8,7 +11,7 @@ namespace {
 using namespace nile::spec;
 
 const element_info& get(std::string_view name) {
-    const element_info* e = find_by_name(elements, name);
+    const element_info* e = nile::catalogue_rules::find_element(name);
     EXPECT_NE(e, nullptr) << name;
     return *e;
 }
@@ -16,7 +19,7 @@ const element_info& get(std::string_view name) {
 TEST(Registry, HoldsTheDesignCatalogue) {
     for (std::string_view n : {"raw", "start1", "start", "jg", "cmj", "bn", "whitenet", "triangle", "disc", "o2", "sobol2"})
         get(n);
-    EXPECT_EQ(std::size(elements), 11u);
+    EXPECT_EQ(std::size(nile::catalogue_rules::elements), 11u);
 }
 
 TEST(Registry, BindingKindsAndBases) {
@@ -43,7 +46,10 @@ TEST(Registry, ProviderRoles) {
     EXPECT_EQ(get("start").role_mask, 0);
     EXPECT_FALSE(get("o2").static_order);
     EXPECT_FALSE(get("sobol2").static_order);
-    EXPECT_TRUE(get("triangle").static_order);
+    // A mapped element is no digit map (its samples leave the square), so it provides for no host.
+    EXPECT_FALSE(get("triangle").static_order);
+    EXPECT_FALSE(get("disc").square);
+    EXPECT_TRUE(get("jg").static_order);
     EXPECT_EQ(find_role("sequence"), role::sequence);
     EXPECT_FALSE(find_role("shuffle"));
 }

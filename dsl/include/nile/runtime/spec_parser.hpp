@@ -1,7 +1,7 @@
 // The run-time front end of the spec language: the Spirit X3 parser for spec files, compiled once
 // into nile::runtime. It builds the same AST as the constexpr parser (nile/spec/parse.hpp) and
 // runs the same semantic checks, the catalogue's static interval order included
-// (nile/element/catalogue_order.hpp).
+// (nile/element/catalogue.hpp).
 #pragma once
 
 #include "nile/spec/ast.hpp"
