@@ -90,13 +90,16 @@ struct element_rules<element_list<Elements...>> {
         return i < elements.size() ? &elements[i] : nullptr;
     }
 
-    /// The first base-`digit_base` level at which the element `name` (with its default providers:
+    /// The first base-`digit_base` level at which each element (with its default providers:
     /// providers are by construction, so they do not change the verdict) breaks static interval
-    /// order, or 0.
+    /// order, or 0. A member, so the walks are evaluated once, not within each spec's check
+    /// (whose constant evaluation they would crowd past clang's step limit).
+    static constexpr std::array<int, sizeof...(Elements)> first_violations{first_order_violation<Elements>()...};
+
+    /// first_violations of the element called `name` (0 for a name not in the list).
     static constexpr int first_violation(std::string_view name) noexcept {
-        constexpr std::array<int, sizeof...(Elements)> levels{first_order_violation<Elements>()...};
         const std::size_t i = index(name);
-        return i < elements.size() ? levels[i] : 0;
+        return i < elements.size() ? first_violations[i] : 0;
     }
 
     /// The binding's element and its providers (stored after it in pre-order, up to the next
