@@ -17,3 +17,6 @@ if(TARGET nile_runtime AND TARGET nile_cli)
   target_include_directories(nile_choosing PRIVATE ${PROJECT_SOURCE_DIR}/dsl/cli ${PROJECT_SOURCE_DIR}/dsl/eval)
   target_link_libraries(nile_choosing PRIVATE nile::runtime nile_warnings)
 endif()
+# Writes the SZ matrices' columns that code on a GPU reads (include/nile/sequence/data/sz_columns.hpp).
+add_executable(nile_sz_columns EXCLUDE_FROM_ALL sz_columns.cpp)
+target_link_libraries(nile_sz_columns PRIVATE nile::nile nile_warnings)

@@ -6,6 +6,7 @@
 #include "nile/core/bits.hpp"
 
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -57,6 +58,15 @@ constexpr std::uint32_t gf2_apply_index(const gf2_matrix<Columns>& m, std::uint6
     std::uint32_t v = 0;
     for (std::size_t j = 0; j < Columns; ++j)
         v ^= m.columns[j] & (0u - static_cast<std::uint32_t>((index >> j) & 1u));
+    return v;
+}
+
+/// V = C · n for the columns of C at `columns` (one per index bit up to n's highest set bit): one
+/// XOR per set bit, the fewer the sparser the index. How a sequence is evaluated where it has no
+/// byte tables: Sobol' dimensions past them, SZ on a GPU (sequence/device_sequence.hpp).
+constexpr std::uint32_t gf2_apply_set_bits(const std::uint32_t* columns, std::uint64_t index) noexcept {
+    std::uint32_t v = 0;
+    for (; index != 0; index &= index - 1) v ^= columns[std::countr_zero(index)];
     return v;
 }
 

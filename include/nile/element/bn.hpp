@@ -14,6 +14,7 @@
 #pragma once
 
 #include "nile/core/bits.hpp"
+#include "nile/core/device.hpp"
 #include "nile/element/data/bn_tiles.hpp"
 #include "nile/element/element.hpp"
 #include "nile/element/start.hpp"
@@ -23,13 +24,18 @@
 
 namespace nile::element {
 
+namespace data { // the walk's tables as code on a GPU reads them (the data file is written by a tool)
+NILE_DEVICE_TABLE(bn_tiles)
+NILE_DEVICE_TABLE(bn_roots)
+} // namespace data
+
 /// The first `levels` base-4 digits of V read as ranks down the tile tree from tile `root`, as the
 /// digit string of the quadrants they reach (later digits cleared).
 constexpr std::uint32_t bn_tile_walk(unsigned root, std::uint32_t v, int levels) noexcept {
     std::uint32_t out = 0;
     unsigned tile = root;
     for (int level = 0; level < levels; ++level) {
-        const std::uint64_t entry = data::bn_tiles[tile];
+        const std::uint64_t entry = NILE_TABLE(data::bn_tiles)[tile];
         const int shift = 30 - 2 * level;
         const auto quadrant = static_cast<unsigned>(entry >> (2 * ((v >> shift) & 3u))) & 3u;
         out |= quadrant << shift;
@@ -106,7 +112,7 @@ public:
 
 private:
     static constexpr unsigned root(const element_context& c) noexcept {
-        return data::bn_roots[c.seed % data::bn_roots.size()];
+        return NILE_TABLE(data::bn_roots)[c.seed % data::bn_roots.size()];
     }
 
     std::uint32_t resolution_;

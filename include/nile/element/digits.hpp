@@ -5,6 +5,7 @@
 #pragma once
 
 #include "nile/core/bits.hpp"
+#include "nile/core/device.hpp"
 #include "nile/element/value.hpp"
 
 #include <array>
@@ -31,6 +32,8 @@ constexpr std::array<std::uint32_t, 256> digit_byte_split_table(bool reversed) n
 
 inline constexpr std::array<std::uint32_t, 256> plain_digit_bytes = digit_byte_split_table(false);
 inline constexpr std::array<std::uint32_t, 256> reversed_digit_bytes = digit_byte_split_table(true);
+NILE_DEVICE_TABLE(plain_digit_bytes)
+NILE_DEVICE_TABLE(reversed_digit_bytes)
 
 /// The x and y halves of a digit string from its four bytes, first digits' byte first: each
 /// byte's four digits land four bits below the previous byte's.
@@ -49,14 +52,14 @@ constexpr fixed2 split_digit_bytes(const std::array<std::uint32_t, 256>& table, 
 
 /// Splits an interleaved 2D digit string into its x and y halves, 16 digits each, as fractions.
 constexpr fixed2 deinterleave(std::uint32_t digits) noexcept {
-    return detail::split_digit_bytes(detail::plain_digit_bytes, digits >> 24, (digits >> 16) & 0xffu,
+    return detail::split_digit_bytes(NILE_TABLE(detail::plain_digit_bytes), digits >> 24, (digits >> 16) & 0xffu,
                                      (digits >> 8) & 0xffu, digits & 0xffu);
 }
 
 /// The same for a bit-reversed digit string (digit k = bits 2k x, 2k + 1 y), as fast_owen4_half
 /// leaves it: the same result as deinterleave(reverse_bits(r)).
 constexpr fixed2 deinterleave_reversed(std::uint32_t r) noexcept {
-    return detail::split_digit_bytes(detail::reversed_digit_bytes, r & 0xffu, (r >> 8) & 0xffu,
+    return detail::split_digit_bytes(NILE_TABLE(detail::reversed_digit_bytes), r & 0xffu, (r >> 8) & 0xffu,
                                      (r >> 16) & 0xffu, r >> 24);
 }
 

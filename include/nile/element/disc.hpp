@@ -54,7 +54,7 @@ inline constexpr std::array<std::uint64_t, 13> inverse_factorials_q32 = [] {
 }();
 
 constexpr cos_sinc cos_sinc_q32(std::uint64_t theta) noexcept {
-    const auto& c = inverse_factorials_q32;
+    constexpr std::array<std::uint64_t, 13> c = inverse_factorials_q32; // constants, on a GPU too
     const std::uint64_t z = (theta * theta) >> 32;
     const auto step = [z](std::uint64_t coefficient, std::uint64_t h) { return coefficient - ((z * h) >> 32); };
     const std::uint64_t cos = step(c[0], step(c[2], step(c[4], step(c[6], step(c[8], step(c[10], c[12]))))));

@@ -8,6 +8,7 @@
 // is a base-2 Owen scramble per output axis, which keeps elementary intervals and nested slices.
 #pragma once
 
+#include "nile/core/device.hpp"
 #include "nile/core/gf2_matrix.hpp"
 #include "nile/core/hash.hpp"
 #include "nile/element/element.hpp"
@@ -73,29 +74,38 @@ private:
                 reverse_bits(fast_owen_reversed(r.y, static_cast<std::uint32_t>(key >> 32)))};
     }
 
-    /// (C_x·V, C_y·V) bit-reversed, the domain the fast Owen hash works in: four byte-table loads.
-    static constexpr fixed2 reversed(std::uint32_t v) noexcept {
-        std::uint64_t xy = 0;
-        for (std::size_t i = 0; i < 4; ++i) xy ^= byte_tables[i][(v >> (24 - 8 * i)) & 0xffu];
-        return {static_cast<std::uint32_t>(xy >> 32), static_cast<std::uint32_t>(xy)};
-    }
+    /// (C_x·V, C_y·V) bit-reversed, the domain the fast Owen hash works in: four byte-table loads
+    /// (defined below the tables).
+    static constexpr fixed2 reversed(std::uint32_t v) noexcept;
 
     constexpr std::uint64_t scramble_key(const element_context& c) const noexcept {
         return hash_combine(c.seed, seed);
     }
-
-    // Entry [i][b]: (C_x, C_y) of byte value b at V's digits 8i..8i+7 (the byte's top bit first),
-    // each axis bit-reversed: reversal is linear, so the tables absorb it.
-    static constexpr std::array<std::array<std::uint64_t, 256>, 4> byte_tables = [] {
-        std::array<std::array<std::uint64_t, 256>, 4> t{};
-        for (std::size_t i = 0; i < 4; ++i)
-            for (std::size_t b = 0; b < 256; ++b)
-                for (std::size_t d = 0; d < 8; ++d)
-                    if ((b >> (7 - d)) & 1u)
-                        t[i][b] ^= (std::uint64_t{reverse_bits(matrix_x.columns[8 * i + d])} << 32) |
-                                   reverse_bits(matrix_y.columns[8 * i + d]);
-        return t;
-    }();
 };
+
+namespace detail {
+
+// Entry [i][b]: (C_x, C_y) of byte value b at V's digits 8i..8i+7 (the byte's top bit first),
+// each axis bit-reversed: reversal is linear, so the tables absorb it. At namespace scope, where
+// code on a GPU can have a copy of it (core/device.hpp), rather than in the struct.
+inline constexpr std::array<std::array<std::uint64_t, 256>, 4> o2_byte_tables = [] {
+    std::array<std::array<std::uint64_t, 256>, 4> t{};
+    for (std::size_t i = 0; i < 4; ++i)
+        for (std::size_t b = 0; b < 256; ++b)
+            for (std::size_t d = 0; d < 8; ++d)
+                if ((b >> (7 - d)) & 1u)
+                    t[i][b] ^= (std::uint64_t{reverse_bits(o2::matrix_x.columns[8 * i + d])} << 32) |
+                               reverse_bits(o2::matrix_y.columns[8 * i + d]);
+    return t;
+}();
+NILE_DEVICE_TABLE(o2_byte_tables)
+
+} // namespace detail
+
+constexpr fixed2 o2::reversed(std::uint32_t v) noexcept {
+    std::uint64_t xy = 0;
+    for (std::size_t i = 0; i < 4; ++i) xy ^= NILE_TABLE(detail::o2_byte_tables)[i][(v >> (24 - 8 * i)) & 0xffu];
+    return {static_cast<std::uint32_t>(xy >> 32), static_cast<std::uint32_t>(xy)};
+}
 
 } // namespace nile::element

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "nile/core/bits.hpp"
+#include "nile/core/device.hpp"
 
 #include <concepts>
 #include <cstdint>
@@ -44,11 +45,12 @@ struct image {
     /// the coordinates as given (a negative or 64-bit one is never wrapped), unless it is one.
     template <image_integer X, image_integer Y>
     constexpr pixel_position checked_pixel(X x, Y y) const {
-        if (!std::in_range<std::uint32_t>(x) || !std::in_range<std::uint32_t>(y) ||
-            static_cast<std::uint32_t>(x) >= width || static_cast<std::uint32_t>(y) >= height)
-            throw std::out_of_range("nile: pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                                    ") is outside the " + std::to_string(width) + " x " +
-                                    std::to_string(height) + " image");
+        NILE_CHECK_RANGE(std::in_range<std::uint32_t>(x) && std::in_range<std::uint32_t>(y) &&
+                             static_cast<std::uint32_t>(x) < width && static_cast<std::uint32_t>(y) < height,
+                         "nile: the pixel is outside the image",
+                         throw std::out_of_range("nile: pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                                 ") is outside the " + std::to_string(width) + " x " +
+                                                 std::to_string(height) + " image"));
         return {static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y)};
     }
 

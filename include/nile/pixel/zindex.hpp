@@ -6,6 +6,7 @@
 #pragma once
 
 #include "nile/core/bits.hpp"
+#include "nile/core/device.hpp"
 #include "nile/core/hash.hpp"
 #include "nile/pixel/image.hpp"
 #include "nile/scramble/zindex_scramble.hpp"
@@ -52,24 +53,24 @@ public:
           seed_{seed}, pass0_key_{pass_key(0)},
           scramble_{log2_spp_, pass_bits(), order == pixel_order::morton} {}
 
-    const nile::image& frame() const noexcept { return image_; }
-    int log2_spp() const noexcept { return log2_spp_; }
-    std::uint64_t seed() const noexcept { return seed_; }
-    std::uint32_t spp() const noexcept { return std::uint32_t{1} << log2_spp_; }
+    NILE_HOST_DEVICE const nile::image& frame() const noexcept { return image_; }
+    NILE_HOST_DEVICE int log2_spp() const noexcept { return log2_spp_; }
+    NILE_HOST_DEVICE std::uint64_t seed() const noexcept { return seed_; }
+    NILE_HOST_DEVICE std::uint32_t spp() const noexcept { return std::uint32_t{1} << log2_spp_; }
     /// R = 2^log2_resolution is the padded square side, the smallest power of two >= max(W, H).
-    int log2_resolution() const noexcept { return log2_resolution_; }
+    NILE_HOST_DEVICE int log2_resolution() const noexcept { return log2_resolution_; }
     /// Bits of one pass: 2·log2 R + log2 spp.
-    int pass_bits() const noexcept { return 2 * log2_resolution_ + log2_spp_; }
+    NILE_HOST_DEVICE int pass_bits() const noexcept { return 2 * log2_resolution_ + log2_spp_; }
 
     /// Whether sample index s of a pixel has a code (its pass fits in the 64-bit index).
-    bool has_sample(std::uint64_t s) const noexcept {
+    NILE_HOST_DEVICE bool has_sample(std::uint64_t s) const noexcept {
         return pass_bits() == 0 || (s >> log2_spp_) >> (64 - pass_bits()) == 0;
     }
 
     /// The pixel's part of pass 0's scramble: its digits, and the top (up to four) bits of every
     /// sample's, whose digits are keyed by the pixel's code and the sample bits above them alone:
     /// a pixel's samples then hash only the digits below those (none up to 16 spp).
-    pixel_key pixel(std::uint32_t x, std::uint32_t y) const {
+    NILE_HOST_DEVICE pixel_key pixel(std::uint32_t x, std::uint32_t y) const {
         image_.check_pixel(x, y);
         const std::uint64_t morton = morton_encode(x, y);
         return {morton, scramble_(morton << log2_spp_, pass0_key_, log2_spp_, pass_bits()),
@@ -78,7 +79,7 @@ public:
 
     /// The composite index n of sample s of the pixel. Samples past spp continue into later passes
     /// (fresh blocks, never a repeat); a pass beyond 64 bits is an error.
-    std::uint64_t index(const pixel_key& key, std::uint64_t s) const {
+    NILE_HOST_DEVICE std::uint64_t index(const pixel_key& key, std::uint64_t s) const {
         if ((s >> log2_spp_) != 0) { // pass 0 always fits: only later passes are checked
             check_sample(s);
             return scrambled(key.morton, s);
@@ -97,21 +98,21 @@ public:
     }
 
 private:
-    void check_sample(std::uint64_t s) const {
-        if (!has_sample(s))
-            throw std::out_of_range("nile: sample " + std::to_string(s) +
-                                    " needs more passes than a 64-bit index holds");
+    NILE_HOST_DEVICE void check_sample(std::uint64_t s) const {
+        NILE_CHECK_RANGE(has_sample(s), "nile: a sample needs more passes than a 64-bit index holds",
+                         throw std::out_of_range("nile: sample " + std::to_string(s) +
+                                                 " needs more passes than a 64-bit index holds"));
     }
 
     /// The index of sample s of the pixel with this Morton code, every digit scrambled here.
-    std::uint64_t scrambled(std::uint64_t morton, std::uint64_t s) const noexcept {
+    NILE_HOST_DEVICE std::uint64_t scrambled(std::uint64_t morton, std::uint64_t s) const noexcept {
         const std::uint64_t pass = s >> log2_spp_;
         const std::uint64_t z = (morton << log2_spp_) | (s & low_mask(log2_spp_));
         const std::uint64_t pass_seed = pass == 0 ? pass0_key_ : pass_key(pass);
         return (pass << pass_bits()) | scramble_(z, pass_seed, 0, pass_bits());
     }
 
-    std::uint64_t pass_key(std::uint64_t pass) const noexcept { return hash_words({seed_, pass}); }
+    NILE_HOST_DEVICE std::uint64_t pass_key(std::uint64_t pass) const noexcept { return hash_words({seed_, pass}); }
 
     nile::image image_;
     int log2_spp_;

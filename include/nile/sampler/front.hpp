@@ -20,6 +20,7 @@
 // holds a copy of that pixel handle, so the chained form never dangles.
 #pragma once
 
+#include "nile/core/device.hpp"
 #include "nile/element/value.hpp"
 #include "nile/pixel/image.hpp"
 #include "nile/pixel/zindex.hpp"
@@ -70,6 +71,14 @@ struct fill_output {
     static constexpr bool checked = true;
 };
 
+/// Whether the typed sampler's binding `binding` is an array subspace: read from its spec in a
+/// constexpr call, which device code may make, where reading the spec (host data) in its own body
+/// draws nvcc's warning.
+template <class Sampler>
+constexpr bool is_array_binding(int binding) noexcept {
+    return is_array(Sampler::ast.bindings[binding]);
+}
+
 [[noreturn]] inline void throw_index_past_array(std::string_view name, std::size_t index, std::size_t count) {
     throw std::out_of_range("nile: index " + std::to_string(index) + " of the " + std::to_string(count) +
                             "-element subspace array '" + std::string{name} + "'");
@@ -80,24 +89,25 @@ struct fill_output {
 template <class Impl>
 class sampler_front {
 public:
-    std::uint32_t spp() const noexcept { return core_.indexer().spp(); }
-    std::uint64_t seed() const noexcept { return core_.seed(); }
-    const nile::image& frame() const noexcept { return core_.indexer().frame(); }
+    NILE_HOST_DEVICE std::uint32_t spp() const noexcept { return core_.indexer().spp(); }
+    NILE_HOST_DEVICE std::uint64_t seed() const noexcept { return core_.seed(); }
+    NILE_HOST_DEVICE const nile::image& frame() const noexcept { return core_.indexer().frame(); }
 
     /// The sampler of frame f of an animation: the same spec, image and spp under the seed
     /// frame_seed(seed(), f) (core/hash.hpp), so frame 0 is this sampler and frames decorrelate.
     Impl with_frame(std::uint64_t f) const { return impl().with_seed(frame_seed(seed(), f)); }
 
-    /// Pixel (x, y) of any integer types; std::out_of_range outside the image.
+    /// Pixel (x, y) of any integer types; std::out_of_range outside the image (on the device: a
+    /// precondition, docs/GPU.md).
     template <image_integer X, image_integer Y>
-    pixel_handle<Impl> pixel(X x, Y y) const {
+    NILE_HOST_DEVICE pixel_handle<Impl> pixel(X x, Y y) const {
         const pixel_position p = frame().checked_pixel(x, y);
         return {*this, core_.indexer().pixel(p.x, p.y)};
     }
 
 protected:
     explicit sampler_front(const sampler_core& core) noexcept : core_{core} {}
-    const sampler_core& core() const noexcept { return core_; }
+    NILE_HOST_DEVICE const sampler_core& core() const noexcept { return core_; }
 
 private:
     friend pixel_handle<Impl>;
@@ -107,15 +117,15 @@ private:
 
     // What the handles ask of the sampler (the members listed above), through its front, which the
     // sampler lets in (templates, as the front is instantiated before the sampler is complete).
-    const Impl& impl() const noexcept { return static_cast<const Impl&>(*this); }
+    NILE_HOST_DEVICE const Impl& impl() const noexcept { return static_cast<const Impl&>(*this); }
     const spec::spec_ast& ast() const noexcept { return impl().spec_ast(); }
     const binding_facts* facts() const noexcept { return impl().binding_table(); }
     template <class Key>
-    auto values_of(const Key& key) const {
+    NILE_HOST_DEVICE auto values_of(const Key& key) const {
         return impl().values_of(key);
     }
     template <int Binding, class Values>
-    auto evaluate(std::size_t element, const Values& values, const sample_position& at) const {
+    NILE_HOST_DEVICE auto evaluate(std::size_t element, const Values& values, const sample_position& at) const {
         return impl().template evaluate<Binding>(element, values, at);
     }
     template <class Values>
@@ -147,9 +157,9 @@ template <class Sampler>
 class pixel_handle {
 public:
     /// Sample s, referring to this pixel handle, which must outlive it.
-    sample_handle<Sampler, const pixel_handle*> sample(std::uint64_t s) const& { return {this, position(s)}; }
+    NILE_HOST_DEVICE sample_handle<Sampler, const pixel_handle*> sample(std::uint64_t s) const& { return {this, position(s)}; }
     /// Sample s of a temporary pixel handle, holding a copy of it.
-    sample_handle<Sampler, pixel_handle> sample(std::uint64_t s) const&& { return {*this, position(s)}; }
+    NILE_HOST_DEVICE sample_handle<Sampler, pixel_handle> sample(std::uint64_t s) const&& { return {*this, position(s)}; }
 
     /// Samples first .. first + count - 1 (count <= sample_batch::capacity) as one batch, which
     /// refers to this pixel handle (which must outlive it); std::out_of_range where sample() would
@@ -164,7 +174,7 @@ public:
     void fill(std::uint64_t first, Out&& out) const {
         constexpr subspace_location at = named_sample::template located<Name>();
         if constexpr (at.found()) {
-            static_assert(!is_array(Sampler::ast.bindings[at.binding]),
+            static_assert(!detail::is_array_binding<Sampler>(at.binding),
                           "nile: this subspace is an array: use fill<\"name\">(index, first, out)");
             using value = decltype(std::declval<const named_sample&>().template get<Name>());
             static_assert(detail::fill_output<value, Out>::checked);
@@ -177,7 +187,7 @@ public:
     void fill(std::size_t index, std::uint64_t first, Out&& out) const {
         constexpr subspace_location at = named_sample::template located<Name>();
         if constexpr (at.found()) {
-            static_assert(is_array(Sampler::ast.bindings[at.binding]),
+            static_assert(detail::is_array_binding<Sampler>(at.binding),
                           "nile: this subspace is not an array: use fill<\"name\">(first, out) without an index");
             using value = decltype(std::declval<const named_sample&>().template get<Name>(index));
             static_assert(detail::fill_output<value, Out>::checked);
@@ -197,7 +207,7 @@ private:
     friend class sample_handle;
     friend sample_batch<Sampler>;
 
-    pixel_handle(const sampler_front<Sampler>& sampler, zindex::pixel_key key)
+    NILE_HOST_DEVICE pixel_handle(const sampler_front<Sampler>& sampler, zindex::pixel_key key)
         : sampler_{&sampler}, key_{key}, film_key_{sampler.core_.first_pass_film_key(key)},
           values_{sampler.values_of(key)} {}
 
@@ -213,7 +223,7 @@ private:
         }
     }
 
-    sample_position position(std::uint64_t s) const { return sampler_->core_.position(key_, s); }
+    NILE_HOST_DEVICE sample_position position(std::uint64_t s) const { return sampler_->core_.position(key_, s); }
 
     const sampler_front<Sampler>* sampler_;
     zindex::pixel_key key_;
@@ -227,30 +237,31 @@ template <class Sampler, class Pixel>
 class sample_handle {
 public:
     /// Position inside the pixel, [0, 1)².
-    value2 film() const noexcept { return front().core_.film(at_, pixel().film_key_); }
+    NILE_HOST_DEVICE value2 film() const noexcept { return front().core_.film(at_, pixel().film_key_); }
 
-    std::uint64_t index() const noexcept { return at_.n; }
+    NILE_HOST_DEVICE std::uint64_t index() const noexcept { return at_.n; }
 
     /// A scalar subspace by name (typed samplers): its value type is the element's.
     template <fixed_string Name>
-    auto get() const {
+    NILE_HOST_DEVICE auto get() const {
         constexpr subspace_location at = located<Name>();
         if constexpr (at.found()) {
-            static_assert(!is_array(Sampler::ast.bindings[at.binding]),
+            static_assert(!detail::is_array_binding<Sampler>(at.binding),
                           "nile: this subspace is an array: use get<\"name\">(index)");
             return front().template evaluate<at.binding>(at.first, pixel().values_, at_);
         }
     }
 
     /// Element `index` of an array subspace (`bounce[index]`, typed samplers); std::out_of_range
-    /// past its end.
+    /// past its end (on the device: a precondition, docs/GPU.md).
     template <fixed_string Name>
-    auto get(std::size_t index) const {
+    NILE_HOST_DEVICE auto get(std::size_t index) const {
         constexpr subspace_location at = located<Name>();
         if constexpr (at.found()) {
-            static_assert(is_array(Sampler::ast.bindings[at.binding]),
+            static_assert(detail::is_array_binding<Sampler>(at.binding),
                           "nile: this subspace is not an array: use get<\"name\">() without an index");
-            if (index >= at.count) detail::throw_index_past_array(Name.view(), index, at.count);
+            NILE_CHECK_RANGE(index < at.count, "nile: get<\"name\">(index) past the array's end",
+                             detail::throw_index_past_array(Name.view(), index, at.count));
             return front().template evaluate<at.binding>(index, pixel().values_, at_);
         }
     }
@@ -293,7 +304,7 @@ public:
     /// `Dims` (1 or 2) dimensions past the spec for any 64-bit key (padded.hpp): per pixel and
     /// key a (0,m,1)/(0,m,2)-net in s for each pass; a pure function of (pixel, s, seed, key).
     template <int Dims>
-    auto padded(std::uint64_t key) const noexcept {
+    NILE_HOST_DEVICE auto padded(std::uint64_t key) const noexcept {
         const sampler_core& core = front().core_;
         return padded_value<Dims>(core.padding_seed(pixel().key_.morton, key), core.indexer().log2_spp(), at_.s);
     }
@@ -321,13 +332,13 @@ private:
 
     // The position is built in place: a copy of it, just written, would be read back whole before
     // its narrow stores had landed (a store-forwarding stall on every sample).
-    sample_handle(Pixel pixel, sample_position at) : pixel_{pixel}, at_{at} {}
+    NILE_HOST_DEVICE sample_handle(Pixel pixel, sample_position at) : pixel_{pixel}, at_{at} {}
 
-    const pixel_handle<Sampler>& pixel() const noexcept {
+    NILE_HOST_DEVICE const pixel_handle<Sampler>& pixel() const noexcept {
         if constexpr (refers) return *pixel_;
         else return pixel_;
     }
-    const sampler_front<Sampler>& front() const noexcept { return *pixel().sampler_; }
+    NILE_HOST_DEVICE const sampler_front<Sampler>& front() const noexcept { return *pixel().sampler_; }
 
     Pixel pixel_;
     sample_position at_;
@@ -352,7 +363,7 @@ public:
     void fill(Out&& out) const {
         constexpr subspace_location at = named_sample::template located<Name>();
         if constexpr (at.found()) {
-            static_assert(!is_array(Sampler::ast.bindings[at.binding]),
+            static_assert(!detail::is_array_binding<Sampler>(at.binding),
                           "nile: this subspace is an array: use fill<\"name\">(index, out)");
             fill_binding<at.binding>(at.first, std::forward<Out>(out));
         }
@@ -364,7 +375,7 @@ public:
     void fill(std::size_t index, Out&& out) const {
         constexpr subspace_location at = named_sample::template located<Name>();
         if constexpr (at.found()) {
-            static_assert(is_array(Sampler::ast.bindings[at.binding]),
+            static_assert(detail::is_array_binding<Sampler>(at.binding),
                           "nile: this subspace is not an array: use fill<\"name\">(out) without an index");
             if (index >= at.count) detail::throw_index_past_array(Name.view(), index, at.count);
             fill_binding<at.binding>(index, std::forward<Out>(out));

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "nile/core/bits.hpp"
+#include "nile/core/device.hpp"
 #include "nile/element/value.hpp"
 #include "nile/scramble/bit_permutation.hpp"
 #include "nile/scramble/fast_owen.hpp"
@@ -22,7 +23,7 @@ namespace nile {
 /// `request` (sampler_core::padding_seed: the sampler's seed, the pixel and the caller's key),
 /// with 2^log2_spp samples per pass.
 template <int Dims>
-auto padded_value(std::uint64_t request, int log2_spp, std::uint64_t s) noexcept {
+NILE_HOST_DEVICE auto padded_value(std::uint64_t request, int log2_spp, std::uint64_t s) noexcept {
     static_assert(Dims == 1 || Dims == 2, "nile: padded<Dims>(key) gives 1 or 2 dimensions");
     const std::uint64_t pass = s >> log2_spp;
     // permute_bits mixes its key, so the request's seed plus the pass keys each pass's shuffle.

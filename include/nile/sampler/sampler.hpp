@@ -24,11 +24,36 @@
 
 namespace nile {
 
-template <fixed_string Spec, class... Binds>
-class typed_sampler : public sampler_front<typed_sampler<Spec, Binds...>> {
+/// A spec's text as a type whose template arguments are its characters (its terminating NUL
+/// included), the typed sampler's first template argument. Not the fixed_string itself: nvcc's host
+/// stub of a kernel spells the kernel's template arguments and the types a device lambda captures,
+/// and it spells a class-type argument holding an array as `fixed_string<N>{char [N]{...}}`, which
+/// g++ does not parse, so no kernel template could take a sampler (docs/GPU.md). Characters it
+/// spells as characters.
+template <char... Text>
+struct spec_text {
+    static constexpr fixed_string<sizeof...(Text)> value{{Text...}};
+};
+
+namespace detail {
+/// Spec's spec_text: a member type, which nvcc's host pass spells as the type it names.
+template <fixed_string Spec>
+struct spec_text_of {
+    template <class Indices>
+    struct of;
+    template <std::size_t... I>
+    struct of<std::index_sequence<I...>> {
+        using type = spec_text<Spec.data[I]...>;
+    };
+    using type = typename of<std::make_index_sequence<sizeof(Spec.data)>>::type;
+};
+} // namespace detail
+
+template <class Text, class... Binds>
+class typed_sampler : public sampler_front<typed_sampler<Text, Binds...>> {
 public:
     static constexpr bool typed = true;
-    static constexpr const spec::spec_ast& ast = spec::checked_ast<Spec, detail::sampler_rules<Binds...>>;
+    static constexpr auto& ast = spec::checked_ast<Text::value, detail::sampler_rules<Binds...>>;
     static constexpr sampler_settings defaults = settings_of(ast);
     static constexpr std::array<binding_facts, ast.binding_count> facts = [] {
         std::array<binding_facts, ast.binding_count> out{};
@@ -68,32 +93,45 @@ private:
     const binding_facts* binding_table() const noexcept { return facts.data(); }
     typed_sampler with_seed(std::uint64_t s) const { return {this->frame(), s, samples_per_pixel{this->spp()}}; }
 
+    /// Binding `Binding`'s element. Made in a function of the class rather than in the gets, so
+    /// that device code reads the spec, host data, only through constexpr calls (docs/GPU.md).
+    template <int Binding>
+    static constexpr auto element_of() {
+        return detail::make_element<ast, ast.bindings[Binding].root, Binds...>();
+    }
+
     /// A pixel's sequence values and the shared parts of its elements in the cached dimensions.
-    values values_of(const zindex::pixel_key& key) const {
+    NILE_HOST_DEVICE values values_of(const zindex::pixel_key& key) const {
+#if defined(__CUDA_ARCH__)
+        static_assert(defaults.sequence == sequence_kind::sz,
+                      "nile: on a GPU a sampler's sequence is SZ: the Sobol' table (Boost's 3667 dimensions, "
+                      "built at first use on the host) has no device copy (docs/GPU.md)");
+#endif
         values v = this->core().template pixel<cached_dimensions>(key, cached_dimensions);
         [&]<std::size_t... Binding>(std::index_sequence<Binding...>) {
             (share<static_cast<int>(Binding)>(v), ...);
-        }(std::make_index_sequence<ast.binding_count>{});
+        }(std::make_index_sequence<facts.size()>{});
         return v;
     }
 
     template <int Binding>
-    void share(values& v) const {
-        this->core().share(detail::make_element<ast, ast.bindings[Binding].root, Binds...>(), facts[Binding],
+    NILE_HOST_DEVICE void share(values& v) const {
+        constexpr binding_facts f = facts[Binding]; // a copy: device code cannot refer to the host's table
+        this->core().share(element_of<Binding>(), f,
                            &seeds_[seed_offsets[Binding]], cached_dimensions, v);
     }
 
     template <int Binding>
-    auto evaluate(std::size_t i, const values& v, const sample_position& at) const {
+    NILE_HOST_DEVICE auto evaluate(std::size_t i, const values& v, const sample_position& at) const {
         constexpr binding_facts f = facts[Binding];
-        return this->core().template evaluate<f.pair>(detail::make_element<ast, ast.bindings[Binding].root, Binds...>(),
+        return this->core().template evaluate<f.pair>(element_of<Binding>(),
                                                       f.dimension(i), seeds_[seed_offsets[Binding] + i], v, at);
     }
 
     template <int Binding, class Value>
     void fill(std::size_t i, const values& v, std::span<const sample_position> at, Value* out) const {
         constexpr binding_facts f = facts[Binding];
-        this->core().template fill<f.pair>(detail::make_element<ast, ast.bindings[Binding].root, Binds...>(),
+        this->core().template fill<f.pair>(element_of<Binding>(),
                                            f.dimension(i), seeds_[seed_offsets[Binding] + i], v, at, out);
     }
 
@@ -137,7 +175,7 @@ struct checked_sampler : spec::checked_spec<Spec, sampler_rules<Binds...>> {
     static_assert(requires { sequence_of<settings_of(checked_sampler::ast).sequence>::tables(); },
                   "nile: a spec with `sequence sobol` needs #include <nile/sequence/sobol.hpp>: the Sobol' "
                   "table is left out of <nile/nile.hpp> for the specs that do not use it");
-    using type = typed_sampler<Spec, Binds...>;
+    using type = typed_sampler<typename spec_text_of<Spec>::type, Binds...>;
 };
 
 } // namespace detail

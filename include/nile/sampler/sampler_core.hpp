@@ -3,6 +3,7 @@
 #pragma once
 
 #include "nile/core/bits.hpp"
+#include "nile/core/device.hpp"
 #include "nile/core/hash.hpp"
 #include "nile/core/wide_loop.hpp"
 #include "nile/element/element.hpp"
@@ -13,6 +14,9 @@
 #include "nile/sequence/sequence.hpp"
 #include "nile/spec/ast.hpp"
 #include "nile/spec/check.hpp"
+#if defined(__CUDACC__) // the device's SZ, 220 KB of source that host-only compilers need not read
+#include "nile/sequence/device_sequence.hpp"
+#endif
 
 #include <array>
 #include <bit>
@@ -76,21 +80,21 @@ constexpr std::size_t cached_dimensions_of(const spec::spec_ast& ast) noexcept {
 template <std::size_t Capacity>
 class pixel_values {
 public:
-    std::uint32_t high(std::size_t d) const noexcept { return load<std::uint32_t>(high_, d); }
-    std::uint64_t shared(std::size_t d) const noexcept { return load<std::uint64_t>(shared_, d); }
-    void set_high(std::size_t d, std::uint32_t v) noexcept { store(high_, d, v); }
-    void set_shared(std::size_t d, std::uint64_t word) noexcept { store(shared_, d, word); }
+    NILE_HOST_DEVICE std::uint32_t high(std::size_t d) const noexcept { return load<std::uint32_t>(high_, d); }
+    NILE_HOST_DEVICE std::uint64_t shared(std::size_t d) const noexcept { return load<std::uint64_t>(shared_, d); }
+    NILE_HOST_DEVICE void set_high(std::size_t d, std::uint32_t v) noexcept { store(high_, d, v); }
+    NILE_HOST_DEVICE void set_shared(std::size_t d, std::uint64_t word) noexcept { store(shared_, d, word); }
 
 private:
     template <class Word, std::size_t Size>
-    static Word load(const std::array<std::byte, Size>& bytes, std::size_t d) noexcept {
+    NILE_HOST_DEVICE static Word load(const std::array<std::byte, Size>& bytes, std::size_t d) noexcept {
         assert((d + 1) * sizeof(Word) <= Size);
         Word w;
         std::memcpy(&w, bytes.data() + d * sizeof(Word), sizeof(Word));
         return w;
     }
     template <class Word, std::size_t Size>
-    static void store(std::array<std::byte, Size>& bytes, std::size_t d, Word w) noexcept {
+    NILE_HOST_DEVICE static void store(std::array<std::byte, Size>& bytes, std::size_t d, Word w) noexcept {
         assert((d + 1) * sizeof(Word) <= Size);
         std::memcpy(bytes.data() + d * sizeof(Word), &w, sizeof(Word));
     }
@@ -101,7 +105,7 @@ private:
 
 /// An element's shared part as a pixel handle keeps it, and back.
 template <class Part>
-std::uint64_t pack_shared(const Part& part) noexcept {
+NILE_HOST_DEVICE std::uint64_t pack_shared(const Part& part) noexcept {
     static_assert(fits_pixel_word<Part>, "nile: an element's shared_part must be trivially copyable and at most 8 bytes");
     std::uint64_t word = 0;
     std::memcpy(&word, &part, sizeof part);
@@ -109,7 +113,7 @@ std::uint64_t pack_shared(const Part& part) noexcept {
 }
 
 template <class Part>
-Part unpack_shared(std::uint64_t word) noexcept {
+NILE_HOST_DEVICE Part unpack_shared(std::uint64_t word) noexcept {
     std::array<std::byte, sizeof(Part)> bytes;
     std::memcpy(bytes.data(), &word, sizeof(Part));
     return std::bit_cast<Part>(bytes); // a Part need not be default-constructible
@@ -135,18 +139,18 @@ public:
         : zindex_{img, rechecked_spp<Rules>(ast, spp), seed, settings_of(ast).pixels},
           seed_key_{seed_key(seed)}, film_seed_{film_seed(seed)}, sequence_{sequence} {}
 
-    const zindex& indexer() const noexcept { return zindex_; }
-    std::uint64_t seed() const noexcept { return zindex_.seed(); }
+    NILE_HOST_DEVICE const zindex& indexer() const noexcept { return zindex_; }
+    NILE_HOST_DEVICE std::uint64_t seed() const noexcept { return zindex_.seed(); }
 
     /// The key of the film net of the pixel's first pass, which its pixel handle keeps: one mix
     /// per pixel instead of one per sample.
-    std::uint64_t first_pass_film_key(const zindex::pixel_key& key) const noexcept {
+    NILE_HOST_DEVICE std::uint64_t first_pass_film_key(const zindex::pixel_key& key) const noexcept {
         return film_net_key(film_seed_, key.pass0_digits >> zindex_.log2_spp());
     }
 
     /// The film position of the sample at `at`, of the pixel whose first pass has the film key
     /// first_pass_key.
-    value2 film(const sample_position& at, std::uint64_t first_pass_key) const noexcept {
+    NILE_HOST_DEVICE value2 film(const sample_position& at, std::uint64_t first_pass_key) const noexcept {
         const int m = zindex_.log2_spp();
         return film_value(at.s, m, film_key(at, first_pass_key));
     }
@@ -158,14 +162,14 @@ public:
     }
 
     /// The seed of padded request `request` of the pixel with this Morton code (padded.hpp).
-    std::uint64_t padding_seed(std::uint64_t pixel, std::uint64_t request) const noexcept {
+    NILE_HOST_DEVICE std::uint64_t padding_seed(std::uint64_t pixel, std::uint64_t request) const noexcept {
         return nile::padding_seed(seed_key_, pixel, request);
     }
 
     /// The values of the pixel with this key for SZ dimensions [0, count), count <= Capacity:
     /// count is the least of Capacity and dimensions_read, so no get reads a value not kept.
     template <std::size_t Capacity>
-    pixel_values<Capacity> pixel(const zindex::pixel_key& key, std::size_t count) const noexcept {
+    NILE_HOST_DEVICE pixel_values<Capacity> pixel(const zindex::pixel_key& key, std::size_t count) const noexcept {
         assert(count <= Capacity);
         pixel_values<Capacity> p;
         for (std::size_t d = 0; d < count; ++d) p.set_high(d, sequence_value(key.pass0_digits, d));
@@ -176,7 +180,7 @@ public:
     /// below `count`, the ones p keeps, element i from seeds[i], the binding's seeds. Pairs, and
     /// elements that are not pixel_sharing, keep nothing.
     template <class Element, std::size_t Capacity>
-    void share(const Element& element, const binding_facts& f, const element_seeds* seeds, std::size_t count,
+    NILE_HOST_DEVICE void share(const Element& element, const binding_facts& f, const element_seeds* seeds, std::size_t count,
                pixel_values<Capacity>& p) const {
         if constexpr (pixel_sharing<Element>) {
             if (f.pair) return;
@@ -188,7 +192,7 @@ public:
     }
 
     /// Sample s of the pixel with this key.
-    sample_position position(const zindex::pixel_key& key, std::uint64_t s) const {
+    NILE_HOST_DEVICE sample_position position(const zindex::pixel_key& key, std::uint64_t s) const {
         const int m = zindex_.log2_spp();
         const std::uint64_t n = zindex_.index(key, s);
         return {s, n, n & low_mask(m), (s >> m) == 0};
@@ -197,7 +201,7 @@ public:
     /// The element at SZ dimension d (the first of a pair, Pair), whose seeds are `seeds`, for
     /// the sample at `at` of the pixel with values p.
     template <bool Pair, class Element, std::size_t Capacity>
-    auto evaluate(const Element& element, std::uint64_t d, const element_seeds& seeds, const pixel_values<Capacity>& p,
+    NILE_HOST_DEVICE auto evaluate(const Element& element, std::uint64_t d, const element_seeds& seeds, const pixel_values<Capacity>& p,
                   const sample_position& at) const {
         const element_context c = context(seeds);
         return element_value<Pair>(element, inputs_of<Pair>(element, d, c, p, at), c);
@@ -231,7 +235,7 @@ public:
     /// The element's sample from its inputs (to_value'd): the part of evaluate that is arithmetic
     /// alone, so fill runs it in a wide loop.
     template <bool Pair, class Element>
-    static auto element_value(const Element& element, const element_inputs& in, const element_context& c) noexcept {
+    NILE_HOST_DEVICE static auto element_value(const Element& element, const element_inputs& in, const element_context& c) noexcept {
         if constexpr (Pair) return to_value(element.sample(in.v, in.w, c));
         else if constexpr (pixel_sharing<Element>)
             return to_value(element.sample(in.v, c, unpack_shared<typename Element::shared_part>(in.shared)));
@@ -250,7 +254,7 @@ public:
 
 private:
     template <bool Pair, class Element, std::size_t Capacity>
-    [[gnu::always_inline]] element_inputs inputs_of(const Element& element, std::uint64_t d, const element_context& c,
+    [[gnu::always_inline]] NILE_HOST_DEVICE element_inputs inputs_of(const Element& element, std::uint64_t d, const element_context& c,
                                                     const pixel_values<Capacity>& p,
                                                     const sample_position& at) const noexcept {
         element_inputs in{sequence_value(p, at, d), 0, 0};
@@ -261,12 +265,12 @@ private:
     }
 
     /// The key of the film net of the sample at `at`'s pixel and pass.
-    std::uint64_t film_key(const sample_position& at, std::uint64_t first_pass_key) const noexcept {
+    NILE_HOST_DEVICE std::uint64_t film_key(const sample_position& at, std::uint64_t first_pass_key) const noexcept {
         return at.first_pass ? first_pass_key : film_net_key(film_seed_, at.n >> zindex_.log2_spp());
     }
 
     /// Sample s's film position in the net with this key, at spp = 2^m.
-    static value2 film_value(std::uint64_t s, int m, std::uint64_t net_key) noexcept {
+    NILE_HOST_DEVICE static value2 film_value(std::uint64_t s, int m, std::uint64_t net_key) noexcept {
         const film_fixed f = film_position(s & low_mask(m), m, net_key);
         return to_value(fixed2{f.x, f.y});
     }
@@ -274,11 +278,11 @@ private:
     /// Whether the pixel's values hold dimension d for this sample: a cached dimension, in the
     /// pixel's first pass (later passes index other pixel parts).
     template <std::size_t Capacity>
-    static bool kept_in_pixel(const sample_position& at, std::uint64_t d) noexcept {
+    NILE_HOST_DEVICE static bool kept_in_pixel(const sample_position& at, std::uint64_t d) noexcept {
         return d < Capacity && at.first_pass;
     }
 
-    element_context context(const element_seeds& seeds) const noexcept {
+    NILE_HOST_DEVICE element_context context(const element_seeds& seeds) const noexcept {
         return {zindex_.log2_spp(), seeds.element, &seeds.providers};
     }
 
@@ -295,14 +299,19 @@ private:
 
     // Inlined by force: g++ 12 calls them from the dynamic sampler's evaluators otherwise, about
     // 115 more instructions per Fig. 1 composite sample (callgrind).
-    [[gnu::always_inline]] std::uint32_t sequence_value(std::uint64_t n, std::uint64_t dim) const noexcept {
+    // On a GPU the sequence is SZ (the typed sampler asserts it) and sequence_ is host memory.
+    [[gnu::always_inline]] NILE_HOST_DEVICE std::uint32_t sequence_value(std::uint64_t n, std::uint64_t dim) const noexcept {
+#if defined(__CUDA_ARCH__)
+        return sz_sample_by_columns(n, static_cast<std::size_t>(dim));
+#else
         assert(dim < sequence_tabled_dimensions || sequence_.beyond != nullptr); // the spec check: SZ has 256
         return dim < sequence_tabled_dimensions ? sequence_.tables->apply(n, static_cast<std::size_t>(dim))
                                                 : sequence_.beyond(n, static_cast<int>(dim));
+#endif
     }
 
     template <std::size_t Capacity>
-    [[gnu::always_inline]] std::uint32_t sequence_value(const pixel_values<Capacity>& p, const sample_position& at,
+    [[gnu::always_inline]] NILE_HOST_DEVICE std::uint32_t sequence_value(const pixel_values<Capacity>& p, const sample_position& at,
                                                         std::uint64_t d) const noexcept {
         if (kept_in_pixel<Capacity>(at, d)) return p.high(d) ^ sequence_value(at.below, d);
         return sequence_value(at.n, d);

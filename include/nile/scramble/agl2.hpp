@@ -3,6 +3,8 @@
 // (value scramblers and the Z-indexing unit alike). notes/elements.md §1.4.
 #pragma once
 
+#include "nile/core/device.hpp"
+
 #include <array>
 #include <cstdint>
 
@@ -18,10 +20,11 @@ inline constexpr std::array<std::array<std::uint32_t, 2>, 6> gl2_basis_images{{
     {0b01, 0b11}, // order-3 element
     {0b11, 0b10}, // its square
 }};
+NILE_DEVICE_TABLE(gl2_basis_images)
 
 /// Applies the affine digit map number `choice` in [0, 24): matrix choice / 4, translation choice % 4.
 constexpr std::uint32_t agl2_apply(std::uint32_t choice, std::uint32_t digit) noexcept {
-    const auto& a = gl2_basis_images[choice >> 2];
+    const auto& a = NILE_TABLE(gl2_basis_images)[choice >> 2];
     const std::uint32_t hi = 0u - ((digit >> 1) & 1u);
     const std::uint32_t lo = 0u - (digit & 1u);
     return ((a[0] & hi) ^ (a[1] & lo) ^ choice) & 3u;

@@ -10,7 +10,6 @@
 #include <boost/random/detail/sobol_table.hpp>
 
 #include <array>
-#include <bit>
 #include <cassert>
 #include <cstdint>
 #include <stdexcept>
@@ -105,10 +104,7 @@ inline std::uint32_t sobol_sample(std::uint64_t index, int dim) noexcept {
     assert(dim >= 0 && dim < sobol_dimensions);
     const auto d = static_cast<std::size_t>(dim);
     if (d < sobol_detail::tabled_dimensions) return sobol_detail::tables().apply(index, d);
-    const auto& columns = sobol_detail::matrices().dims[d].columns;
-    std::uint32_t v = 0;
-    for (; index != 0; index &= index - 1) v ^= columns[static_cast<std::size_t>(std::countr_zero(index))];
-    return v;
+    return gf2_apply_set_bits(sobol_detail::matrices().dims[d].columns.data(), index);
 }
 
 static_assert(sobol_tabled_dimensions == sequence_tabled_dimensions);

@@ -2,10 +2,14 @@
 // evaluation V_d = SZ_d · n of DESIGN §2 for 64-bit indices.
 #pragma once
 
+#include "nile/core/device.hpp"
 #include "nile/core/gf2_matrix.hpp"
 #include "nile/sequence/byte_tables.hpp"
 #include "nile/sequence/sequence.hpp"
 #include "nile/sequence/sz_matrices.hpp"
+#if defined(__CUDACC__) // what sz_sample evaluates on a GPU
+#include "nile/sequence/device_sequence.hpp"
+#endif
 
 #include <array>
 #include <cassert>
@@ -58,10 +62,14 @@ inline const gf2_matrix64& sz_matrix(int dim) {
 /// V = SZ_dim · index as a 32-bit fixed-point fraction; equals gf2_apply_index(sz_matrix(dim), index).
 /// The unchecked hot path: dim must be in [0, sz_dimensions) (asserted in debug builds). Its callers
 /// check first: the samplers when their spec is checked, the baselines in value(); sz_matrix is
-/// the checked accessor.
-inline std::uint32_t sz_sample(std::uint64_t index, int dim) noexcept {
+/// the checked accessor. On a GPU, from the matrices' columns (device_sequence.hpp).
+NILE_HOST_DEVICE inline std::uint32_t sz_sample(std::uint64_t index, int dim) noexcept {
     assert(dim >= 0 && dim < sz_dimensions);
+#if defined(__CUDA_ARCH__)
+    return sz_sample_by_columns(index, static_cast<std::size_t>(dim));
+#else
     return sz_detail::tables().apply(index, static_cast<std::size_t>(dim));
+#endif
 }
 
 static_assert(static_cast<std::size_t>(sz_dimensions) == sequence_tabled_dimensions);
