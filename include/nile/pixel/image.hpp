@@ -42,7 +42,8 @@ struct image {
     }
 
     /// (x, y) as a pixel of this image, from any integer types; throws std::out_of_range, naming
-    /// the coordinates as given (a negative or 64-bit one is never wrapped), unless it is one.
+    /// the coordinates as given (a negative or 64-bit one is never wrapped), unless it is one (on a
+    /// GPU: a precondition, core/device.hpp).
     template <image_integer X, image_integer Y>
     constexpr pixel_position checked_pixel(X x, Y y) const {
         NILE_CHECK_RANGE(std::in_range<std::uint32_t>(x) && std::in_range<std::uint32_t>(y) &&

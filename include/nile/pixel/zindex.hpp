@@ -78,7 +78,7 @@ public:
     }
 
     /// The composite index n of sample s of the pixel. Samples past spp continue into later passes
-    /// (fresh blocks, never a repeat); a pass beyond 64 bits is an error.
+    /// (fresh blocks, never a repeat); a pass beyond 64 bits is an error (on a GPU: a precondition).
     NILE_HOST_DEVICE std::uint64_t index(const pixel_key& key, std::uint64_t s) const {
         if ((s >> log2_spp_) != 0) { // pass 0 always fits: only later passes are checked
             check_sample(s);

@@ -53,6 +53,7 @@ template <class Text, class... Binds>
 class typed_sampler : public sampler_front<typed_sampler<Text, Binds...>> {
 public:
     static constexpr bool typed = true;
+    // auto&: nvcc's front end takes a `const spec::spec_ast&` member here for initialised twice.
     static constexpr auto& ast = spec::checked_ast<Text::value, detail::sampler_rules<Binds...>>;
     static constexpr sampler_settings defaults = settings_of(ast);
     static constexpr std::array<binding_facts, ast.binding_count> facts = [] {
@@ -116,16 +117,17 @@ private:
 
     template <int Binding>
     NILE_HOST_DEVICE void share(values& v) const {
-        constexpr binding_facts f = facts[Binding]; // a copy: device code cannot refer to the host's table
-        this->core().share(element_of<Binding>(), f,
-                           &seeds_[seed_offsets[Binding]], cached_dimensions, v);
+        // Constants copied out of the class's tables, which are host data to device code.
+        constexpr binding_facts f = facts[Binding];
+        constexpr std::size_t seeds = seed_offsets[Binding];
+        this->core().share(element_of<Binding>(), f, &seeds_[seeds], cached_dimensions, v);
     }
 
     template <int Binding>
     NILE_HOST_DEVICE auto evaluate(std::size_t i, const values& v, const sample_position& at) const {
         constexpr binding_facts f = facts[Binding];
-        return this->core().template evaluate<f.pair>(element_of<Binding>(),
-                                                      f.dimension(i), seeds_[seed_offsets[Binding] + i], v, at);
+        constexpr std::size_t seeds = seed_offsets[Binding];
+        return this->core().template evaluate<f.pair>(element_of<Binding>(), f.dimension(i), seeds_[seeds + i], v, at);
     }
 
     template <int Binding, class Value>
