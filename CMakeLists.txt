@@ -37,6 +37,7 @@ target_compile_options(nile_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion>)
 
 add_subdirectory(dsl)
+include(cmake/cuda.cmake) # nvcc, for the CUDA example, tests and benchmark: NILE_BUILD_CUDA
 include(dsl/python/python.cmake)
 add_subdirectory(tools) # data-table generators and measurements of the docs
 

@@ -6,6 +6,18 @@ foreach(program fig1_parts fig1_batch)
   target_link_libraries(nile_${program} PRIVATE nile::nile nile_warnings)
 endforeach()
 
+# The GPU benchmark of docs/GPU.md (scripts/gpu-check runs it): nvcc's flags for a user, plus
+# -DNDEBUG (the device's range checks are debug builds' asserts) and NILE_CUDA_ARCH.
+if(NILE_BUILD_CUDA AND TARGET nile::cli)
+  nile_add_sampler(nile_gpu_bench_fig1 SPEC ${PROJECT_SOURCE_DIR}/examples/specs/fig1.nile)
+  get_target_property(gpu_bench_include nile_gpu_bench_fig1 INTERFACE_INCLUDE_DIRECTORIES)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cuda)
+  set(gpu_bench ${CMAKE_CURRENT_BINARY_DIR}/cuda/gpu_bench)
+  nile_nvcc(${gpu_bench} SOURCE cuda/gpu_bench.cu INCLUDES ${gpu_bench_include} FLAGS -DNDEBUG ${nile_cuda_arch}
+            DEPENDS nile_gpu_bench_fig1_generate)
+  add_custom_target(nile_gpu_bench ALL DEPENDS ${gpu_bench})
+endif()
+
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "nile: Google Benchmark not found, bench/ is skipped")

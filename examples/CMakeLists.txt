@@ -26,4 +26,18 @@ endif()
 if(TARGET nile::cli)
   nile_add_sampler(fig1_spec SPEC specs/fig1.nile)
   nile_add_example(spec_file LINK fig1_spec)
+  # The Fig. 1 sampler in a CUDA kernel, built by nvcc with a user's flags (cmake/cuda.cmake); its
+  # test is skipped (exit 77) where there is no GPU.
+  if(NILE_BUILD_CUDA)
+    get_target_property(fig1_spec_include fig1_spec INTERFACE_INCLUDE_DIRECTORIES)
+    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cuda)
+    set(cuda_example ${CMAKE_CURRENT_BINARY_DIR}/cuda/fill_samples)
+    nile_nvcc(${cuda_example} SOURCE cuda/fill_samples.cu INCLUDES ${fig1_spec_include} FLAGS ${nile_cuda_arch}
+              DEPENDS fig1_spec_generate)
+    add_custom_target(example_cuda_fill_samples ALL DEPENDS ${cuda_example})
+    if(NILE_BUILD_TESTS)
+      add_test(NAME example.cuda_fill_samples COMMAND ${cuda_example})
+      set_tests_properties(example.cuda_fill_samples PROPERTIES LABELS gpu SKIP_RETURN_CODE 77)
+    endif()
+  endif()
 endif()

@@ -1,0 +1,108 @@
+// Every value of a typed sampler's sample as a renderer's kernel reads it: film(), then each
+// subspace by name in binding order (get<"name">() and get<"name">(k), as list_subspaces lists
+// them), then two padded dimensions, each float component in turn. The same code on the host and
+// on the device, so the GPU tests compare the two component by component.
+#pragma once
+
+#include "nile/core/device.hpp"
+#include "nile/sampler/sampler.hpp"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+
+namespace nile::test {
+
+namespace detail {
+
+/// The name of element `element` of binding b: its `as` name, or d<dimension> for an unnamed one.
+struct subspace_name_text {
+    std::array<char, 64> text{};
+    std::size_t size = 0;
+};
+
+constexpr subspace_name_text subspace_name_of(const spec::binding& b, std::size_t element) noexcept {
+    subspace_name_text out;
+    if (b.named) {
+        for (const char c : b.subspace.view()) out.text[out.size++] = c;
+        return out;
+    }
+    std::uint64_t d = element_dimension(b, element);
+    std::array<char, 20> digits{};
+    std::size_t n = 0;
+    do digits[n++] = static_cast<char>('0' + d % 10);
+    while ((d /= 10) != 0);
+    out.text[out.size++] = 'd';
+    while (n != 0) out.text[out.size++] = digits[--n];
+    return out;
+}
+
+template <class Sampler, std::size_t Binding, std::size_t Element>
+constexpr subspace_name_text name_text = subspace_name_of(Sampler::ast.bindings[Binding], Element);
+
+/// get<>'s template argument for that name.
+template <class Sampler, std::size_t Binding, std::size_t Element>
+constexpr auto subspace_name() {
+    constexpr subspace_name_text n = name_text<Sampler, Binding, Element>;
+    char text[n.size + 1]{};
+    for (std::size_t i = 0; i < n.size; ++i) text[i] = n.text[i];
+    return fixed_string<n.size + 1>{text};
+}
+
+// Read in constexpr calls, so that device code reads the spec (host data) only while compiling.
+template <class Sampler, std::size_t Binding>
+constexpr bool binding_is_array() {
+    return is_array(Sampler::ast.bindings[Binding]);
+}
+template <class Sampler, std::size_t Binding>
+constexpr std::size_t binding_elements() {
+    return element_count(Sampler::ast.bindings[Binding]);
+}
+template <class Sampler>
+constexpr std::size_t binding_count() {
+    return Sampler::ast.binding_count;
+}
+
+template <class F>
+NILE_HOST_DEVICE void each_component(const value1& v, F& f) {
+    f(v.x);
+}
+template <class F>
+NILE_HOST_DEVICE void each_component(const value2& v, F& f) {
+    f(v.x);
+    f(v.y);
+}
+template <class F>
+NILE_HOST_DEVICE void each_component(const value3& v, F& f) {
+    f(v.x);
+    f(v.y);
+    f(v.z);
+}
+
+template <class Sampler, std::size_t Binding, class Sample, class F>
+NILE_HOST_DEVICE void each_binding_value(const Sample& sample, F& f) {
+    if constexpr (binding_is_array<Sampler, Binding>()) {
+        for (std::size_t k = 0; k < binding_elements<Sampler, Binding>(); ++k)
+            each_component(sample.template get<subspace_name<Sampler, Binding, 0>()>(k), f);
+    } else {
+        [&]<std::size_t... Element>(std::index_sequence<Element...>) {
+            (each_component(sample.template get<subspace_name<Sampler, Binding, Element>()>(), f), ...);
+        }(std::make_index_sequence<binding_elements<Sampler, Binding>()>{});
+    }
+}
+
+} // namespace detail
+
+/// f(component) for every float of the sample's values, in the order of the header comment.
+template <class Sampler, class Sample, class F>
+NILE_HOST_DEVICE void each_value(const Sample& sample, F&& f) {
+    detail::each_component(sample.film(), f);
+    [&]<std::size_t... Binding>(std::index_sequence<Binding...>) {
+        (detail::each_binding_value<Sampler, Binding>(sample, f), ...);
+    }(std::make_index_sequence<detail::binding_count<Sampler>()>{});
+    detail::each_component(sample.template padded<1>(0x7061646431ull), f); // "padd1"
+    detail::each_component(sample.template padded<2>(0x7061646432ull), f);
+}
+
+} // namespace nile::test
