@@ -8,12 +8,13 @@
 # compiling its PTX as it loads the program).
 
 find_program(NILE_NVCC nvcc PATHS /usr/local/cuda/bin DOC "nvcc, for the CUDA example, tests and benchmark")
-if(NILE_NVCC)
+if(NILE_NVCC AND PROJECT_IS_TOP_LEVEL)
   set(nile_cuda_default ON)
 else()
   set(nile_cuda_default OFF)
 endif()
-option(NILE_BUILD_CUDA "Build the CUDA example, tests and benchmark (default: on where nvcc is found)" ${nile_cuda_default})
+option(NILE_BUILD_CUDA "Build the CUDA example, tests and benchmark (default: on where nvcc is found, in a top-level build)"
+       ${nile_cuda_default})
 set(NILE_CUDA_ARCH "" CACHE STRING "nvcc flags choosing the GPU code of the CUDA programs that run, e.g. -arch=native")
 
 if(NILE_BUILD_CUDA AND NOT NILE_NVCC)
