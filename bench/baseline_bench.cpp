@@ -51,7 +51,8 @@ void zindex_index_per_pixel_key(benchmark::State& state) {
     const nile::zindex z{nile::image{side, side}, spp, 1};
     std::uint64_t pixel = 0;
     for (auto _ : state) {
-        const auto key = z.pixel(static_cast<std::uint32_t>(pixel % side), static_cast<std::uint32_t>((pixel / side) % side));
+        const auto key =
+            z.pixel(static_cast<std::uint32_t>(pixel % side), static_cast<std::uint32_t>((pixel / side) % side));
         for (std::uint64_t s = 0; s < spp; ++s) benchmark::DoNotOptimize(z.index(key, s));
         ++pixel;
     }

@@ -3,8 +3,8 @@
 // own program: in one translation unit with the scalar benchmarks, the batch code's inlining
 // changes how g++ inlines theirs (the unit's growth limit), which would change their figures.
 #include "fig1_spec.hpp"
-#include "pixels.hpp"
 #include "nile/sampler/sampler.hpp"
+#include "pixels.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -39,7 +39,7 @@ void typed_sweep_batch(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(Spp * (Subspaces + 1)));
 }
 
-#define NILE_SWEEP_BATCH(d, spp, last)                                                              \
+#define NILE_SWEEP_BATCH(d, spp, last)                                                                                 \
     BENCHMARK(typed_sweep_batch<NILE_SWEEP_SPEC(spp, last), spp, d - 1>)->Name("typed/sweep_batch/D" #d "/spp" #spp);
 NILE_SWEEP_CELLS(NILE_SWEEP_BATCH)
 

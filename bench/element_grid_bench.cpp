@@ -18,7 +18,9 @@ namespace {
 
 constexpr int dimension = 1;
 
-nile::zindex frame(int log2_spp) { return {nile::image{1920, 1080}, std::uint64_t{1} << log2_spp, 7}; }
+nile::zindex frame(int log2_spp) {
+    return {nile::image{1920, 1080}, std::uint64_t{1} << log2_spp, 7};
+}
 
 nile::element_context opaque_context(int log2_spp) {
     std::uint64_t seed = nile::derive_seed(7, dimension);

@@ -24,9 +24,15 @@ void sample_values(benchmark::State& state, Element element) {
     }
 }
 
-void start(benchmark::State& state) { sample_values(state, nile::element::start{}); }
-void whitenet(benchmark::State& state) { sample_values(state, nile::element::whitenet<>{}); }
-void bn(benchmark::State& state) { sample_values(state, nile::element::bn<>{}); }
+void start(benchmark::State& state) {
+    sample_values(state, nile::element::start{});
+}
+void whitenet(benchmark::State& state) {
+    sample_values(state, nile::element::whitenet<>{});
+}
+void bn(benchmark::State& state) {
+    sample_values(state, nile::element::bn<>{});
+}
 
 // Argument: log2 spp (whitenet's net has spp points; bn walks log2(spp)/2 + 2 tile levels).
 BENCHMARK(start)->Arg(4);

@@ -24,7 +24,8 @@ constexpr std::uint64_t spp = 256;
 /// start with the exact base-4 scramble: one mix64 per digit (owen4.hpp), the same jitter.
 struct start_exact {
     constexpr nile::fixed2 sample(std::uint32_t v, const nile::element_context& c) const noexcept {
-        const nile::fixed2 cell = nile::deinterleave(nile::owen4_scrambler{c.seed, nile::agl2_maps::half_preserving}(v));
+        const nile::fixed2 cell =
+            nile::deinterleave(nile::owen4_scrambler{c.seed, nile::agl2_maps::half_preserving}(v));
         const std::uint64_t below = nile::mix64(c.seed ^ v);
         return {cell.x | static_cast<std::uint32_t>(below & 0xffffu),
                 cell.y | static_cast<std::uint32_t>((below >> 16) & 0xffffu)};

@@ -26,5 +26,5 @@ auto next_pixel(const Sampler& s) {
 #define NILE_SWEEP_SPEC(spp, last) "sampler sweep { spp " #spp "; dims 0.." #last " = start as s; }"
 
 // The sweep's cells, X(D, spp, last) for D = 2, 8, 16, 64 at 16 and 256 spp.
-#define NILE_SWEEP_CELLS(X)                                                                        \
+#define NILE_SWEEP_CELLS(X)                                                                                            \
     X(2, 16, 0) X(8, 16, 6) X(16, 16, 14) X(64, 16, 62) X(2, 256, 0) X(8, 256, 6) X(16, 256, 14) X(64, 256, 62)

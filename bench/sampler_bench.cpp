@@ -3,10 +3,10 @@
 // sample of the Fig. 1 sampler (film plus eight elements). 64 x 64 pixels at 16 spp (and the
 // composite at 1920 x 1080 too), visited pixel by pixel as a renderer does.
 #include "fig1_spec.hpp"
-#include "pixels.hpp"
 #include "nile/load.hpp"
 #include "nile/sampler/sampler.hpp"
 #include "nile/sampler/sequential.hpp"
+#include "pixels.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -41,8 +41,8 @@ void dynamic_element(benchmark::State& state, const char* spec) {
     per_sample(state, s, [&](const auto& smp) { benchmark::DoNotOptimize(smp.get(entry)); });
 }
 
-#define NILE_ELEMENT_BENCHMARKS(name, element)                                                      \
-    BENCHMARK(typed_element<NILE_ONE_ELEMENT_SPEC(element)>)->Name("typed/" name);                 \
+#define NILE_ELEMENT_BENCHMARKS(name, element)                                                                         \
+    BENCHMARK(typed_element<NILE_ONE_ELEMENT_SPEC(element)>)->Name("typed/" name);                                     \
     BENCHMARK_CAPTURE(dynamic_element, name, NILE_ONE_ELEMENT_SPEC(element))->Name("dynamic/" name);
 
 NILE_ELEMENT_BENCHMARKS("raw", "raw")
@@ -146,7 +146,7 @@ void typed_sweep(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(Spp * (Subspaces + 1)));
 }
 
-#define NILE_SWEEP(d, spp, last)                                                                    \
+#define NILE_SWEEP(d, spp, last)                                                                                       \
     BENCHMARK(typed_sweep<NILE_SWEEP_SPEC(spp, last), spp, d - 1>)->Name("typed/sweep/D" #d "/spp" #spp);
 NILE_SWEEP_CELLS(NILE_SWEEP)
 

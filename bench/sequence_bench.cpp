@@ -17,13 +17,13 @@ namespace {
 
 constexpr int batch_dims = 8;
 constexpr std::uint64_t batch_samples = 256;
-constexpr std::uint64_t high_32 = 0x9c271d00u;               // a pixel's code in a 32-bit index
-constexpr std::uint64_t high_64 = 0x3a5f9c271d4e2b00ull;     // ... in a 64-bit index
+constexpr std::uint64_t high_32 = 0x9c271d00u;           // a pixel's code in a 32-bit index
+constexpr std::uint64_t high_64 = 0x3a5f9c271d4e2b00ull; // ... in a 64-bit index
 
 void count_values(benchmark::State& state) {
     const auto values = static_cast<double>(batch_dims * batch_samples);
-    state.counters["time_per_value"] = benchmark::Counter(
-        values, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    state.counters["time_per_value"] =
+        benchmark::Counter(values, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 template <class Eval>
@@ -52,8 +52,8 @@ void sz_column_loop(benchmark::State& state) {
 // is unit lower triangular and factors into steps x ^= (x & mask) << shift, one per sub-diagonal.
 // The high 32 index columns are not triangular; they take the branch-free column loop.
 struct shift_mask_program {
-    std::vector<std::array<std::uint32_t, 2>> steps;  // (mask, shift), applied last to first
-    nile::gf2_matrix32 high;                          // index columns 32–63
+    std::vector<std::array<std::uint32_t, 2>> steps; // (mask, shift), applied last to first
+    nile::gf2_matrix32 high;                         // index columns 32–63
 
     explicit shift_mask_program(const nile::gf2_matrix64& m) {
         // rows[p] bit q: output bit p depends on input bit q of x = reverse(n) (q <= p).
@@ -67,7 +67,7 @@ struct shift_mask_program {
                 auto& row = rows[static_cast<std::size_t>(q + s)];
                 if ((row >> q) & 1u) {
                     mask |= 1u << q;
-                    row ^= rows[static_cast<std::size_t>(q)];  // rows below are already reduced
+                    row ^= rows[static_cast<std::size_t>(q)]; // rows below are already reduced
                 }
             }
             if (mask) steps.push_back({mask, static_cast<std::uint32_t>(s)});
@@ -93,7 +93,7 @@ void sz_shift_mask(benchmark::State& state) {
     std::size_t steps = 0;
     for (const auto& p : programs) steps += p.steps.size();
     state.counters["steps_per_dim"] = static_cast<double>(steps) / batch_dims;
-    if (state.range(0) == 32)  // the program alone: the index has no high part
+    if (state.range(0) == 32) // the program alone: the index has no high part
         run_batches(state, [&](std::uint64_t n, int d) { return programs[static_cast<std::size_t>(d)].low(n); });
     else
         run_batches(state, [&](std::uint64_t n, int d) { return programs[static_cast<std::size_t>(d)](n); });

@@ -19,9 +19,8 @@ int main() {
         const auto [fx, fy] = sample.film();
         const auto [lx, ly] = sample.get<"light">();
         const auto bsdf = nile::get<"bsdf">(sample); // the free function, for templates
-        std::printf("%2llu  film %.4f %.4f  light %.4f %.4f  bsdf %.4f %.4f %.4f\n",
-                    static_cast<unsigned long long>(i), double(fx), double(fy), double(lx), double(ly),
-                    double(bsdf.x), double(bsdf.y), double(bsdf.z));
+        std::printf("%2llu  film %.4f %.4f  light %.4f %.4f  bsdf %.4f %.4f %.4f\n", static_cast<unsigned long long>(i),
+                    double(fx), double(fy), double(lx), double(ly), double(bsdf.x), double(bsdf.y), double(bsdf.z));
         cell_hit[static_cast<int>(ly * 4)][static_cast<int>(lx * 4)] = true;
     }
     // The 16 light samples of a pixel are stratified: one in each cell of a 4 × 4 grid.

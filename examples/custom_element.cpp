@@ -28,7 +28,8 @@ using with_tent = nile::sampler<R"nile(sampler with_tent {
   spp 64;
   dim 0 = tent as filter;
   dim 1 = start as light;
-})nile", nile::bind<"tent", tent_filter>>;
+})nile",
+                                nile::bind<"tent", tent_filter>>;
 
 } // namespace
 

@@ -17,8 +17,12 @@ constexpr double k = 0.7; // frequency of the image function, in radians per pix
 
 // The scene: radiance L(X, Y) on the image plane, and an emitter whose emission over its unit
 // square is E(u, v) = 4uv (total power 1).
-double radiance(double x, double y) { return 0.5 + 0.5 * std::sin(k * x) * std::cos(k * y); }
-double emission(double u, double v) { return 4 * u * v; }
+double radiance(double x, double y) {
+    return 0.5 + 0.5 * std::sin(k * x) * std::cos(k * y);
+}
+double emission(double u, double v) {
+    return 4 * u * v;
+}
 
 // The exact pixel value: the average of L over [px, px + 1) × [py, py + 1), times the emitter's 1.
 double exact(int px, int py) {

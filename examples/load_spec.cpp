@@ -12,9 +12,7 @@ namespace {
 struct print_value {
     void operator()(nile::value1 v) const { std::printf(" %.6f", double(v.x)); }
     void operator()(nile::value2 v) const { std::printf(" %.6f %.6f", double(v.x), double(v.y)); }
-    void operator()(nile::value3 v) const {
-        std::printf(" %.6f %.6f %.6f", double(v.x), double(v.y), double(v.z));
-    }
+    void operator()(nile::value3 v) const { std::printf(" %.6f %.6f %.6f", double(v.x), double(v.y), double(v.z)); }
 };
 
 } // namespace

@@ -34,7 +34,9 @@ constexpr int root_count = 16;
 constexpr int max_depth = 6; // class depth k + 2 for k up to 4 (k = 4 only reported)
 constexpr int optimised_levels = 3;
 
-int thue_morse(std::uint64_t i) { return std::popcount(i) & 1; }
+int thue_morse(std::uint64_t i) {
+    return std::popcount(i) & 1;
+}
 
 /// The window of length L ending at position p, first letter most significant.
 unsigned window_at(std::uint64_t p) {
@@ -123,8 +125,8 @@ struct problem {
     }
 
     /// Cell (x, y) at depth `depth` of every rank path of that length, path digit 1 most significant.
-    void walk(const std::vector<unsigned>& choice, unsigned tile, int depth, int level, unsigned path,
-              unsigned x, unsigned y, std::vector<std::array<unsigned, 2>>& cells) const {
+    void walk(const std::vector<unsigned>& choice, unsigned tile, int depth, int level, unsigned path, unsigned x,
+              unsigned y, std::vector<std::array<unsigned, 2>>& cells) const {
         if (level == depth) {
             cells[path] = {x, y};
             return;
@@ -199,7 +201,8 @@ void write_png(const std::vector<unsigned char>& black, int side, const std::str
         raw += '\0';
         for (int x = 0; x < side; x += 8) {
             unsigned byte = 0;
-            for (int b = 0; b < 8; ++b) byte = (byte << 1) | (black[static_cast<std::size_t>(y * side + x + b)] ? 0u : 1u);
+            for (int b = 0; b < 8; ++b)
+                byte = (byte << 1) | (black[static_cast<std::size_t>(y * side + x + b)] ? 0u : 1u);
             raw += static_cast<char>(byte);
         }
     }
@@ -221,8 +224,8 @@ void write_png(const std::vector<unsigned char>& black, int side, const std::str
     const auto chunk = [&](const std::string& type, const std::string& data) {
         return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc(type + data));
     };
-    const std::string header = be32(static_cast<std::uint32_t>(side)) + be32(static_cast<std::uint32_t>(side)) +
-                               std::string{1, 0, 0, 0, 0};
+    const std::string header =
+        be32(static_cast<std::uint32_t>(side)) + be32(static_cast<std::uint32_t>(side)) + std::string{1, 0, 0, 0, 0};
     std::ofstream out(path, std::ios::binary);
     out << "\x89PNG\r\n\x1a\n" << chunk("IHDR", header) << chunk("IDAT", z) << chunk("IEND", "");
 }
@@ -260,8 +263,8 @@ void write_plot(const problem& pb, const std::vector<unsigned>& before, const st
     write_png(black, side, path);
 }
 
-void write_header(const problem& pb, const std::vector<unsigned>& choice, const std::string& path,
-                  long iterations, const std::string& summary) {
+void write_header(const problem& pb, const std::vector<unsigned>& choice, const std::string& path, long iterations,
+                  const std::string& summary) {
     std::ofstream out(path);
     const std::size_t n = pb.tiles.windows.size();
     out << "// The bn element's tile set (bn.hpp): written by tools/bn_optimiser.cpp, do not edit.\n"
@@ -275,10 +278,12 @@ void write_header(const problem& pb, const std::vector<unsigned>& choice, const 
            "inline constexpr int bn_window_length = "
         << window_length << ";\n\n"
         << "/// The 1D tiles: Thue–Morse windows, first letter most significant, ascending.\n"
-           "inline constexpr std::array<std::uint8_t, " << n << "> bn_windows = {";
+           "inline constexpr std::array<std::uint8_t, "
+        << n << "> bn_windows = {";
     for (std::size_t i = 0; i < n; ++i) out << (i ? ", " : "") << pb.tiles.windows[i];
     out << "};\n\n"
-           "/// 2D tile t = (x window t % " << n << ", y window t / " << n
+           "/// 2D tile t = (x window t % "
+        << n << ", y window t / " << n
         << "). Bits 2r, 2r + 1: the quadrant (2·x bit + y bit) of\n"
            "/// rank r; bits 8 + 8q .. 15 + 8q: the tile in quadrant q.\n"
            "inline constexpr std::array<std::uint64_t, "

@@ -46,15 +46,16 @@ constexpr int reported_m = 12;
 
 using band_dims = std::array<gf2_matrix32, 16>;
 
-gf2_matrix32 leading(int dim) { return nile::gf2_leading_columns(nile::sz_matrix(dim)); }
+gf2_matrix32 leading(int dim) {
+    return nile::gf2_leading_columns(nile::sz_matrix(dim));
+}
 
 /// U as 8 column bytes (bit r of byte c = row r), repeated on the four 8-bit blocks of 32 columns.
 gf2_matrix32 block_diagonal(const std::array<std::uint8_t, 8>& u) {
     gf2_matrix32 d;
     for (int b = 0; b < 4; ++b)
         for (int c = 0; c < 8; ++c)
-            for (int r = 0; r < 8; ++r)
-                d.set(8 * b + r, 8 * b + c, (u[static_cast<std::size_t>(c)] >> r) & 1);
+            for (int r = 0; r < 8; ++r) d.set(8 * b + r, 8 * b + c, (u[static_cast<std::size_t>(c)] >> r) & 1);
     return d;
 }
 
@@ -76,7 +77,7 @@ std::array<std::uint8_t, 8> hashed_block(std::uint64_t seed, int band, std::uint
 }
 
 band_dims band_with(int band, const std::array<std::uint8_t, 8>& u) {
-    const gf2_matrix32 factor = leading(16 * band) * block_diagonal(u);  // SZ[16j] = Pascal256(j·γ)
+    const gf2_matrix32 factor = leading(16 * band) * block_diagonal(u); // SZ[16j] = Pascal256(j·γ)
     band_dims dims;
     for (int k = 0; k < 16; ++k) dims[static_cast<std::size_t>(k)] = leading(k) * factor;
     return dims;
@@ -192,8 +193,8 @@ int main(int argc, char** argv) {
     for (int t = judged_m; t >= 0; --t) std::printf(" %d", total_today.pairs_at[static_cast<std::size_t>(t)]);
     std::printf("\nfound  ");
     for (int t = judged_m; t >= 0; --t) std::printf(" %d", total_found.pairs_at[static_cast<std::size_t>(t)]);
-    std::printf("\nfirst dimension with a pair at t = 7 below it: today %d, found %d\n",
-                first_worst_dimension(today), first_worst_dimension(found));
+    std::printf("\nfirst dimension with a pair at t = 7 below it: today %d, found %d\n", first_worst_dimension(today),
+                first_worst_dimension(found));
 
     const worst_at before = cross_band_worst(today), after = cross_band_worst(found);
     std::printf("\nworst t over pairs in different bands (dimensions 0..255), and how many pairs have it\nm     ");

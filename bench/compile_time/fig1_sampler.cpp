@@ -8,6 +8,6 @@ using fig1 = nile::sampler<nile::bench::fig1_spec>;
 
 float sum_of_one_sample(const fig1& s) {
     const auto smp = s.pixel(0, 0).sample(0);
-    return smp.film().x + smp.get<"a">().x + smp.get<"b">().x + smp.get<"c">().x + smp.get<"d">().x +
-           smp.get<"e">().x + smp.get<"time">().x + smp.get<"g">().x + smp.get<"h">().x;
+    return smp.film().x + smp.get<"a">().x + smp.get<"b">().x + smp.get<"c">().x + smp.get<"d">().x + smp.get<"e">().x +
+           smp.get<"time">().x + smp.get<"g">().x + smp.get<"h">().x;
 }

@@ -35,9 +35,12 @@ __global__ void fig1_kernel(fig1_sampler sampler, float* out) {
     const auto px = sampler.pixel(x, y);
     float sum = 0;
     const auto add = [&sum](auto v) {
-        if constexpr (requires { v.z; }) sum += v.x + v.y + v.z;
-        else if constexpr (requires { v.y; }) sum += v.x + v.y;
-        else sum += v.x;
+        if constexpr (requires { v.z; })
+            sum += v.x + v.y + v.z;
+        else if constexpr (requires { v.y; })
+            sum += v.x + v.y;
+        else
+            sum += v.x;
     };
     for (std::uint32_t s = 0; s < 16; ++s) {
         const auto smp = px.sample(s);
@@ -102,7 +105,8 @@ int main() {
     const float start_ms = best_ms(start_kernel, start_sampler{img}, out, 20);
     const float fig1_ms = best_ms(fig1_kernel, fig1_sampler{img}, out, 20);
     std::vector<float> sums(std::size_t{width} * height);
-    const bool copied = check(cudaMemcpy(sums.data(), out, sizeof(float) * sums.size(), cudaMemcpyDeviceToHost), "the kernels");
+    const bool copied =
+        check(cudaMemcpy(sums.data(), out, sizeof(float) * sums.size(), cudaMemcpyDeviceToHost), "the kernels");
     cudaFree(out);
     if (!copied) return 1;
     std::printf("device: %s (compute capability %d.%d), image %u x %u at 16 spp, least of 20 runs\n", p.name, p.major,

@@ -48,19 +48,30 @@ int main(int argc, char** argv) {
     const long pixels = std::atol(argv[2]);
     const fig1 s{nile::image{64, 64}};
     // Each part is its own lambda, so that render is instantiated and inlined per part.
-    if (part == "handle") render(s, pixels, [](const auto& smp) { keep(smp); });
-    else if (part == "index") render(s, pixels, [](const auto& smp) { keep(smp.index()); });
+    if (part == "handle")
+        render(s, pixels, [](const auto& smp) { keep(smp); });
+    else if (part == "index")
+        render(s, pixels, [](const auto& smp) { keep(smp.index()); });
     // The film with the index kept too, as every renderer's sample computes it: the film alone
     // skips the Z-index in a pixel's first pass, so film minus index would count less than it costs.
-    else if (part == "film") render(s, pixels, [](const auto& smp) { keep(smp.index()), keep(smp.film()); });
-    else if (part == "a") render(s, pixels, [](const auto& smp) { subspace<"a">(smp); });
-    else if (part == "b") render(s, pixels, [](const auto& smp) { subspace<"b">(smp); });
-    else if (part == "c") render(s, pixels, [](const auto& smp) { subspace<"c">(smp); });
-    else if (part == "d") render(s, pixels, [](const auto& smp) { subspace<"d">(smp); });
-    else if (part == "e") render(s, pixels, [](const auto& smp) { subspace<"e">(smp); });
-    else if (part == "time") render(s, pixels, [](const auto& smp) { subspace<"time">(smp); });
-    else if (part == "g") render(s, pixels, [](const auto& smp) { subspace<"g">(smp); });
-    else if (part == "h") render(s, pixels, [](const auto& smp) { subspace<"h">(smp); });
+    else if (part == "film")
+        render(s, pixels, [](const auto& smp) { keep(smp.index()), keep(smp.film()); });
+    else if (part == "a")
+        render(s, pixels, [](const auto& smp) { subspace<"a">(smp); });
+    else if (part == "b")
+        render(s, pixels, [](const auto& smp) { subspace<"b">(smp); });
+    else if (part == "c")
+        render(s, pixels, [](const auto& smp) { subspace<"c">(smp); });
+    else if (part == "d")
+        render(s, pixels, [](const auto& smp) { subspace<"d">(smp); });
+    else if (part == "e")
+        render(s, pixels, [](const auto& smp) { subspace<"e">(smp); });
+    else if (part == "time")
+        render(s, pixels, [](const auto& smp) { subspace<"time">(smp); });
+    else if (part == "g")
+        render(s, pixels, [](const auto& smp) { subspace<"g">(smp); });
+    else if (part == "h")
+        render(s, pixels, [](const auto& smp) { subspace<"h">(smp); });
     else if (part == "all")
         render(s, pixels, [](const auto& smp) {
             keep(smp.film());

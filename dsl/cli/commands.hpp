@@ -55,13 +55,14 @@ struct sampling_options {
     std::uint32_t width = 0, height = 0;
     std::uint64_t spp = 0, seed = 0;
     std::optional<std::string> region;
-    const CLI::Option *file_given = nullptr, *baseline_given = nullptr, *dims_given = nullptr,
-                      *spp_given = nullptr, *seed_given = nullptr;
+    const CLI::Option *file_given = nullptr, *baseline_given = nullptr, *dims_given = nullptr, *spp_given = nullptr,
+                      *seed_given = nullptr;
 };
 
 /// Registers them on `cmd`, `opt` holding their values; --width and --height are required unless
 /// `opt` already holds a default for them.
-void add_sampling_options(CLI::App& cmd, sampling_options& opt, const std::string& dims_help, const std::string& spp_help);
+void add_sampling_options(CLI::App& cmd, sampling_options& opt, const std::string& dims_help,
+                          const std::string& spp_help);
 
 action add_matrices_command(CLI::App& app);
 action add_sample_command(CLI::App& app);

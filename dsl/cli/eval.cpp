@@ -105,7 +105,9 @@ struct plan {
 
 /// The plan with the image of scene `sc`.
 plan sized_for(plan p, const scene& sc) {
-    const auto side = [&p](std::uint32_t s) { return p.image_shift >= 0 ? s << p.image_shift : std::max(1u, s >> -p.image_shift); };
+    const auto side = [&p](std::uint32_t s) {
+        return p.image_shift >= 0 ? s << p.image_shift : std::max(1u, s >> -p.image_shift);
+    };
     p.width = side(sc.width);
     p.height = side(sc.height);
     return p;
@@ -151,21 +153,26 @@ public:
         // The scene parser keeps every scene within what these specs hold; were one not, the
         // error must not name a file that does not exist.
         if (eval::is_nile_config(name))
-            spec_ = std::make_unique<dynamic_spec>(load_text(eval::nile_spec_text(sc, name, spp), "(the " + name + " spec generated for scene " + sc.name + ")"));
+            spec_ = std::make_unique<dynamic_spec>(load_text(
+                eval::nile_spec_text(sc, name, spp), "(the " + name + " spec generated for scene " + sc.name + ")"));
     }
 
     /// The per-pixel estimates of seed `seed`, rendered on all threads; `on_pixel`, when given,
     /// runs after each pixel (on the thread that rendered it). `cpu_seconds`, when given, receives
     /// the CPU time of the render, all threads summed (for_each_source).
-    image_buffer render(std::uint64_t seed, const std::function<void()>& on_pixel = {}, double* cpu_seconds = nullptr) const {
+    image_buffer render(std::uint64_t seed, const std::function<void()>& on_pixel = {},
+                        double* cpu_seconds = nullptr) const {
         image_buffer out(static_cast<std::size_t>(img_.width) * img_.height);
         const eval::camera cam{*sc_, img_.width, img_.height};
-        const double cpu = for_each_source(seed, [&](std::uint32_t x, std::uint32_t y, const auto& make_source) {
-            double sum = 0;
-            for (std::uint64_t s = 0; s < spp_; ++s) sum += eval::radiance(*sc_, cam, x, y, make_source(s));
-            out[static_cast<std::size_t>(y) * img_.width + x] = sum / static_cast<double>(spp_);
-            if (on_pixel) on_pixel();
-        }, true);
+        const double cpu = for_each_source(
+            seed,
+            [&](std::uint32_t x, std::uint32_t y, const auto& make_source) {
+                double sum = 0;
+                for (std::uint64_t s = 0; s < spp_; ++s) sum += eval::radiance(*sc_, cam, x, y, make_source(s));
+                out[static_cast<std::size_t>(y) * img_.width + x] = sum / static_cast<double>(spp_);
+                if (on_pixel) on_pixel();
+            },
+            true);
         if (cpu_seconds) *cpu_seconds = cpu;
         require_finite(out);
         return out;
@@ -176,26 +183,30 @@ public:
     /// about 2^16 samples.
     double sampler_ns_per_sample(std::uint64_t seed) const {
         const std::uint64_t budget = 1u << 16;
-        const std::uint64_t pixels = std::clamp<std::uint64_t>(budget / spp_, 1, std::uint64_t{img_.width} * img_.height);
+        const std::uint64_t pixels =
+            std::clamp<std::uint64_t>(budget / spp_, 1, std::uint64_t{img_.width} * img_.height);
         double sink = 0;
         std::uint64_t count = 0;
         const auto t0 = clock_type::now();
-        for_each_source(seed, [&](std::uint32_t x, std::uint32_t y, const auto& make_source) {
-            if (std::uint64_t{y} * img_.width + x >= pixels) return;
-            for (std::uint64_t s = 0; s < spp_; ++s) {
-                const auto src = make_source(s);
-                if (sc_->film != eval::film_filter::none) {
-                    const eval::point2 f = src.film();
-                    sink += f.x + f.y;
-                }
-                for (std::size_t i = 0; i < sc_->subspaces.size(); ++i)
-                    for (int k = 0; k < sc_->subspaces[i].count; ++k) {
-                        const eval::point2 v = src.get(static_cast<int>(i), k);
-                        sink += v.x + v.y;
+        for_each_source(
+            seed,
+            [&](std::uint32_t x, std::uint32_t y, const auto& make_source) {
+                if (std::uint64_t{y} * img_.width + x >= pixels) return;
+                for (std::uint64_t s = 0; s < spp_; ++s) {
+                    const auto src = make_source(s);
+                    if (sc_->film != eval::film_filter::none) {
+                        const eval::point2 f = src.film();
+                        sink += f.x + f.y;
                     }
-                ++count;
-            }
-        }, false);
+                    for (std::size_t i = 0; i < sc_->subspaces.size(); ++i)
+                        for (int k = 0; k < sc_->subspaces[i].count; ++k) {
+                            const eval::point2 v = src.get(static_cast<int>(i), k);
+                            sink += v.x + v.y;
+                        }
+                    ++count;
+                }
+            },
+            false);
         const double ns = seconds_since(t0) * 1e9 / static_cast<double>(std::max<std::uint64_t>(count, 1));
         volatile double keep = sink;
         (void)keep;
@@ -215,9 +226,10 @@ private:
     void require_finite(const image_buffer& out) const {
         for (std::size_t i = 0; i < out.size(); ++i)
             if (!std::isfinite(out[i]))
-                throw std::runtime_error("scene " + sc_->name + ": " + name_ + " at " + std::to_string(spp_) + " spp renders pixel (" +
-                                         std::to_string(i % img_.width) + ", " + std::to_string(i / img_.width) + ") as " +
-                                         std::to_string(out[i]) + ": the scene's values overflow the simulator");
+                throw std::runtime_error("scene " + sc_->name + ": " + name_ + " at " + std::to_string(spp_) +
+                                         " spp renders pixel (" + std::to_string(i % img_.width) + ", " +
+                                         std::to_string(i / img_.width) + ") as " + std::to_string(out[i]) +
+                                         ": the scene's values overflow the simulator");
     }
 
     // Calls body(x, y, make_source) for every pixel (in parallel when `parallel`), where
@@ -233,20 +245,23 @@ private:
             const auto entries = eval::entries_for(*sc_, spec_->ast());
             const double setup = thread_cpu_seconds() - setup_start;
             return setup + cpu_timed_loop(n, parallel, [&](std::int64_t i) {
-                const auto x = static_cast<std::uint32_t>(i % w), y = static_cast<std::uint32_t>(i / w);
-                const auto px = sampler.pixel(x, y);
-                body(x, y, [&](std::uint64_t s) { return eval::dynamic_source{px.sample(s), &entries}; });
-            });
+                       const auto x = static_cast<std::uint32_t>(i % w), y = static_cast<std::uint32_t>(i / w);
+                       const auto px = sampler.pixel(x, y);
+                       body(x, y, [&](std::uint64_t s) { return eval::dynamic_source{px.sample(s), &entries}; });
+                   });
         }
         const auto any = make_baseline(name_, img_, spp_, seed);
-        return std::visit([&](const auto& b) {
-            using B = std::decay_t<decltype(b)>;
-            const double setup = thread_cpu_seconds() - setup_start;
-            return setup + cpu_timed_loop(n, parallel, [&](std::int64_t i) {
-                const auto x = static_cast<std::uint32_t>(i % w), y = static_cast<std::uint32_t>(i / w);
-                body(x, y, [&](std::uint64_t s) { return eval::baseline_source<B>{&b, &layout_, sc_, x, y, s}; });
-            });
-        }, any);
+        return std::visit(
+            [&](const auto& b) {
+                using B = std::decay_t<decltype(b)>;
+                const double setup = thread_cpu_seconds() - setup_start;
+                return setup + cpu_timed_loop(n, parallel, [&](std::int64_t i) {
+                           const auto x = static_cast<std::uint32_t>(i % w), y = static_cast<std::uint32_t>(i / w);
+                           body(x, y,
+                                [&](std::uint64_t s) { return eval::baseline_source<B>{&b, &layout_, sc_, x, y, s}; });
+                       });
+            },
+            any);
     }
 
     // Runs body(i) for i in [0, n), on all threads when `parallel`, and returns the CPU seconds
@@ -310,20 +325,23 @@ std::optional<reference> read_cached_reference(const fs::path& file, const cache
     bytes << in.rdbuf();
     const std::string entry = bytes.str();
     const auto damaged = [&file](const std::string& why) {
-        std::cerr << "nile eval: warning: the cached reference " << file.string() << " is damaged (" << why << "): rendering it again\n";
+        std::cerr << "nile eval: warning: the cached reference " << file.string() << " is damaged (" << why
+                  << "): rendering it again\n";
         return std::nullopt;
     };
     const std::size_t image_bytes = pixels * sizeof(double);
     if (entry.size() != sizeof(cache_header) + 2 * image_bytes)
-        return damaged(std::to_string(entry.size()) + " bytes, expected " + std::to_string(sizeof(cache_header) + 2 * image_bytes));
+        return damaged(std::to_string(entry.size()) + " bytes, expected " +
+                       std::to_string(sizeof(cache_header) + 2 * image_bytes));
     cache_header h;
     std::memcpy(&h, entry.data(), sizeof h);
     const std::string_view images = std::string_view{entry}.substr(sizeof h);
     if (std::memcmp(h.magic, expected.magic, sizeof h.magic) != 0) return damaged("no nile reference header");
     if (h.format_version != expected.format_version)
-        return damaged("format version " + std::to_string(h.format_version) + ", expected " + std::to_string(expected.format_version));
-    if (h.width != expected.width || h.height != expected.height || h.seeds != expected.seeds || h.spp != expected.spp ||
-        h.scene_hash != expected.scene_hash)
+        return damaged("format version " + std::to_string(h.format_version) + ", expected " +
+                       std::to_string(expected.format_version));
+    if (h.width != expected.width || h.height != expected.height || h.seeds != expected.seeds ||
+        h.spp != expected.spp || h.scene_hash != expected.scene_hash)
         return damaged("the header is another scene's or another plan's");
     if (h.checksum != fnv1a(images)) return damaged("checksum mismatch");
     reference ref;
@@ -336,17 +354,20 @@ std::optional<reference> read_cached_reference(const fs::path& file, const cache
 }
 
 /// Caches a reference; a cache that cannot be written is a warning, not the run's failure.
-void write_cached_reference(const fs::path& file, cache_header header, const reference& ref, const std::string& scene_name) {
+void write_cached_reference(const fs::path& file, cache_header header, const reference& ref,
+                            const std::string& scene_name) {
     std::string images(2 * ref.mean.size() * sizeof(double), '\0');
     std::memcpy(images.data(), ref.mean.data(), ref.mean.size() * sizeof(double));
-    std::memcpy(images.data() + ref.mean.size() * sizeof(double), ref.variance.data(), ref.variance.size() * sizeof(double));
+    std::memcpy(images.data() + ref.mean.size() * sizeof(double), ref.variance.data(),
+                ref.variance.size() * sizeof(double));
     header.checksum = fnv1a(images);
     std::string entry(sizeof header, '\0');
     std::memcpy(entry.data(), &header, sizeof header);
     try {
         write_file_atomically(file, entry + images);
     } catch (const write_error& e) {
-        std::cerr << "nile eval: warning: cannot cache the reference of " << scene_name << " in " << file.string() << ": " << e.reason << '\n';
+        std::cerr << "nile eval: warning: cannot cache the reference of " << scene_name << " in " << file.string()
+                  << ": " << e.reason << '\n';
     }
 }
 
@@ -354,7 +375,8 @@ void write_cached_reference(const fs::path& file, cache_header header, const ref
 /// being done now. add() may be called from any thread; the others from one thread only.
 class progress_bar {
 public:
-    progress_bar(std::string label, std::uint64_t total) : label_{std::move(label)}, total_{total}, t0_{clock_type::now()} {}
+    progress_bar(std::string label, std::uint64_t total)
+        : label_{std::move(label)}, total_{total}, t0_{clock_type::now()} {}
     void add(std::uint64_t n) { done_ += n; }
     /// Names the step now running after the time left, from the next draw on.
     void set_detail(std::string detail) { detail_ = std::move(detail); }
@@ -366,9 +388,12 @@ public:
         const int width = 30, filled = static_cast<int>(f * width);
         std::ostringstream line;
         line << '\r' << label_ << " [" << std::string(static_cast<std::size_t>(filled), '#')
-             << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << std::setw(3) << static_cast<int>(f * 100) << "% ";
-        if (f > 0 && f < 1) line << std::fixed << std::setprecision(1) << elapsed * (1 - f) / f << " s left";
-        else line << std::fixed << std::setprecision(1) << elapsed << " s";
+             << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << std::setw(3)
+             << static_cast<int>(f * 100) << "% ";
+        if (f > 0 && f < 1)
+            line << std::fixed << std::setprecision(1) << elapsed * (1 - f) / f << " s left";
+        else
+            line << std::fixed << std::setprecision(1) << elapsed << " s";
         if (!detail_.empty()) line << "  " << detail_;
         std::string text = line.str();
         // Blanks over the rest of a longer line drawn before.
@@ -419,7 +444,8 @@ reference make_reference(const scene& sc, const plan& p, const fs::path& cache_d
 
     const int seeds = p.reference_seeds;
     std::vector<image_buffer> per_seed;
-    progress_bar bar{"reference " + sc.name + " " + std::to_string(p.width) + "x" + std::to_string(p.height), static_cast<std::uint64_t>(seeds) * n};
+    progress_bar bar{"reference " + sc.name + " " + std::to_string(p.width) + "x" + std::to_string(p.height),
+                     static_cast<std::uint64_t>(seeds) * n};
     const prepared_sampler reference_sampler{sc, "nile-start", p.reference_spp, img};
     for (int r = 0; r < seeds; ++r)
         per_seed.push_back(reference_sampler.render(0x5eed0000u + static_cast<std::uint64_t>(r), [&bar] {
@@ -469,7 +495,8 @@ constexpr std::uint32_t spectrum_size = 64;
 /// as the plan's own reference (its spp the power of two below that share), so it costs no more
 /// (and is the same reference when the sizes match).
 plan spectrum_reference_plan(plan p) {
-    p.reference_spp = std::bit_floor(std::max<std::uint64_t>(1, p.reference_spp * p.width * p.height / (spectrum_size * spectrum_size)));
+    p.reference_spp = std::bit_floor(
+        std::max<std::uint64_t>(1, p.reference_spp * p.width * p.height / (spectrum_size * spectrum_size)));
     p.width = p.height = spectrum_size;
     return p;
 }
@@ -516,8 +543,9 @@ std::vector<double> pixel_discrepancy(const std::string& name, std::uint64_t spp
     const image img{16, 16};
     std::unique_ptr<dynamic_spec> spec;
     if (eval::is_nile_config(name))
-        spec = std::make_unique<dynamic_spec>(load_text(
-            "sampler disc {\n  dims 0.." + std::to_string(pairs - 1) + " = " + name.substr(5) + " as d;\n}\n", name + ".nile"));
+        spec = std::make_unique<dynamic_spec>(
+            load_text("sampler disc {\n  dims 0.." + std::to_string(pairs - 1) + " = " + name.substr(5) + " as d;\n}\n",
+                      name + ".nile"));
     for (int seed = 0; seed < seeds; ++seed) {
         std::vector<std::vector<std::vector<double>>> sets(static_cast<std::size_t>(pixels));
         if (spec) {
@@ -538,21 +566,24 @@ std::vector<double> pixel_discrepancy(const std::string& name, std::uint64_t spp
             }
         } else {
             const auto any = make_baseline(name, img, spp, static_cast<std::uint64_t>(seed));
-            std::visit([&](const auto& b) {
-                for (int p = 0; p < pixels; ++p) {
-                    const auto x = static_cast<std::uint32_t>(p % 16), y = static_cast<std::uint32_t>(p / 16);
-                    for (std::uint64_t s = 0; s < spp; ++s) {
-                        const film_fixed f = b.film(x, y, s);
-                        std::vector<double> v{to_unit_float(f.x), to_unit_float(f.y)};
-                        for (int d = 0; d < 2 * pairs; ++d) v.push_back(to_unit_float(b.value(x, y, s, d)));
-                        sets[static_cast<std::size_t>(p)].push_back(std::move(v));
+            std::visit(
+                [&](const auto& b) {
+                    for (int p = 0; p < pixels; ++p) {
+                        const auto x = static_cast<std::uint32_t>(p % 16), y = static_cast<std::uint32_t>(p / 16);
+                        for (std::uint64_t s = 0; s < spp; ++s) {
+                            const film_fixed f = b.film(x, y, s);
+                            std::vector<double> v{to_unit_float(f.x), to_unit_float(f.y)};
+                            for (int d = 0; d < 2 * pairs; ++d) v.push_back(to_unit_float(b.value(x, y, s, d)));
+                            sets[static_cast<std::size_t>(p)].push_back(std::move(v));
+                        }
                     }
-                }
-            }, any);
+                },
+                any);
         }
         for (const auto& set : sets)
             for (int k = 0; k <= pairs; ++k)
-                out[static_cast<std::size_t>(k)] += std::sqrt(std::max(0.0, gl2_squared(set, static_cast<std::size_t>(2 + 2 * k))));
+                out[static_cast<std::size_t>(k)] +=
+                    std::sqrt(std::max(0.0, gl2_squared(set, static_cast<std::size_t>(2 + 2 * k))));
     }
     for (double& v : out) v /= pixels * seeds;
     return out;
@@ -580,7 +611,9 @@ struct scene_outcome {
     std::vector<std::string> skipped;
 };
 
-std::string fmt(double v, int precision = 3) { return eval_plots::number(v, precision); }
+std::string fmt(double v, int precision = 3) {
+    return eval_plots::number(v, precision);
+}
 
 // ---- headline -------------------------------------------------------------------------------------
 
@@ -589,7 +622,8 @@ std::string fmt(double v, int precision = 3) { return eval_plots::number(v, prec
 constexpr std::string_view deterministic_baseline = "sobol";
 
 /// Every sampler's measurement of one scene at one spp.
-std::vector<eval::measurement> measurements(const std::vector<result_row>& rows, const std::string& scene, std::uint64_t spp) {
+std::vector<eval::measurement> measurements(const std::vector<result_row>& rows, const std::string& scene,
+                                            std::uint64_t spp) {
     std::vector<eval::measurement> out;
     for (const result_row& r : rows)
         if (r.scene == scene && r.spp == spp) out.push_back({r.sampler, r.rmse, r.rmse_stderr});
@@ -600,8 +634,10 @@ std::vector<eval::measurement> measurements(const std::vector<result_row>& rows,
 eval::comparison best_against_best(const std::vector<result_row>& rows, const std::string& scene, std::uint64_t spp) {
     std::vector<eval::measurement> nile, rivals;
     for (eval::measurement& m : measurements(rows, scene, spp)) {
-        if (eval::is_nile_config(m.sampler)) nile.push_back(std::move(m));
-        else if (m.sampler != deterministic_baseline) rivals.push_back(std::move(m));
+        if (eval::is_nile_config(m.sampler))
+            nile.push_back(std::move(m));
+        else if (m.sampler != deterministic_baseline)
+            rivals.push_back(std::move(m));
     }
     return eval::compare_best(nile, rivals);
 }
@@ -616,37 +652,45 @@ std::string verdict_text(eval::comparison::verdict v) {
 
 /// "## Headline": per scene, the best NILE configuration against the best randomised baseline at
 /// `low` and `top` spp, then where NILE loses and which configuration to use for each scene's effects.
-std::string headline_section(const std::vector<result_row>& rows, const std::vector<scene>& scenes, std::uint64_t low, std::uint64_t top, int seeds) {
+std::string headline_section(const std::vector<result_row>& rows, const std::vector<scene>& scenes, std::uint64_t low,
+                             std::uint64_t top, int seeds) {
     const auto cell = [](const std::vector<eval::measurement>& best) {
         return eval::tie_text(best) + " " + fmt(best.front().rmse) + " ± " + fmt(best.front().standard_error, 2);
     };
     std::ostringstream md;
-    md << "## Headline\n\nPer scene, the best NILE configuration against the best randomised baseline (every baseline but `"
+    md << "## Headline\n\nPer scene, the best NILE configuration against the best randomised baseline (every baseline "
+          "but `"
        << deterministic_baseline << "`, whose film does not vary with the seed), RMSE ± standard error over " << seeds
-       << " seeds. Two samplers **tie** when they differ by at most one standard error of their difference (the root sum "
+       << " seeds. Two samplers **tie** when they differ by at most one standard error of their difference (the root "
+          "sum "
        << "of squares of their standard errors); a side's best lists what ties with it. Ratio: NILE over baseline.\n\n"
-       << "| scene | best NILE @ " << low << " | best baseline @ " << low << " | ratio | | best NILE @ " << top << " | best baseline @ "
-       << top << " | ratio | |\n|---|---|---|---|---|---|---|---|---|\n";
+       << "| scene | best NILE @ " << low << " | best baseline @ " << low << " | ratio | | best NILE @ " << top
+       << " | best baseline @ " << top << " | ratio | |\n|---|---|---|---|---|---|---|---|---|\n";
     std::vector<std::string> losses, advice;
     for (const scene& sc : scenes) {
         md << "| " << sc.name;
         for (const std::uint64_t spp : {low, top}) {
             const eval::comparison c = best_against_best(rows, sc.name, spp);
-            md << " | " << cell(c.nile) << " | " << cell(c.baseline) << " | " << fmt(c.ratio()) << " | " << verdict_text(c.outcome);
+            md << " | " << cell(c.nile) << " | " << cell(c.baseline) << " | " << fmt(c.ratio()) << " | "
+               << verdict_text(c.outcome);
             if (c.outcome == eval::comparison::verdict::baseline_lower)
-                losses.push_back(sc.name + " at " + std::to_string(spp) + " spp (" + eval::tie_text(c.baseline) + ", ratio " + fmt(c.ratio()) + ")");
+                losses.push_back(sc.name + " at " + std::to_string(spp) + " spp (" + eval::tie_text(c.baseline) +
+                                 ", ratio " + fmt(c.ratio()) + ")");
             if (spp == top) {
                 std::string effects;
                 for (const auto& e : sc.effects()) effects += (effects.empty() ? "" : ", ") + e;
                 const bool all_tie = c.nile.size() == eval::nile_elements.size();
-                advice.push_back("- " + (effects.empty() ? std::string{"no effect"} : effects) + " (" + sc.name + "): " +
-                                 (all_tie ? std::string{"any; every configuration ties"} : eval::tie_text(c.nile) + (c.nile.size() > 1 ? " (a tie)" : "")));
+                advice.push_back("- " + (effects.empty() ? std::string{"no effect"} : effects) + " (" + sc.name +
+                                 "): " +
+                                 (all_tie ? std::string{"any; every configuration ties"}
+                                          : eval::tie_text(c.nile) + (c.nile.size() > 1 ? " (a tie)" : "")));
             }
         }
         md << " |\n";
     }
     md << "\nWhere NILE loses (baseline lower by more than one standard error): ";
-    if (losses.empty()) md << "nowhere.\n";
+    if (losses.empty())
+        md << "nowhere.\n";
     else {
         for (std::size_t i = 0; i < losses.size(); ++i) md << (i ? "; " : "") << losses[i];
         md << ".\n";
@@ -668,7 +712,8 @@ struct options {
 std::vector<scene> select_scenes(const options& opt) {
     std::vector<scene> out;
     if (opt.scene.empty()) {
-        for (const auto& [name, text] : eval_scenes::all) out.push_back(eval::parse_scene(text, std::string{name} + ".scene", std::string{name}));
+        for (const auto& [name, text] : eval_scenes::all)
+            out.push_back(eval::parse_scene(text, std::string{name} + ".scene", std::string{name}));
         return out;
     }
     for (const auto& [name, text] : eval_scenes::all)
@@ -692,7 +737,8 @@ std::vector<scene> select_scenes(const options& opt) {
     while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0) {
         text.append(chunk, 0, static_cast<std::size_t>(in.gcount()));
         if (text.size() > max_scene_file_bytes)
-            throw std::runtime_error("the scene file " + file.string() + " is larger than 16 MiB, the limit of a scene file");
+            throw std::runtime_error("the scene file " + file.string() +
+                                     " is larger than 16 MiB, the limit of a scene file");
     }
     if (in.bad()) throw std::runtime_error("cannot read the scene file " + file.string());
     out.push_back(eval::parse_scene(text, file.string(), file.stem().string()));
@@ -719,7 +765,8 @@ scene_outcome outcome_of(const scene& sc, const plan& p) {
     for (const auto& e : sc.effects()) out.effects += (out.effects.empty() ? "" : ", ") + e;
     if (sc.film != eval::film_filter::none) out.subspaces = "film";
     for (const auto& s : sc.subspaces)
-        out.subspaces += (out.subspaces.empty() ? "" : ", ") + s.name + (s.array ? "[" + std::to_string(s.count) + "]" : "");
+        out.subspaces +=
+            (out.subspaces.empty() ? "" : ", ") + s.name + (s.array ? "[" + std::to_string(s.count) + "]" : "");
     if (out.subspaces.empty()) out.subspaces = "none";
     return out;
 }
@@ -738,8 +785,8 @@ void show_step(progress_bar& bar, const plan& p, const std::string& what, int se
 
 /// One sampler at one spp over every seed: its results row. The error and the image of seed 0 at
 /// the plan's image_spp are staged, and their magnitudes added to `error_magnitudes`.
-result_row measure_spp(const scene_run& s, const std::string& name, std::uint64_t spp, progress_bar& bar, output_folder& folder,
-                       std::vector<double>& error_magnitudes) {
+result_row measure_spp(const scene_run& s, const std::string& name, std::uint64_t spp, progress_bar& bar,
+                       output_folder& folder, std::vector<double>& error_magnitudes) {
     const plan& p = s.p;
     const prepared_sampler ps{*s.sc, name, spp, s.img};
     const auto t0 = clock_type::now();
@@ -765,9 +812,23 @@ result_row measure_spp(const scene_run& s, const std::string& name, std::uint64_
     const double mean = std::accumulate(rmses.begin(), rmses.end(), 0.0) / static_cast<double>(rmses.size());
     double var = 0;
     for (double r : rmses) var += (r - mean) * (r - mean);
-    const double stderr_ = rmses.size() > 1 ? std::sqrt(var / static_cast<double>(rmses.size() - 1) / static_cast<double>(rmses.size())) : 0;
-    return {s.sc->name, name, spp, mean, stderr_, ps.sampler_ns_per_sample(0), total, std::sqrt(raw / p.seeds), std::sqrt(s.ref.floor),
-            p.seeds, quantile(std::move(cpu_seconds), 0.5), p.width, p.height, p.reference_spp};
+    const double stderr_ =
+        rmses.size() > 1 ? std::sqrt(var / static_cast<double>(rmses.size() - 1) / static_cast<double>(rmses.size()))
+                         : 0;
+    return {s.sc->name,
+            name,
+            spp,
+            mean,
+            stderr_,
+            ps.sampler_ns_per_sample(0),
+            total,
+            std::sqrt(raw / p.seeds),
+            std::sqrt(s.ref.floor),
+            p.seeds,
+            quantile(std::move(cpu_seconds), 0.5),
+            p.width,
+            p.height,
+            p.reference_spp};
 }
 
 /// One sampler's error spectrum at the plan's image_spp, the mean over the seeds; rendered after the
@@ -786,17 +847,20 @@ eval_plots::radial_spectrum measure_spectrum(const scene_run& s, const std::stri
 }
 
 /// Every sampler on one scene: its rows are appended to `rows`, its data files staged; the scene's outcome.
-scene_outcome evaluate_scene(const scene& sc, const plan& run, const fs::path& cache, const std::vector<std::string>& samplers,
-                             output_folder& folder, std::vector<result_row>& rows) {
+scene_outcome evaluate_scene(const scene& sc, const plan& run, const fs::path& cache,
+                             const std::vector<std::string>& samplers, output_folder& folder,
+                             std::vector<result_row>& rows) {
     const plan p = sized_for(run, sc);
     scene_outcome outcome = outcome_of(sc, p);
-    const std::uint64_t pixels = std::uint64_t{p.width} * p.height, spectrum_pixels = std::uint64_t{spectrum_size} * spectrum_size;
+    const std::uint64_t pixels = std::uint64_t{p.width} * p.height,
+                        spectrum_pixels = std::uint64_t{spectrum_size} * spectrum_size;
     const scene_run s{&sc,
                       p,
                       image{p.width, p.height},
                       make_reference(sc, p, cache),
                       make_reference(sc, spectrum_reference_plan(p), cache), // the spectra's images have their own size
-                      static_cast<std::uint64_t>(p.seeds) * (pixels * ((std::uint64_t{2} << p.max_log2_spp) - 1) + spectrum_pixels * p.image_spp),
+                      static_cast<std::uint64_t>(p.seeds) *
+                          (pixels * ((std::uint64_t{2} << p.max_log2_spp) - 1) + spectrum_pixels * p.image_spp),
                       sc.name};
     outcome.floor_rmse = std::sqrt(s.ref.floor);
     outcome.reference_cached = s.ref.cached;
@@ -814,14 +878,16 @@ scene_outcome evaluate_scene(const scene& sc, const plan& run, const fs::path& c
         std::ostringstream label;
         label << "  " << sc.name << ": " << std::left << std::setw(14) << name;
         progress_bar bar{label.str(), s.samples};
-        for (int m = 0; m <= p.max_log2_spp; ++m) rows.push_back(measure_spp(s, name, std::uint64_t{1} << m, bar, folder, error_magnitudes));
+        for (int m = 0; m <= p.max_log2_spp; ++m)
+            rows.push_back(measure_spp(s, name, std::uint64_t{1} << m, bar, folder, error_magnitudes));
         eval_plots::radial_spectrum spectrum = measure_spectrum(s, name, bar);
         folder.stage(s.dir / (name + "-spectrum.dat"), eval_plots::spectrum_text(spectrum));
         outcome.spectra[name] = std::move(spectrum);
         bar.finish();
     }
     outcome.error_scale = quantile(std::move(error_magnitudes), 0.99);
-    std::cerr << "scene " << sc.name << " done in " << std::fixed << std::setprecision(1) << seconds_since(t_scene) << " s\n"
+    std::cerr << "scene " << sc.name << " done in " << std::fixed << std::setprecision(1) << seconds_since(t_scene)
+              << " s\n"
               << std::defaultfloat;
     return outcome;
 }
@@ -832,10 +898,10 @@ std::string csv_text(const std::vector<result_row>& rows) {
     csv << "scene,sampler,spp,rmse,rmse_stderr,sampler_ns_per_sample,total_seconds,seconds_per_image,rmse_uncorrected,"
            "noise_floor_rmse,seeds,width,height,reference_spp,cpu_seconds_per_image\n";
     for (const result_row& r : rows)
-        csv << r.scene << ',' << r.sampler << ',' << r.spp << ',' << std::setprecision(6) << r.rmse << ',' << r.rmse_stderr << ','
-            << r.sampler_ns << ',' << r.total_seconds << ',' << r.total_seconds / r.seeds << ',' << r.rmse_uncorrected << ','
-            << r.floor_rmse << ',' << r.seeds << ',' << r.width << ',' << r.height << ',' << r.reference_spp << ','
-            << r.cpu_seconds_per_image << '\n';
+        csv << r.scene << ',' << r.sampler << ',' << r.spp << ',' << std::setprecision(6) << r.rmse << ','
+            << r.rmse_stderr << ',' << r.sampler_ns << ',' << r.total_seconds << ',' << r.total_seconds / r.seeds << ','
+            << r.rmse_uncorrected << ',' << r.floor_rmse << ',' << r.seeds << ',' << r.width << ',' << r.height << ','
+            << r.reference_spp << ',' << r.cpu_seconds_per_image << '\n';
     return csv.str();
 }
 
@@ -853,7 +919,8 @@ discrepancy_table measure_discrepancy(const std::vector<std::string>& samplers, 
     for (const auto& name : samplers) {
         out.gl2[name] = pixel_discrepancy(name, out.spp, out.pairs, quick ? 4 : 16, quick ? 2 : 4);
         for (int k = 0; k <= out.pairs; ++k)
-            dcsv << name << ',' << out.spp << ',' << 2 + 2 * k << ',' << std::setprecision(6) << out.gl2[name][static_cast<std::size_t>(k)] << '\n';
+            dcsv << name << ',' << out.spp << ',' << 2 + 2 * k << ',' << std::setprecision(6)
+                 << out.gl2[name][static_cast<std::size_t>(k)] << '\n';
     }
     folder.stage("discrepancy.csv", dcsv.str());
     return out;
@@ -875,15 +942,25 @@ std::vector<gnuplot_job> stage_plots(const std::vector<scene_outcome>& outcomes,
             bool any = false;
             for (const auto& r : rows)
                 if (r.scene == o.name && r.sampler == name) {
-                    d << r.spp << ' ' << std::max(r.rmse, 1e-12) << ' ' << r.rmse_stderr << ' ' << r.cpu_seconds_per_image << '\n';
+                    d << r.spp << ' ' << std::max(r.rmse, 1e-12) << ' ' << r.rmse_stderr << ' '
+                      << r.cpu_seconds_per_image << '\n';
                     if (r.spp == 1) rmse_at_1.push_back(r.rmse);
                     any = true;
                 }
             if (any) folder.stage(sd / (name + ".dat"), d.str());
         }
-        eval_plots::scene_plots sp{samplers, o.skipped, max_spp, run.image_spp, run.seeds, spectrum_size, o.floor_rmse,
-                                   quantile(std::move(rmse_at_1), 0.5), o.error_scale > 0 ? o.error_scale : 1,
-                                   o.reference_max > 0 ? o.reference_max : 1, 0, ""};
+        eval_plots::scene_plots sp{samplers,
+                                   o.skipped,
+                                   max_spp,
+                                   run.image_spp,
+                                   run.seeds,
+                                   spectrum_size,
+                                   o.floor_rmse,
+                                   quantile(std::move(rmse_at_1), 0.5),
+                                   o.error_scale > 0 ? o.error_scale : 1,
+                                   o.reference_max > 0 ? o.reference_max : 1,
+                                   0,
+                                   ""};
         // Independent uniform samples are white noise by construction: the level to compare with.
         if (const auto white = o.spectra.find("independent"); white != o.spectra.end()) {
             sp.white_level = white->second.mean_nonzero;
@@ -905,20 +982,26 @@ std::string report_intro(const options& opt, const plan& run, double seconds) {
        << (opt.full ? " --full" : "") << " --out " << opt.out << "`; " << image_text(run) << ", spp 1.."
        << (1u << run.max_log2_spp) << " (powers of two), " << run.seeds << " seeds, " << thread_count()
        << " thread(s); wall time " << fmt(seconds, 4) << " s.\n\n"
-       << "RMSE is over the image, against a reference rendered with nile-start at " << run.reference_spp << " spp over "
-       << run.reference_seeds << " seeds of its own; the reference's own variance (the noise floor) is subtracted from each "
+       << "RMSE is over the image, against a reference rendered with nile-start at " << run.reference_spp
+       << " spp over " << run.reference_seeds
+       << " seeds of its own; the reference's own variance (the noise floor) is subtracted from each "
        << "seed's MSE before the square root, and the table gives the mean over seeds ± its standard error. "
-       << "`sampler ns` is the sampler alone (film and every subspace of the scene, one thread); time is the wall time of "
-       << "one image (sampler and simulator, all threads). Columns of results.csv: scene, sampler, spp, rmse, rmse_stderr, "
-       << "sampler_ns_per_sample, total_seconds (all seeds), seconds_per_image, rmse_uncorrected, noise_floor_rmse, seeds, "
-       << "width, height, reference_spp, cpu_seconds_per_image (the median over seeds of one image's CPU time, all threads "
+       << "`sampler ns` is the sampler alone (film and every subspace of the scene, one thread); time is the wall time "
+          "of "
+       << "one image (sampler and simulator, all threads). Columns of results.csv: scene, sampler, spp, rmse, "
+          "rmse_stderr, "
+       << "sampler_ns_per_sample, total_seconds (all seeds), seconds_per_image, rmse_uncorrected, noise_floor_rmse, "
+          "seeds, "
+       << "width, height, reference_spp, cpu_seconds_per_image (the median over seeds of one image's CPU time, all "
+          "threads "
        << "summed, which the time plot shows).\n\n";
     return md.str();
 }
 
 /// One sampler's line of a scene's table: RMSE at image_spp and the top spp, the slope over the
 /// last four levels, the times and the error spectrum's low-band ratio.
-std::string sampler_line(const scene_outcome& o, const std::string& name, const std::vector<result_row>& rows, const plan& run) {
+std::string sampler_line(const scene_outcome& o, const std::string& name, const std::vector<result_row>& rows,
+                         const plan& run) {
     std::vector<const result_row*> rs;
     for (const auto& r : rows)
         if (r.scene == o.name && r.sampler == name) rs.push_back(&r);
@@ -933,43 +1016,49 @@ std::string sampler_line(const scene_outcome& o, const std::string& name, const 
         if (a->rmse > 0 && hi->rmse > 0)
             slope = std::log(hi->rmse / a->rmse) / std::log(static_cast<double>(hi->spp) / static_cast<double>(a->spp));
     }
-    return "| " + name + " | " + (low ? fmt(low->rmse) + " ± " + fmt(low->rmse_stderr, 2) : "-") + " | " + fmt(hi->rmse) + " ± " +
-           fmt(hi->rmse_stderr, 2) + " | " + fmt(slope, 2) + " | " + fmt(hi->sampler_ns, 3) + " | " + fmt(hi->total_seconds / hi->seeds, 3) +
-           " | " + fmt(o.spectra.count(name) ? eval_plots::low_band_ratio(o.spectra.at(name)) : 0, 2) + " |\n";
+    return "| " + name + " | " + (low ? fmt(low->rmse) + " ± " + fmt(low->rmse_stderr, 2) : "-") + " | " +
+           fmt(hi->rmse) + " ± " + fmt(hi->rmse_stderr, 2) + " | " + fmt(slope, 2) + " | " + fmt(hi->sampler_ns, 3) +
+           " | " + fmt(hi->total_seconds / hi->seeds, 3) + " | " +
+           fmt(o.spectra.count(name) ? eval_plots::low_band_ratio(o.spectra.at(name)) : 0, 2) + " |\n";
 }
 
 /// A scene's section of the report: what it requests, a line per sampler, the ranking and its plots.
-std::string scene_section(const scene_outcome& o, const std::vector<result_row>& rows, const std::vector<std::string>& samplers,
-                          const plan& run, bool plots) {
+std::string scene_section(const scene_outcome& o, const std::vector<result_row>& rows,
+                          const std::vector<std::string>& samplers, const plan& run, bool plots) {
     const std::uint64_t top = std::uint64_t{1} << run.max_log2_spp;
     std::ostringstream md;
-    md << "## " << o.name << "\n\nImage: " << o.width << "x" << o.height << " pixels. Effects: " << (o.effects.empty() ? "none" : o.effects)
-       << ". Subspaces requested: " << o.subspaces << ". Reference noise floor (RMSE): " << fmt(o.floor_rmse)
-       << (o.reference_cached ? " (cached reference)" : "") << ".\n\n";
+    md << "## " << o.name << "\n\nImage: " << o.width << "x" << o.height
+       << " pixels. Effects: " << (o.effects.empty() ? "none" : o.effects) << ". Subspaces requested: " << o.subspaces
+       << ". Reference noise floor (RMSE): " << fmt(o.floor_rmse) << (o.reference_cached ? " (cached reference)" : "")
+       << ".\n\n";
     if (!o.skipped.empty()) {
         md << "Skipped (the baseline has fewer dimensions than the scene needs):";
         for (const auto& s : o.skipped) md << ' ' << s;
         md << "\n\n";
     }
-    md << "| sampler | RMSE @ " << run.image_spp << " spp | RMSE @ " << top << " spp | slope (log-log, last 4 spp) | sampler ns/sample | s/image @ " << top
-       << " | error low-band ratio @ " << run.image_spp << " spp, " << spectrum_size << "x" << spectrum_size << " |\n|---|---|---|---|---|---|---|\n";
+    md << "| sampler | RMSE @ " << run.image_spp << " spp | RMSE @ " << top
+       << " spp | slope (log-log, last 4 spp) | sampler ns/sample | s/image @ " << top << " | error low-band ratio @ "
+       << run.image_spp << " spp, " << spectrum_size << "x" << spectrum_size << " |\n|---|---|---|---|---|---|---|\n";
     for (const auto& name : samplers) md << sampler_line(o, name, rows, run);
     md << "\nRanking at " << top << " spp (lowest RMSE first, ties joined by =): "
        << eval::ranking_text(eval::ranked_with_ties(measurements(rows, o.name, top))) << ".\n\n";
     if (plots)
-        md << "![RMSE vs spp](" << o.name << "/rmse_vs_spp.png)\n![RMSE vs CPU time](" << o.name << "/rmse_vs_time.png)\n\n"
-           << "Error images, the radially averaged power spectra of the errors of " << spectrum_size << "x" << spectrum_size
-           << " images and " << run.image_spp << "-spp images next to the reference: [errors](" << o.name
-           << "/errors.png), [spectra](" << o.name << "/spectra.png), [images](" << o.name << "/images.png).\n\n";
+        md << "![RMSE vs spp](" << o.name << "/rmse_vs_spp.png)\n![RMSE vs CPU time](" << o.name
+           << "/rmse_vs_time.png)\n\n"
+           << "Error images, the radially averaged power spectra of the errors of " << spectrum_size << "x"
+           << spectrum_size << " images and " << run.image_spp << "-spp images next to the reference: [errors]("
+           << o.name << "/errors.png), [spectra](" << o.name << "/spectra.png), [images](" << o.name
+           << "/images.png).\n\n";
     return md.str();
 }
 
 /// The report's discrepancy section: a row per sampler.
 std::string discrepancy_section(const discrepancy_table& d, const std::vector<std::string>& samplers, bool plots) {
     std::ostringstream md;
-    md << "## Generalised L2 discrepancy of per-pixel sample sets\n\n" << d.spp << " samples per pixel, the film then "
-       << d.pairs << " 2D subspaces (NILE: the element on SZ dimensions 0.." << d.pairs - 1
-       << "; baselines: dimensions 0.." << 2 * d.pairs - 1 << "), Hickernell's GL2, averaged over pixels and seeds.\n\n| sampler |";
+    md << "## Generalised L2 discrepancy of per-pixel sample sets\n\n"
+       << d.spp << " samples per pixel, the film then " << d.pairs
+       << " 2D subspaces (NILE: the element on SZ dimensions 0.." << d.pairs - 1 << "; baselines: dimensions 0.."
+       << 2 * d.pairs - 1 << "), Hickernell's GL2, averaged over pixels and seeds.\n\n| sampler |";
     for (int k = 0; k <= d.pairs; ++k) md << ' ' << 2 + 2 * k << "D |";
     md << "\n|---|";
     for (int k = 0; k <= d.pairs; ++k) md << "---|";
@@ -992,9 +1081,9 @@ int run_eval(const options& opt) {
     const fs::path& dir = folder.path();
     const auto t_all = clock_type::now();
     const std::vector<std::string> samplers = eval::sampler_names();
-    std::cerr << "nile eval (" << run.mode << "): " << scenes.size() << " scene(s), " << samplers.size() << " samplers, spp 1.."
-              << (1u << run.max_log2_spp) << ", " << run.seeds << " seeds, " << image_text(run) << ", "
-              << thread_count() << " thread(s); output in " << dir.string() << "\n";
+    std::cerr << "nile eval (" << run.mode << "): " << scenes.size() << " scene(s), " << samplers.size()
+              << " samplers, spp 1.." << (1u << run.max_log2_spp) << ", " << run.seeds << " seeds, " << image_text(run)
+              << ", " << thread_count() << " thread(s); output in " << dir.string() << "\n";
 
     std::vector<result_row> rows;
     std::vector<scene_outcome> outcomes;
@@ -1003,11 +1092,14 @@ int run_eval(const options& opt) {
 
     const std::optional<fs::path> gnuplot = find_on_path("gnuplot");
     std::vector<gnuplot_job> plot_jobs;
-    if (gnuplot) plot_jobs = stage_plots(outcomes, rows, samplers, run, discrepancy.spp, folder);
-    else std::cerr << "nile eval: gnuplot not found: no plots (install gnuplot-nox; scripts/install-deps does)\n";
+    if (gnuplot)
+        plot_jobs = stage_plots(outcomes, rows, samplers, run, discrepancy.spp, folder);
+    else
+        std::cerr << "nile eval: gnuplot not found: no plots (install gnuplot-nox; scripts/install-deps does)\n";
 
     const std::uint64_t top = std::uint64_t{1} << run.max_log2_spp;
-    std::string report = report_intro(opt, run, seconds_since(t_all)) + headline_section(rows, scenes, std::min<std::uint64_t>(16, top), top, run.seeds);
+    std::string report = report_intro(opt, run, seconds_since(t_all)) +
+                         headline_section(rows, scenes, std::min<std::uint64_t>(16, top), top, run.seeds);
     for (const auto& o : outcomes) report += scene_section(o, rows, samplers, run, gnuplot.has_value());
     report += discrepancy_section(discrepancy, samplers, gnuplot.has_value());
     folder.stage("results.csv", csv_text(rows));
@@ -1020,8 +1112,8 @@ int run_eval(const options& opt) {
         if (!run_program(*gnuplot, arguments, fs::path{job.script} += ".log"))
             std::cerr << "nile eval: gnuplot failed on " << job.script.string() << " (see its .log)\n";
     }
-    std::cout << "nile eval: " << rows.size() << " rows in " << (dir / "results.csv").string() << "; report: "
-              << (dir / "report.md").string() << " (" << fmt(seconds_since(t_all), 4) << " s)\n";
+    std::cout << "nile eval: " << rows.size() << " rows in " << (dir / "results.csv").string()
+              << "; report: " << (dir / "report.md").string() << " (" << fmt(seconds_since(t_all), 4) << " s)\n";
     return exit_ok;
 }
 
@@ -1031,10 +1123,13 @@ action add_eval_command(CLI::App& app) {
     auto opt = std::make_shared<options>();
     auto* cmd = app.add_subcommand("eval", "Accuracy versus time: render scenes with every sampler and write a report");
     // An empty value would read as the option's absence (every scene, the current folder).
-    const CLI::Validator not_empty{[](const std::string& value) { return value.empty() ? std::string{"must not be empty"} : std::string{}; }, ""};
-    cmd->add_option("--scene", opt->scene, "a built-in scene name or a .scene file (default: every built-in scene)")->check(not_empty);
-    auto* quick = cmd->add_flag("--quick", opt->quick, "a small run: " + describe(plan_for(true, false)) +
-                                                           " (default: " + describe(plan_for(false, false)) + ")");
+    const CLI::Validator not_empty{
+        [](const std::string& value) { return value.empty() ? std::string{"must not be empty"} : std::string{}; }, ""};
+    cmd->add_option("--scene", opt->scene, "a built-in scene name or a .scene file (default: every built-in scene)")
+        ->check(not_empty);
+    auto* quick = cmd->add_flag("--quick", opt->quick,
+                                "a small run: " + describe(plan_for(true, false)) +
+                                    " (default: " + describe(plan_for(false, false)) + ")");
     auto* full = cmd->add_flag("--full", opt->full, "a large run: " + describe(plan_for(false, true)));
     quick->excludes(full);
     cmd->add_option("--out", opt->out, "the output folder (default nile-eval)")->check(not_empty);

@@ -36,8 +36,9 @@ std::vector<std::string> sampler_curves(const scene_plots& plots, std::string_vi
     for (std::size_t i = 0; i < plots.samplers.size(); ++i) {
         const std::string& name = plots.samplers[i];
         if (rendered(plots, name))
-            out.push_back("'" + name + std::string{suffix} + "' " + std::string{options} + "using " + std::string{columns} +
-                          " with linespoints lw 1.5 pt 7 ps 0.6 " + line_style(i, name) + " title '" + name + "'");
+            out.push_back("'" + name + std::string{suffix} + "' " + std::string{options} + "using " +
+                          std::string{columns} + " with linespoints lw 1.5 pt 7 ps 0.6 " + line_style(i, name) +
+                          " title '" + name + "'");
     }
     return out;
 }
@@ -53,7 +54,8 @@ std::string plot_command(std::vector<std::string> curves, const std::vector<std:
 /// One multiplot panel per rendered sampler, from its matrix file NAME`suffix`.
 void panels(std::ostringstream& g, const scene_plots& plots, std::string_view suffix) {
     for (const auto& name : plots.samplers)
-        if (rendered(plots, name)) g << "set title '" << name << "'\nplot '" << name << suffix << "' matrix with image\n";
+        if (rendered(plots, name))
+            g << "set title '" << name << "'\nplot '" << name << suffix << "' matrix with image\n";
 }
 
 } // namespace
@@ -65,7 +67,8 @@ std::string number(double v, int digits) {
 }
 
 std::string line_style(std::size_t index, std::string_view sampler) {
-    return std::string{"dt "} + (eval::is_nile_config(sampler) ? "1" : "2") + " lc rgb '" + std::string{palette[index % palette.size()]} + "'";
+    return std::string{"dt "} + (eval::is_nile_config(sampler) ? "1" : "2") + " lc rgb '" +
+           std::string{palette[index % palette.size()]} + "'";
 }
 
 void radial_spectrum::add(const radial_spectrum& other, double weight) {
@@ -124,32 +127,38 @@ std::string spectrum_text(const radial_spectrum& spectrum) {
     const double n = 2.0 * static_cast<double>(spectrum.power.size() - 1);
     std::ostringstream out;
     out << std::setprecision(7);
-    for (std::size_t r = 0; r < spectrum.power.size(); ++r) out << static_cast<double>(r) / n << ' ' << spectrum.power[r] << '\n';
+    for (std::size_t r = 0; r < spectrum.power.size(); ++r)
+        out << static_cast<double>(r) / n << ' ' << spectrum.power[r] << '\n';
     return out.str();
 }
 
 std::string scene_script(const scene_plots& plots) {
-    const std::string floor = number(plots.floor_rmse, 6) + " with lines dt 3 lw 2 lc rgb 'black' title 'noise floor (dotted)'";
+    const std::string floor =
+        number(plots.floor_rmse, 6) + " with lines dt 3 lw 2 lc rgb 'black' title 'noise floor (dotted)'";
     const std::string grey = " with lines lw 1 lc rgb '" + std::string{guide_grey} + "'";
     const std::string anchor = number(plots.guide_anchor, 6);
     std::ostringstream g;
     g << "cd ARG1\n"
-      << "set terminal pngcairo size 900,600 noenhanced\nset logscale xy\nset format y '%g'\nset grid\nset key outside right\n"
-      << "set output 'rmse_vs_spp.png'\nset title ARG2.': RMSE vs spp (reference noise floor dotted; grey guides 1/sqrt(N), 1/N)'\n"
+      << "set terminal pngcairo size 900,600 noenhanced\nset logscale xy\nset format y '%g'\nset grid\nset key outside "
+         "right\n"
+      << "set output 'rmse_vs_spp.png'\nset title ARG2.': RMSE vs spp (reference noise floor dotted; grey guides "
+         "1/sqrt(N), 1/N)'\n"
       << "set xlabel 'samples per pixel'\nset ylabel 'RMSE (reference variance subtracted)'\n"
       << "set xrange [1:" << plots.max_spp << "]\n"
-      << plot_command(sampler_curves(plots, ".dat", "1:2"),
-                      {anchor + "/sqrt(x)" + grey + " dt 1 title '1/sqrt(N)'", anchor + "/x" + grey + " dt 4 title '1/N'", floor})
+      << plot_command(sampler_curves(plots, ".dat", "1:2"), {anchor + "/sqrt(x)" + grey + " dt 1 title '1/sqrt(N)'",
+                                                             anchor + "/x" + grey + " dt 4 title '1/N'", floor})
       // CPU time, summed over the threads, follows an image's work; its wall time also follows
       // whatever else shares the cores.
       << "set output 'rmse_vs_time.png'\nset title ARG2.': RMSE vs CPU time (reference noise floor dotted)'\n"
-      << "set xlabel 'CPU seconds per image (all threads; median of " << plots.seeds << " seeds)'\nset xrange [*:*]\nset autoscale xfix\n"
+      << "set xlabel 'CPU seconds per image (all threads; median of " << plots.seeds
+      << " seeds)'\nset xrange [*:*]\nset autoscale xfix\n"
       << plot_command(sampler_curves(plots, ".dat", "4:2"), {floor});
 
-    g << "reset\nset terminal pngcairo size 900,600 noenhanced\nset output 'spectra.png'\nset logscale y\nset grid\nset key outside right\n"
+    g << "reset\nset terminal pngcairo size 900,600 noenhanced\nset output 'spectra.png'\nset logscale y\nset "
+         "grid\nset key outside right\n"
       // A double-quoted gnuplot string, where \n is a line break.
-      << "set title ARG2.\": error spectrum, radially averaged (" << plots.spectrum_size << "x" << plots.spectrum_size << ", "
-      << plots.image_spp << " spp, mean of " << plots.seeds << " seeds)";
+      << "set title ARG2.\": error spectrum, radially averaged (" << plots.spectrum_size << "x" << plots.spectrum_size
+      << ", " << plots.image_spp << " spp, mean of " << plots.seeds << " seeds)";
     std::vector<std::string> white;
     if (plots.white_level > 0) {
         g << "\\ngrey: white noise at the error variance of " << plots.white_level_of;
@@ -165,14 +174,15 @@ std::string scene_script(const scene_plots& plots) {
       << "set terminal pngcairo size " << 240 * cols << "," << 240 * rows << " noenhanced\n"
       << "set output 'errors.png'\nset palette defined (-1 'blue', 0 'white', 1 'red')\n"
       << "set cbrange [-" << number(plots.error_scale, 6) << ":" << number(plots.error_scale, 6) << "]\n"
-      << "set multiplot layout " << rows << "," << cols << " title \"error (estimate - reference) at " << plots.image_spp
-      << " spp, seed 0\\ncolour range [-s, s] in every panel, s = " << number(plots.error_scale, 3)
+      << "set multiplot layout " << rows << "," << cols << " title \"error (estimate - reference) at "
+      << plots.image_spp << " spp, seed 0\\ncolour range [-s, s] in every panel, s = " << number(plots.error_scale, 3)
       << ": the 99th percentile of |error| over all samplers\"\n";
     panels(g, plots, "-error.dat");
     const std::size_t image_rows = (count + 1 + cols - 1) / cols; // the reference, then every sampler
     g << "unset multiplot\nset terminal pngcairo size " << 240 * cols << "," << 240 * image_rows << " noenhanced\n"
       << "set output 'images.png'\nset palette grey\nset cbrange [0:" << number(plots.reference_max, 6) << "]\n"
-      << "set multiplot layout " << image_rows << "," << cols << " title '" << plots.image_spp << " spp images next to the reference'\n"
+      << "set multiplot layout " << image_rows << "," << cols << " title '" << plots.image_spp
+      << " spp images next to the reference'\n"
       << "set title 'reference'\nplot 'reference.dat' matrix with image\n";
     panels(g, plots, "-image.dat");
     g << "unset multiplot\n";
@@ -181,13 +191,15 @@ std::string scene_script(const scene_plots& plots) {
 
 std::string discrepancy_script(const std::vector<std::string>& samplers, std::uint64_t spp) {
     std::ostringstream g;
-    g << "cd ARG1\nset terminal pngcairo size 900,600 noenhanced\nset output 'discrepancy.png'\nset logscale y\nset grid\n"
-      << "set key outside right\nset datafile separator ','\nset title 'generalised L2 discrepancy of per-pixel sets, " << spp
-      << " spp'\nset xlabel 'dimensions (film, then 2D subspaces)'\nset ylabel 'GL2'\n";
+    g << "cd ARG1\nset terminal pngcairo size 900,600 noenhanced\nset output 'discrepancy.png'\nset logscale y\nset "
+         "grid\n"
+      << "set key outside right\nset datafile separator ','\nset title 'generalised L2 discrepancy of per-pixel sets, "
+      << spp << " spp'\nset xlabel 'dimensions (film, then 2D subspaces)'\nset ylabel 'GL2'\n";
     std::vector<std::string> curves;
     for (std::size_t i = 0; i < samplers.size(); ++i)
-        curves.push_back("'discrepancy.csv' using ($3):(strcol(1) eq '" + samplers[i] + "' ? $4 : 1/0) with linespoints lw 1.5 pt 7 ps 0.6 " +
-                         line_style(i, samplers[i]) + " title '" + samplers[i] + "'");
+        curves.push_back("'discrepancy.csv' using ($3):(strcol(1) eq '" + samplers[i] +
+                         "' ? $4 : 1/0) with linespoints lw 1.5 pt 7 ps 0.6 " + line_style(i, samplers[i]) +
+                         " title '" + samplers[i] + "'");
     g << plot_command(std::move(curves));
     return g.str();
 }

@@ -45,17 +45,17 @@ struct radial_spectrum {
 /// ("spp rmse rmse_stderr cpu_seconds_per_image" a line), NAME-error.dat, NAME-image.dat and
 /// NAME-spectrum.dat, and reference.dat.
 struct scene_plots {
-    std::vector<std::string> samplers;  // the run's samplers, in order: the position picks the colour
-    std::vector<std::string> skipped;   // those that cannot render the scene: no data files
-    std::uint64_t max_spp, image_spp;   // the largest spp; the spp of the images and spectra
+    std::vector<std::string> samplers; // the run's samplers, in order: the position picks the colour
+    std::vector<std::string> skipped;  // those that cannot render the scene: no data files
+    std::uint64_t max_spp, image_spp;  // the largest spp; the spp of the images and spectra
     int seeds;
-    std::uint32_t spectrum_size;        // the N × N of the spectra's images
-    double floor_rmse;                  // the reference's noise floor
-    double guide_anchor;                // where the 1/√N and 1/N guides start at spp 1
-    double error_scale;                 // the error images' colour range is [-error_scale, error_scale]
-    double reference_max;               // the images' colour range is [0, reference_max]
-    double white_level;                 // the flat white-noise line of the spectra (0: none)
-    std::string white_level_of;         // the sampler whose error variance white_level is
+    std::uint32_t spectrum_size; // the N × N of the spectra's images
+    double floor_rmse;           // the reference's noise floor
+    double guide_anchor;         // where the 1/√N and 1/N guides start at spp 1
+    double error_scale;          // the error images' colour range is [-error_scale, error_scale]
+    double reference_max;        // the images' colour range is [0, reference_max]
+    double white_level;          // the flat white-noise line of the spectra (0: none)
+    std::string white_level_of;  // the sampler whose error variance white_level is
 };
 
 /// The script that draws rmse_vs_spp.png, rmse_vs_time.png, spectra.png, errors.png and images.png.

@@ -40,7 +40,8 @@ bool run_program(const fs::path& program, const std::vector<std::string>& argume
     posix_spawn_file_actions_t actions;
     if (posix_spawn_file_actions_init(&actions) != 0) return false;
     const bool prepared = posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0) == 0 &&
-                          posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644) == 0 &&
+                          posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                                           O_WRONLY | O_CREAT | O_TRUNC, 0644) == 0 &&
                           posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO) == 0;
     pid_t pid = 0;
     const bool started = prepared && posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ) == 0;

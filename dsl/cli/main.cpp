@@ -2,8 +2,8 @@
 #include "commands.hpp"
 #include "output.hpp"
 
-#include "scene.hpp" // dsl/eval/: scene_error
 #include "nile/runtime/spec_error.hpp"
+#include "scene.hpp" // dsl/eval/: scene_error
 
 #include <exception>
 #include <iostream>
@@ -35,9 +35,8 @@ int run(int argc, char** argv) {
         nile::cli::action run;
     };
     std::vector<command> commands;
-    for (auto add : {&nile::cli::add_check_command, &nile::cli::add_sample_command,
-                     &nile::cli::add_matrices_command, &nile::cli::add_compile_command,
-                     &nile::cli::add_eval_command, &nile::cli::add_plot_command}) {
+    for (auto add : {&nile::cli::add_check_command, &nile::cli::add_sample_command, &nile::cli::add_matrices_command,
+                     &nile::cli::add_compile_command, &nile::cli::add_eval_command, &nile::cli::add_plot_command}) {
         auto run = add(app);
         commands.push_back({app.get_subcommands({}).back(), std::move(run)});
     }

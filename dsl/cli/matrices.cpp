@@ -19,9 +19,7 @@ action add_matrices_command(CLI::App& app) {
     };
     auto opt = std::make_shared<options>();
     auto* cmd = app.add_subcommand("matrices", "Print generator matrices, one dimension per line");
-    cmd->add_option("--sequence", opt->sequence, "sz or sobol")
-        ->required()
-        ->check(CLI::IsMember({"sz", "sobol"}));
+    cmd->add_option("--sequence", opt->sequence, "sz or sobol")->required()->check(CLI::IsMember({"sz", "sobol"}));
     cmd->add_option("--dims", opt->dims, "number of dimensions to print")
         ->required()
         ->transform(unsigned_decimal())
@@ -34,14 +32,15 @@ action add_matrices_command(CLI::App& app) {
         const bool sz = opt->sequence == "sz";
         const int available = sz ? sz_dimensions : sobol_dimensions;
         if (opt->dims > available)
-            throw usage_error("--dims " + std::to_string(opt->dims) + ": " + opt->sequence +
-                              " has " + std::to_string(available) + " dimensions");
+            throw usage_error("--dims " + std::to_string(opt->dims) + ": " + opt->sequence + " has " +
+                              std::to_string(available) + " dimensions");
         for (int d = 0; d < opt->dims; ++d) {
             const auto& m = sz ? sz_matrix(d) : sobol_matrix(d);
             std::string line = std::to_string(d) + ':';
             for (int j = 0; j < opt->index_bits; ++j) {
                 char word[16];
-                std::snprintf(word, sizeof word, " %08x", static_cast<unsigned>(m.columns[static_cast<std::size_t>(j)]));
+                std::snprintf(word, sizeof word, " %08x",
+                              static_cast<unsigned>(m.columns[static_cast<std::size_t>(j)]));
                 line += word;
             }
             write_stdout(line + '\n');

@@ -26,9 +26,13 @@ namespace fs = std::filesystem;
 // Temporaries carry a suffix of their own, so a run can tell the ones a stopped run left.
 constexpr std::string_view temporary_suffix = ".nile-partial";
 
-fs::path temporary_for(const fs::path& file) { return fs::path{file} += temporary_suffix; }
+fs::path temporary_for(const fs::path& file) {
+    return fs::path{file} += temporary_suffix;
+}
 
-std::string last_error() { return std::strerror(errno); }
+std::string last_error() {
+    return std::strerror(errno);
+}
 
 void write_temporary(const fs::path& file, std::string_view content) {
     std::error_code made;
@@ -112,7 +116,8 @@ output_folder::output_folder(fs::path dir) : dir_{std::move(dir)}, lock_file_{di
         }
         // A holder that finished between our open and our flock removed the file: the lock we got
         // is on a file no other run can see. Lock the file that is there now.
-        struct stat held {}, named {};
+        struct stat held {
+        }, named{};
         if (::fstat(lock_, &held) == 0 && ::stat(lock_file_.c_str(), &named) == 0 && held.st_dev == named.st_dev &&
             held.st_ino == named.st_ino)
             break;
@@ -126,7 +131,8 @@ output_folder::output_folder(fs::path dir) : dir_{std::move(dir)}, lock_file_{di
     }
 
     std::error_code walk;
-    for (auto it = fs::recursive_directory_iterator{dir_, walk}; !walk && it != fs::recursive_directory_iterator{}; it.increment(walk))
+    for (auto it = fs::recursive_directory_iterator{dir_, walk}; !walk && it != fs::recursive_directory_iterator{};
+         it.increment(walk))
         if (it->path().string().ends_with(temporary_suffix)) {
             std::error_code removed; // a temporary that cannot be removed is overwritten when its file is written again
             fs::remove(it->path(), removed);

@@ -116,8 +116,7 @@ std::vector<source> spec_sources(const dynamic_sampler& sampler) {
     for (const subspace_entry& entry : list_subspaces(ast)) {
         const std::size_t arity = first.get(entry).index() + 1;
         const std::string kind{ast.elements[ast.bindings[entry.binding].root].kind.view()};
-        all.push_back({entry.label, kind, arity,
-                       [&sampler, entry](std::uint32_t x, std::uint32_t y, std::uint64_t s) {
+        all.push_back({entry.label, kind, arity, [&sampler, entry](std::uint32_t x, std::uint32_t y, std::uint64_t s) {
                            std::array<float, 3> out{};
                            std::visit([&](const auto& v) { std::copy_n(&v.x, sizeof v / sizeof(float), out.begin()); },
                                       sampler.pixel(x, y).sample(s).get(entry));
@@ -129,7 +128,8 @@ std::vector<source> spec_sources(const dynamic_sampler& sampler) {
 
 /// The sources whose label is one of `names`, or which are elements of an array so named; all of
 /// them when no name is given. A name that picks none is a bad command line naming the choices.
-std::vector<source> chosen(const std::vector<source>& all, const std::vector<std::string>& names, const std::string& option) {
+std::vector<source> chosen(const std::vector<source>& all, const std::vector<std::string>& names,
+                           const std::string& option) {
     if (names.empty()) return all;
     std::vector<source> out;
     for (const std::string& name : names) {
@@ -153,14 +153,16 @@ std::vector<source> baseline_sources(const any_baseline& sampler, const std::str
     for (std::uint64_t d = 0; d < dims; d += 2) {
         const bool pair = d + 1 < dims;
         std::string label = "d" + std::to_string(d) + (pair ? "_d" + std::to_string(d + 1) : "");
-        out.push_back({label, kind, pair ? 2u : 1u,
-                       [&sampler, d, pair](std::uint32_t x, std::uint32_t y, std::uint64_t s) {
-                           return std::visit([&](const auto& b) {
-                               return std::array<float, 3>{to_unit_float(b.value(x, y, s, static_cast<int>(d))),
-                                                           pair ? to_unit_float(b.value(x, y, s, static_cast<int>(d + 1))) : 0.0f,
-                                                           0.0f};
-                           }, sampler);
-                       }});
+        out.push_back(
+            {label, kind, pair ? 2u : 1u, [&sampler, d, pair](std::uint32_t x, std::uint32_t y, std::uint64_t s) {
+                 return std::visit(
+                     [&](const auto& b) {
+                         return std::array<float, 3>{
+                             to_unit_float(b.value(x, y, s, static_cast<int>(d))),
+                             pair ? to_unit_float(b.value(x, y, s, static_cast<int>(d + 1))) : 0.0f, 0.0f};
+                     },
+                     sampler);
+             }});
     }
     return out;
 }
@@ -168,8 +170,7 @@ std::vector<source> baseline_sources(const any_baseline& sampler, const std::str
 /// The film positions, drawn like a square subspace.
 template <class Film>
 source film_source(Film film) {
-    return {"film", "position in the pixel", 2,
-            [film](std::uint32_t x, std::uint32_t y, std::uint64_t s) {
+    return {"film", "position in the pixel", 2, [film](std::uint32_t x, std::uint32_t y, std::uint64_t s) {
                 const value2 v = film(x, y, s);
                 return std::array<float, 3>{v.x, v.y, 0.0f};
             }};
@@ -180,15 +181,17 @@ constexpr double tile = 72, strip_height = 14, tile_gap = 10, panel_gap = 28, ti
 constexpr double picture_width = 1400; // panels wrap onto a new row past it
 
 /// Text's width at `size` units, about: the picture must be wide enough for its captions.
-double text_width(const std::string& text, double size) { return 0.55 * size * static_cast<double>(text.size()); }
+double text_width(const std::string& text, double size) {
+    return 0.55 * size * static_cast<double>(text.size());
+}
 
 /// Where a panel's tiles go: a domain's box mapped onto a tile, y up.
 svg::point on_tile(const plot::box& b, svg::point v, double width, double height, svg::point at) {
     return {at.x + (v.x - b.x0) / (b.x1 - b.x0) * width, at.y + height - (v.y - b.y0) / (b.y1 - b.y0) * height};
 }
 
-std::vector<svg::point> on_tile(const plot::box& b, const std::vector<svg::point>& outline, double width,
-                                double height, svg::point at) {
+std::vector<svg::point> on_tile(const plot::box& b, const std::vector<svg::point>& outline, double width, double height,
+                                svg::point at) {
     std::vector<svg::point> out;
     for (const svg::point& p : outline) out.push_back(on_tile(b, p, width, height, at));
     return out;
@@ -197,11 +200,14 @@ std::vector<svg::point> on_tile(const plot::box& b, const std::vector<svg::point
 /// A cell's colour: its index bit-reversed picks the hue, so that neighbouring cells, which the
 /// index numbers in turn, get hues far apart.
 svg::colour cell_colour(std::size_t cell, std::size_t cells) {
-    const auto reversed = cells < 2 ? 0.0 : static_cast<double>(reverse_bits(std::uint64_t{cell}) >> (64 - log2_floor(cells)));
+    const auto reversed =
+        cells < 2 ? 0.0 : static_cast<double>(reverse_bits(std::uint64_t{cell}) >> (64 - log2_floor(cells)));
     return svg::hue(reversed / static_cast<double>(cells));
 }
 
-double tile_height(const view& v) { return v.grid.shape == domain::strip ? strip_height : tile; }
+double tile_height(const view& v) {
+    return v.grid.shape == domain::strip ? strip_height : tile;
+}
 
 /// A panel's size: its title over the region's tiles.
 svg::point panel_size(const view& v, const region& r) {
@@ -210,7 +216,8 @@ svg::point panel_size(const view& v, const region& r) {
 }
 
 /// Draws one view's tiles at `at`, the panel's top left corner; `symbol` names its grid.
-void draw_view(svg::document& doc, const view& v, const region& r, std::uint64_t spp, svg::point at, const std::string& symbol) {
+void draw_view(svg::document& doc, const view& v, const region& r, std::uint64_t spp, svg::point at,
+               const std::string& symbol) {
     const cell_grid& grid = v.grid;
     const plot::box b = plot::bounds_of(grid.shape);
     const double height = tile_height(v);
@@ -220,7 +227,8 @@ void draw_view(svg::document& doc, const view& v, const region& r, std::uint64_t
     // The cells' outlines once per panel, reused by every tile.
     doc.open_symbol(symbol);
     for (std::size_t c = 0; c < cells; ++c)
-        doc.polygon(on_tile(b, plot::cell_outline(grid, c), tile, height, {0, 0}), R"(fill="none" stroke="#b0b0b0" stroke-width="0.5")");
+        doc.polygon(on_tile(b, plot::cell_outline(grid, c), tile, height, {0, 0}),
+                    R"(fill="none" stroke="#b0b0b0" stroke-width="0.5")");
     doc.close_symbol();
 
     std::size_t empty_cells = 0;
@@ -228,29 +236,33 @@ void draw_view(svg::document& doc, const view& v, const region& r, std::uint64_t
     doc.open_group("class=\"panel\"");
     for (std::uint64_t p = 0; p < r.pixels(); ++p) {
         const svg::point corner{at.x + static_cast<double>(p % columns) * (tile + tile_gap),
-                            at.y + title_height + static_cast<double>(p / columns) * (height + tile_gap)};
-        const auto first = v.points.begin() + static_cast<std::ptrdiff_t>(p * spp), last = first + static_cast<std::ptrdiff_t>(spp);
+                                at.y + title_height + static_cast<double>(p / columns) * (height + tile_gap)};
+        const auto first = v.points.begin() + static_cast<std::ptrdiff_t>(p * spp),
+                   last = first + static_cast<std::ptrdiff_t>(spp);
         std::vector<unsigned> hits(cells, 0);
         for (auto it = first; it != last; ++it) ++hits[plot::cell_of(grid, *it)];
         for (std::size_t c = 0; c < cells; ++c)
             if (hits[c] == 0) {
                 ++empty_cells;
-                doc.polygon(on_tile(b, plot::cell_outline(grid, c), tile, height, corner), R"(fill="#f2c4c4")", "empty");
+                doc.polygon(on_tile(b, plot::cell_outline(grid, c), tile, height, corner), R"(fill="#f2c4c4")",
+                            "empty");
             }
         doc.use(symbol, corner);
         for (auto it = first; it != last; ++it) {
-            doc.circle(on_tile(b, *it, tile, height, corner), radius, cell_colour(plot::cell_of(grid, *it), cells), "point");
+            doc.circle(on_tile(b, *it, tile, height, corner), radius, cell_colour(plot::cell_of(grid, *it), cells),
+                       "point");
         }
     }
     doc.close_group();
-    const std::string summary = empty_cells == 0 ? "each pixel fills its " + std::to_string(cells) + " cells"
-                                                 : std::to_string(empty_cells) + " empty cells of " +
-                                                       std::to_string(cells * r.pixels());
+    const std::string summary =
+        empty_cells == 0 ? "each pixel fills its " + std::to_string(cells) + " cells"
+                         : std::to_string(empty_cells) + " empty cells of " + std::to_string(cells * r.pixels());
     doc.text({at.x, at.y + 13}, v.title + " (" + summary + ")", R"(font-size="12")");
 }
 
 /// The picture of all views: panels left to right, wrapping into rows.
-std::string views_picture(const std::vector<view>& views, const region& r, std::uint64_t spp, const std::string& heading) {
+std::string views_picture(const std::vector<view>& views, const region& r, std::uint64_t spp,
+                          const std::string& heading) {
     std::vector<svg::point> places;
     double x = margin, y = margin + title_height, row_height = 0, width = 0;
     for (const view& v : views) {
@@ -267,7 +279,8 @@ std::string views_picture(const std::vector<view>& views, const region& r, std::
     }
     svg::document doc{std::max(width, text_width(heading, 14)) + margin, y + row_height + margin};
     doc.text({margin, margin + 4}, heading, R"(font-size="14" font-weight="bold")");
-    for (std::size_t k = 0; k < views.size(); ++k) draw_view(doc, views[k], r, spp, places[k], "grid" + std::to_string(k));
+    for (std::size_t k = 0; k < views.size(); ++k)
+        draw_view(doc, views[k], r, spp, places[k], "grid" + std::to_string(k));
     return doc.finish();
 }
 
@@ -279,11 +292,12 @@ std::string pairs_picture(const view& a, const view& b, const std::string& headi
     std::vector<unsigned> hits(na * nb, 0);
     for (std::size_t k = 0; k < a.points.size(); ++k)
         ++hits[plot::cell_of(b.grid, b.points[k]) * na + plot::cell_of(a.grid, a.points[k])];
-    const auto taken = static_cast<std::size_t>(std::count_if(hits.begin(), hits.end(), [](unsigned h) { return h > 0; }));
+    const auto taken =
+        static_cast<std::size_t>(std::count_if(hits.begin(), hits.end(), [](unsigned h) { return h > 0; }));
 
-    const std::string counts = std::to_string(taken) + " of " + std::to_string(na * nb) + " combinations taken: " +
-                               a.label + "'s cell across (" + std::to_string(na) + "), " + b.label + "'s up (" +
-                               std::to_string(nb) + ")";
+    const std::string counts = std::to_string(taken) + " of " + std::to_string(na * nb) +
+                               " combinations taken: " + a.label + "'s cell across (" + std::to_string(na) + "), " +
+                               b.label + "'s up (" + std::to_string(nb) + ")";
     const std::string legend = "light blue: one sample, dark blue: more, red: none";
     const double top = margin + 3 * title_height;
     const double width = std::max({static_cast<double>(na) * cell, text_width(heading, 14), text_width(counts, 12)});
@@ -296,7 +310,8 @@ std::string pairs_picture(const view& a, const view& b, const std::string& headi
         for (std::size_t i = 0; i < na; ++i) {
             const unsigned h = hits[j * na + i];
             const svg::point at{margin + static_cast<double>(i) * cell, top + static_cast<double>(nb - 1 - j) * cell};
-            static constexpr std::array<const char*, 3> fills{R"(fill="#e34a33")", R"(fill="#9ecae1")", R"(fill="#2171b5")"};
+            static constexpr std::array<const char*, 3> fills{R"(fill="#e34a33")", R"(fill="#9ecae1")",
+                                                              R"(fill="#2171b5")"};
             doc.rect(at, cell, cell, std::string{fills[std::min(h, 2u)]} + R"( stroke="white" stroke-width="0.5")",
                      h == 0 ? "empty" : "taken");
         }
@@ -309,7 +324,8 @@ class scratch_folder {
 public:
     scratch_folder() {
         std::string pattern = (fs::temp_directory_path() / "nile-plot-XXXXXX").string();
-        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot create a temporary folder for the PNG");
+        if (::mkdtemp(pattern.data()) == nullptr)
+            throw std::runtime_error("cannot create a temporary folder for the PNG");
         path_ = pattern;
     }
     scratch_folder(const scratch_folder&) = delete;
@@ -350,7 +366,8 @@ std::optional<fs::path> png_converter(bool png) {
 }
 
 int run_plot(const options& opt) {
-    if (!opt.file_given->count() && !opt.baseline_given->count()) throw usage_error("give a spec FILE or --baseline NAME --dims D");
+    if (!opt.file_given->count() && !opt.baseline_given->count())
+        throw usage_error("give a spec FILE or --baseline NAME --dims D");
     // The command line first, so that a bad value is reported whatever the file holds.
     const std::optional<fs::path> converter = png_converter(wants_png(opt.out));
     const image img{opt.width, opt.height};
@@ -364,12 +381,13 @@ int run_plot(const options& opt) {
     std::string heading;
     if (opt.file_given->count()) {
         spec = load(opt.file);
-        spec_samples = spec_sampler(*spec, opt.file, img, given(opt.spp_given, opt.spp), given(opt.seed_given, opt.seed));
+        spec_samples =
+            spec_sampler(*spec, opt.file, img, given(opt.spp_given, opt.spp), given(opt.seed_given, opt.seed));
         const dynamic_sampler& s = *spec_samples;
         sources = opt.film_only ? std::vector{film_source([&s](std::uint32_t x, std::uint32_t y, std::uint64_t i) {
-                                          return s.pixel(x, y).sample(i).film();
-                                      })}
-                                    : spec_sources(s);
+            return s.pixel(x, y).sample(i).film();
+        })}
+                                : spec_sources(s);
         heading = "nile plot " + opt.file + ": sampler " + std::string{spec->ast().sampler.view()} + ", seed " +
                   std::to_string(s.seed());
     } else {
@@ -377,12 +395,14 @@ int run_plot(const options& opt) {
         baseline_samples = checked_baseline(opt.baseline, img, opt.spp, opt.seed, opt.dims);
         const any_baseline& b = *baseline_samples;
         sources = opt.film_only ? std::vector{film_source([&b](std::uint32_t x, std::uint32_t y, std::uint64_t i) {
-                                          return std::visit([&](const auto& s) {
-                                              const film_fixed f = s.film(x, y, i);
-                                              return value2{to_unit_float(f.x), to_unit_float(f.y)};
-                                          }, b);
-                                      })}
-                                    : baseline_sources(b, opt.baseline, opt.dims);
+            return std::visit(
+                [&](const auto& s) {
+                    const film_fixed f = s.film(x, y, i);
+                    return value2{to_unit_float(f.x), to_unit_float(f.y)};
+                },
+                b);
+        })}
+                                : baseline_sources(b, opt.baseline, opt.dims);
         heading = "nile plot --baseline " + opt.baseline + ", seed " + std::to_string(opt.seed);
     }
     const std::uint64_t spp = spec_samples ? spec_samples->spp() : checked_spp(opt.spp);
@@ -425,13 +445,16 @@ int run_plot(const options& opt) {
 
 action add_plot_command(CLI::App& app) {
     auto opt = std::make_shared<options>();
-    auto* cmd = app.add_subcommand("plot", "Draw a sampler's points per pixel over their elementary intervals (SVG or PNG)");
+    auto* cmd =
+        app.add_subcommand("plot", "Draw a sampler's points per pixel over their elementary intervals (SVG or PNG)");
     add_sampling_options(*cmd, *opt, "baselines: dimensions, drawn as pairs d0_d1, d2_d3, ...",
                          "samples per pixel, a power of two <= 2^20 (the spec's; 16 for baselines)");
-    auto* subspace = cmd->add_option("--subspace", opt->subspaces, "only this subspace (an array's name: all its elements); repeatable")
+    auto* subspace = cmd->add_option("--subspace", opt->subspaces,
+                                     "only this subspace (an array's name: all its elements); repeatable")
                          ->type_name("NAME");
-    auto* pairs = cmd->add_option("--pairs", opt->pairs, "the combinations of A's and B's intervals over the pixels drawn")
-                      ->type_name("A,B");
+    auto* pairs =
+        cmd->add_option("--pairs", opt->pairs, "the combinations of A's and B's intervals over the pixels drawn")
+            ->type_name("A,B");
     auto* film = cmd->add_flag("--film", opt->film_only, "the film positions in their pixels");
     subspace->excludes(pairs)->excludes(film);
     pairs->excludes(film);

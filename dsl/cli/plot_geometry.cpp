@@ -19,7 +19,9 @@ unsigned slot(double v, unsigned n) {
 }
 
 /// The first cell of row j of a triangle of side n: rows below it hold 2(n - r) - 1 cells each.
-std::size_t triangle_row_start(std::size_t n, std::size_t j) { return 2 * n * j - j * j; }
+std::size_t triangle_row_start(std::size_t n, std::size_t j) {
+    return 2 * n * j - j * j;
+}
 
 /// The square point the concentric map sends to `p` (element/disc.hpp's map undone in floats):
 /// the larger of |x|, |y| came from the radius max(|a|, |b|), the angle from the smaller's ratio.
@@ -55,14 +57,18 @@ domain domain_of(std::string_view kind, std::size_t arity) {
     return domain::square;
 }
 
-std::size_t cell_grid::count() const noexcept { return std::size_t{columns} * rows; }
+std::size_t cell_grid::count() const noexcept {
+    return std::size_t{columns} * rows;
+}
 
 cell_grid grid_of(domain shape, unsigned level) {
     if (shape == domain::strip) return {shape, 1u << level, 1};
     return {shape, 1u << (level / 2), 1u << (level / 2)};
 }
 
-box bounds_of(domain shape) { return shape == domain::disc ? box{-1, -1, 1, 1} : box{0, 0, 1, 1}; }
+box bounds_of(domain shape) {
+    return shape == domain::disc ? box{-1, -1, 1, 1} : box{0, 0, 1, 1};
+}
 
 std::size_t cell_of(const cell_grid& grid, svg::point value) {
     switch (grid.shape) {

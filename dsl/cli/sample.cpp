@@ -29,10 +29,12 @@ void append(std::string& row, float v) {
 }
 
 void append(std::string& row, const any_value& v) {
-    std::visit([&](const auto& value) {
-        const float* x = &value.x;
-        for (std::size_t i = 0; i < sizeof value / sizeof(float); ++i) append(row, x[i]);
-    }, v);
+    std::visit(
+        [&](const auto& value) {
+            const float* x = &value.x;
+            for (std::size_t i = 0; i < sizeof value / sizeof(float); ++i) append(row, x[i]);
+        },
+        v);
 }
 
 /// Rows for every sample of the region; `row_values(x, y, s, row)` appends a row's values. Each
@@ -74,7 +76,8 @@ int sample_spec(const options& opt) {
     if (opt.spp_given->count()) (void)checked_spp(opt.spp);
 
     const dynamic_spec spec = load(opt.file);
-    const dynamic_sampler sampler = spec_sampler(spec, opt.file, img, given(opt.spp_given, opt.spp), given(opt.seed_given, opt.seed));
+    const dynamic_sampler sampler =
+        spec_sampler(spec, opt.file, img, given(opt.spp_given, opt.spp), given(opt.seed_given, opt.seed));
     const std::uint64_t samples = checked_samples(sampler.spp(), opt.passes);
     const auto subspaces = list_subspaces(spec.ast());
 
@@ -86,7 +89,8 @@ int sample_spec(const options& opt) {
         const std::size_t arity = last.get(entry).index() + 1;
         for (std::size_t a = 0; a < arity; ++a) header += "," + entry.label + axes[a];
     }
-    for (const std::uint64_t key : opt.padded) header += ",padded(" + std::to_string(key) + ").x,padded(" + std::to_string(key) + ").y";
+    for (const std::uint64_t key : opt.padded)
+        header += ",padded(" + std::to_string(key) + ").x,padded(" + std::to_string(key) + ").y";
     write_stdout(header + '\n');
     print_rows(r, samples, [&](std::uint32_t x, std::uint32_t y, std::uint64_t s, std::string& row) {
         const auto smp = sampler.pixel(x, y).sample(s);
@@ -113,16 +117,19 @@ int sample_baseline(const options& opt) {
 
     std::string header = "px,py,s,film.x,film.y";
     for (std::uint64_t d = 0; d < opt.dims; ++d) header += ",d" + std::to_string(d);
-    std::visit([&](const auto& b) {
-        (void)before_any_row(opt.passes, [&] { return b.film(r.x0, r.y0, samples - 1); });
-        write_stdout(header + '\n');
-        print_rows(r, samples, [&](std::uint32_t x, std::uint32_t y, std::uint64_t s, std::string& row) {
-            const film_fixed f = b.film(x, y, s);
-            append(row, to_unit_float(f.x));
-            append(row, to_unit_float(f.y));
-            for (std::uint64_t d = 0; d < opt.dims; ++d) append(row, to_unit_float(b.value(x, y, s, static_cast<int>(d))));
-        });
-    }, sampler);
+    std::visit(
+        [&](const auto& b) {
+            (void)before_any_row(opt.passes, [&] { return b.film(r.x0, r.y0, samples - 1); });
+            write_stdout(header + '\n');
+            print_rows(r, samples, [&](std::uint32_t x, std::uint32_t y, std::uint64_t s, std::string& row) {
+                const film_fixed f = b.film(x, y, s);
+                append(row, to_unit_float(f.x));
+                append(row, to_unit_float(f.y));
+                for (std::uint64_t d = 0; d < opt.dims; ++d)
+                    append(row, to_unit_float(b.value(x, y, s, static_cast<int>(d))));
+            });
+        },
+        sampler);
     return exit_ok;
 }
 
@@ -145,7 +152,8 @@ action add_sample_command(CLI::App& app) {
                             ->excludes(cmd->get_option("--baseline"));
 
     return [opt] {
-        if (!opt->file_given->count() && !opt->baseline_given->count()) throw usage_error("give a spec FILE or --baseline NAME");
+        if (!opt->file_given->count() && !opt->baseline_given->count())
+            throw usage_error("give a spec FILE or --baseline NAME");
         return opt->file_given->count() ? sample_spec(*opt) : sample_baseline(*opt);
     };
 }

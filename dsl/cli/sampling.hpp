@@ -53,7 +53,8 @@ inline region parse_region(const std::optional<std::string>& text, const image& 
     for (std::size_t k = 0; k < r.size(); ++k) {
         const std::size_t end = k + 1 < r.size() ? text->find(',', begin) : text->size();
         const std::optional<std::uint64_t> bound =
-            end == std::string::npos ? std::nullopt : decimal_integer(std::string_view{*text}.substr(begin, end - begin));
+            end == std::string::npos ? std::nullopt
+                                     : decimal_integer(std::string_view{*text}.substr(begin, end - begin));
         if (!bound || *bound > std::numeric_limits<std::uint32_t>::max())
             throw std::invalid_argument("--region '" + *text + "' must be four decimal integers X0,Y0,X1,Y1");
         r[k] = static_cast<std::uint32_t>(*bound);
@@ -64,7 +65,8 @@ inline region parse_region(const std::optional<std::string>& text, const image& 
 
 inline std::uint64_t checked_spp(std::uint64_t spp, const value_names& names = {}) {
     if (!is_design_spp(spp))
-        throw std::invalid_argument(std::string{names.spp} + " " + std::to_string(spp) + " must be a power of two in [1, 2^20]");
+        throw std::invalid_argument(std::string{names.spp} + " " + std::to_string(spp) +
+                                    " must be a power of two in [1, 2^20]");
     return spp;
 }
 
@@ -96,8 +98,8 @@ inline any_baseline checked_baseline(const std::string& name, const image& img, 
     any_baseline sampler = make_baseline(name, img, checked_spp(spp, names), seed);
     const int available = std::visit([](const auto& b) { return b.max_dimensions(); }, sampler);
     if (dims > static_cast<std::uint64_t>(available))
-        throw std::invalid_argument(std::string{names.dims} + " " + std::to_string(dims) + ": baseline " + name + " has " +
-                                    std::to_string(available) + " dimensions");
+        throw std::invalid_argument(std::string{names.dims} + " " + std::to_string(dims) + ": baseline " + name +
+                                    " has " + std::to_string(available) + " dimensions");
     return sampler;
 }
 

@@ -8,13 +8,18 @@
 
 namespace nile::cli {
 
-void add_sampling_options(CLI::App& cmd, sampling_options& opt, const std::string& dims_help, const std::string& spp_help) {
+void add_sampling_options(CLI::App& cmd, sampling_options& opt, const std::string& dims_help,
+                          const std::string& spp_help) {
     opt.file_given = cmd.add_option("FILE", opt.file, "a .nile spec file");
-    auto* baseline = cmd.add_option("--baseline", opt.baseline, "independent, stratified, sobol, owensobol, zsobol, paddedsobol or zsz")
+    auto* baseline = cmd.add_option("--baseline", opt.baseline,
+                                    "independent, stratified, sobol, owensobol, zsobol, paddedsobol or zsz")
                          ->check(CLI::IsMember(std::vector<std::string>(baseline_names.begin(), baseline_names.end())));
     opt.baseline_given = baseline;
     cmd.get_option("FILE")->excludes(baseline);
-    opt.dims_given = cmd.add_option("--dims", opt.dims, dims_help)->transform(unsigned_decimal())->type_name("UINT")->needs(baseline);
+    opt.dims_given = cmd.add_option("--dims", opt.dims, dims_help)
+                         ->transform(unsigned_decimal())
+                         ->type_name("UINT")
+                         ->needs(baseline);
     for (auto [name, side] : {std::pair{"--width", &opt.width}, std::pair{"--height", &opt.height}}) {
         auto* option = cmd.add_option(name, *side, std::string{"image "} + (name[2] == 'w' ? "width" : "height"))
                            ->transform(unsigned_decimal())

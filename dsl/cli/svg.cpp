@@ -73,9 +73,13 @@ colour hue(double turns) {
 
 document::document(double width, double height) : width_{width}, height_{height} {}
 
-void document::open_group(std::string_view attributes) { *out_ += "<g " + std::string{attributes} + ">\n"; }
+void document::open_group(std::string_view attributes) {
+    *out_ += "<g " + std::string{attributes} + ">\n";
+}
 
-void document::close_group() { *out_ += "</g>\n"; }
+void document::close_group() {
+    *out_ += "</g>\n";
+}
 
 void document::open_symbol(std::string_view id) {
     // A group in <defs>, not a <symbol>: a symbol clips to its viewport, a group is drawn whole.
@@ -118,8 +122,10 @@ std::string document::finish() const {
     return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
            "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" +
            number(width_) + "\" height=\"" + number(height_) + "\" viewBox=\"0 0 " + number(width_) + ' ' +
-           number(height_) + "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-           "<defs>\n" + defs_ + "</defs>\n" + body_ + "</svg>\n";
+           number(height_) +
+           "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+           "<defs>\n" +
+           defs_ + "</defs>\n" + body_ + "</svg>\n";
 }
 
 } // namespace nile::cli::svg

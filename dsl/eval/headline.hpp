@@ -24,7 +24,8 @@ inline bool tied(const measurement& a, const measurement& b) noexcept {
 /// The measurements from lowest RMSE up, in groups: each group is the lowest one left and every
 /// other one left that ties with it.
 inline std::vector<std::vector<measurement>> ranked_with_ties(std::vector<measurement> all) {
-    std::stable_sort(all.begin(), all.end(), [](const measurement& a, const measurement& b) { return a.rmse < b.rmse; });
+    std::stable_sort(all.begin(), all.end(),
+                     [](const measurement& a, const measurement& b) { return a.rmse < b.rmse; });
     std::vector<std::vector<measurement>> groups;
     for (const measurement& m : all) {
         if (groups.empty() || !tied(groups.back().front(), m)) groups.emplace_back();
@@ -59,7 +60,9 @@ inline comparison compare_best(const std::vector<measurement>& nile, const std::
     comparison out{ranked_with_ties(nile).front(), ranked_with_ties(baselines).front()};
     const measurement& a = out.nile.front();
     const measurement& b = out.baseline.front();
-    out.outcome = tied(a, b) ? comparison::verdict::tie : a.rmse < b.rmse ? comparison::verdict::nile_lower : comparison::verdict::baseline_lower;
+    out.outcome = tied(a, b)        ? comparison::verdict::tie
+                  : a.rmse < b.rmse ? comparison::verdict::nile_lower
+                                    : comparison::verdict::baseline_lower;
     return out;
 }
 

@@ -29,19 +29,27 @@ struct vec3 {
     friend constexpr vec3 operator*(double s, vec3 a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
     friend constexpr vec3 operator-(vec3 a) noexcept { return {-a.x, -a.y, -a.z}; }
 };
-constexpr double dot(vec3 a, vec3 b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }
+constexpr double dot(vec3 a, vec3 b) noexcept {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 constexpr vec3 cross(vec3 a, vec3 b) noexcept {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline double length(vec3 a) noexcept { return std::sqrt(dot(a, a)); }
-inline vec3 normalize(vec3 a) noexcept { return (1.0 / length(a)) * a; }
+inline double length(vec3 a) noexcept {
+    return std::sqrt(dot(a, a));
+}
+inline vec3 normalize(vec3 a) noexcept {
+    return (1.0 / length(a)) * a;
+}
 
 /// `FILE:LINE:COL: error: MESSAGE`, positions 1-based, the column in bytes.
 class scene_error : public std::runtime_error {
 public:
     scene_error(const std::string& file, int line, int column, const std::string& message)
         : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message),
-          file_{file}, line_{line}, column_{column} {}
+          file_{file},
+          line_{line},
+          column_{column} {}
     const std::string& file() const noexcept { return file_; }
     int line() const noexcept { return line_; }
     int column() const noexcept { return column_; }
@@ -56,23 +64,23 @@ enum class material_kind { diffuse, glossy, emit, checker, emit_checker };
 struct material {
     std::string name;
     material_kind kind = material_kind::diffuse;
-    double albedo = 0.5;    // diffuse, glossy; checker: the first colour
-    double albedo2 = 0.5;   // checker: the second colour
-    double exponent = 1;    // glossy: the Phong exponent
-    double radiance = 0;    // emit; emit_checker: the first radiance
-    double radiance2 = 0;   // emit_checker: the second radiance
-    double size = 1;        // checker: the cell size in world units
+    double albedo = 0.5;  // diffuse, glossy; checker: the first colour
+    double albedo2 = 0.5; // checker: the second colour
+    double exponent = 1;  // glossy: the Phong exponent
+    double radiance = 0;  // emit; emit_checker: the first radiance
+    double radiance2 = 0; // emit_checker: the second radiance
+    double size = 1;      // checker: the cell size in world units
 };
 
 enum class shape_kind { sphere, plane, quad, triangle };
 
 struct shape {
     shape_kind kind = shape_kind::sphere;
-    vec3 a, b, c;          // sphere: centre a; plane: point a, normal b; quad: corner a, edges b, c; triangle: a, b, c
-    double radius = 0;     // sphere
-    vec3 velocity;         // sphere with motion: centre(t) = a + (t - 1/2) velocity
+    vec3 a, b, c;      // sphere: centre a; plane: point a, normal b; quad: corner a, edges b, c; triangle: a, b, c
+    double radius = 0; // sphere
+    vec3 velocity;     // sphere with motion: centre(t) = a + (t - 1/2) velocity
     int material = 0;
-    int light = -1;        // the light this shape is, or -1
+    int light = -1; // the light this shape is, or -1
 };
 
 /// The cross product of a quad's edges or a triangle's two sides from a: the flat shape's normal,
@@ -97,14 +105,14 @@ enum class film_filter { none, box, tent };
 
 struct area_light {
     std::string name;
-    int shape = 0;          // index into scene::shapes (a quad or a triangle)
+    int shape = 0; // index into scene::shapes (a quad or a triangle)
     double radiance = 1;
-    int subspace = 0;       // index into scene::subspaces
+    int subspace = 0; // index into scene::subspaces
 };
 
 struct scene {
     std::string name;
-    std::string text;       // the file's text (for cache keys)
+    std::string text;                      // the file's text (for cache keys)
     std::uint32_t width = 32, height = 32; // the image of a default evaluation run, in pixels
     vec3 eye{0, 0, 0}, target{0, 0, -1};
     double fov_degrees = 40;
@@ -132,7 +140,8 @@ struct scene {
         if (lens) out.push_back("lens");
         if (motion) out.push_back("motion");
         for (const auto& l : lights)
-            out.push_back(std::string{"light:"} + (shapes[static_cast<std::size_t>(l.shape)].kind == shape_kind::quad ? "quad" : "triangle"));
+            out.push_back(std::string{"light:"} +
+                          (shapes[static_cast<std::size_t>(l.shape)].kind == shape_kind::quad ? "quad" : "triangle"));
         if (bounces > 0) out.push_back("bounces " + std::to_string(bounces));
         return out;
     }
@@ -200,8 +209,10 @@ public:
         : file_{file}, line_{line}, tokens_{std::move(tokens)} {}
 
     [[noreturn]] void fail(std::size_t i, const std::string& message) const {
-        const int column = i < tokens_.size() ? tokens_[i].column
-                                              : (tokens_.empty() ? 1 : tokens_.back().column + static_cast<int>(tokens_.back().text.size()));
+        const int column =
+            i < tokens_.size()
+                ? tokens_[i].column
+                : (tokens_.empty() ? 1 : tokens_.back().column + static_cast<int>(tokens_.back().text.size()));
         throw scene_error(file_, line_, column, message);
     }
     std::size_t size() const noexcept { return tokens_.size(); }
@@ -217,7 +228,8 @@ public:
         const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
         if (ec != std::errc{} || end != t.data() + t.size() || !std::isfinite(v))
             fail(i, "expected a number, found " + quoted(t));
-        if (std::abs(v) > max_magnitude) fail(i, quoted(t) + " is out of range: a scene's numbers are at most 1e9 in magnitude");
+        if (std::abs(v) > max_magnitude)
+            fail(i, quoted(t) + " is out of range: a scene's numbers are at most 1e9 in magnitude");
         return v;
     }
     double positive(std::size_t i) const {
@@ -238,7 +250,8 @@ public:
     vec3 point(std::size_t i) const { return {number(i), number(i + 1), number(i + 2)}; }
     void end(std::size_t n) const {
         if (tokens_.size() > n) fail(n, "unexpected " + quoted(tokens_[n].text) + " after " + quoted(tokens_[0].text));
-        if (tokens_.size() < n) fail(tokens_.size(), quoted(tokens_[0].text) + " needs " + std::to_string(n - 1) + " arguments");
+        if (tokens_.size() < n)
+            fail(tokens_.size(), quoted(tokens_[0].text) + " needs " + std::to_string(n - 1) + " arguments");
     }
 
 private:
@@ -275,21 +288,28 @@ public:
 
     void statement(const line_parser& p) {
         const std::string_view key = p.at(0);
-        if (key == "scene") read_scene(p);
-        else if (key == "image") read_image(p);
-        else if (key == "camera") read_camera(p);
+        if (key == "scene")
+            read_scene(p);
+        else if (key == "image")
+            read_image(p);
+        else if (key == "camera")
+            read_camera(p);
         else if (key == "sky") {
             p.end(2);
             sc_.sky = p.radiance(1);
-        } else if (key == "material") read_material(p);
-        else if (key == "sphere") read_sphere(p);
-        else if (key == "plane") read_plane(p);
+        } else if (key == "material")
+            read_material(p);
+        else if (key == "sphere")
+            read_sphere(p);
+        else if (key == "plane")
+            read_plane(p);
         else if (key == "quad" || key == "triangle") {
             p.end(11);
             shape s = flat_shape(p, key, 1, std::string{key});
             s.material = find_material(p, 10);
             sc_.shapes.push_back(s);
-        } else if (key == "film") read_film(p);
+        } else if (key == "film")
+            read_film(p);
         else if (key == "lens") {
             first_time(p, lens_line_);
             p.end(3);
@@ -302,27 +322,34 @@ public:
             p.end(1);
             sc_.motion = true;
             requests_.push_back({p.line(), "'motion'", request_kind::single});
-        } else if (key == "bounces") read_bounces(p);
-        else if (key == "light") read_light(p);
+        } else if (key == "bounces")
+            read_bounces(p);
+        else if (key == "light")
+            read_light(p);
         else
             p.fail(0, "unknown keyword " + quoted(key) +
-                          " (scene, image, camera, sky, material, sphere, plane, quad, triangle, film, lens, motion, light, bounces)");
+                          " (scene, image, camera, sky, material, sphere, plane, quad, triangle, film, lens, motion, "
+                          "light, bounces)");
     }
 
     /// The checks that need the whole file, then the subspaces in the order the samplers lay them out.
     scene finish() && {
         if (!have_camera_) throw scene_error(file_, 1, 1, "the scene has no 'camera' line");
         if (!sc_.motion && !velocities_.empty())
-            throw scene_error(file_, velocities_.front().line, velocities_.front().column,
-                              "a moving sphere needs the 'motion' effect (nothing the scene does not ask for is simulated)");
+            throw scene_error(
+                file_, velocities_.front().line, velocities_.front().column,
+                "a moving sphere needs the 'motion' effect (nothing the scene does not ask for is simulated)");
         // Each element is one binding of the generated specs: the statement (in file order) whose
         // elements pass the limit is the error.
         int elements = 0;
         for (const subspace_request& r : requests_) {
-            elements += r.kind == request_kind::single ? 1 : r.kind == request_kind::per_vertex ? sc_.vertices() : sc_.bounces;
+            elements += r.kind == request_kind::single       ? 1
+                        : r.kind == request_kind::per_vertex ? sc_.vertices()
+                                                             : sc_.bounces;
             if (elements > max_elements)
-                throw scene_error(file_, r.line, 1, r.what + " makes " + std::to_string(elements) + " elements, more than the " +
-                                                        std::to_string(max_elements) + " bindings of a generated spec");
+                throw scene_error(file_, r.line, 1,
+                                  r.what + " makes " + std::to_string(elements) + " elements, more than the " +
+                                      std::to_string(max_elements) + " bindings of a generated spec");
         }
         if (sc_.lens) {
             sc_.lens_subspace = static_cast<int>(sc_.subspaces.size());
@@ -377,7 +404,8 @@ private:
 
     // An effect given twice points back at its first line.
     static void first_time(const line_parser& p, int& first_line) {
-        if (first_line) p.fail(0, "duplicate effect " + quoted(p.at(0)) + " (first on line " + std::to_string(first_line) + ")");
+        if (first_line)
+            p.fail(0, "duplicate effect " + quoted(p.at(0)) + " (first on line " + std::to_string(first_line) + ")");
         first_line = p.line();
     }
 
@@ -385,7 +413,8 @@ private:
         if (have_scene_) p.fail(0, "duplicate 'scene' line");
         if (!spec::is_identifier(p.at(1))) p.fail(1, "a scene name is an identifier");
         if (p.at(1).size() > max_scene_name_length)
-            p.fail(1, "a scene's name has at most " + std::to_string(max_scene_name_length) + " characters (it names the scene's output folder)");
+            p.fail(1, "a scene's name has at most " + std::to_string(max_scene_name_length) +
+                          " characters (it names the scene's output folder)");
         p.end(2);
         sc_.name = std::string{p.at(1)};
         have_scene_ = true;
@@ -484,16 +513,20 @@ private:
     void read_film(const line_parser& p) {
         first_time(p, film_line_);
         p.end(2);
-        if (p.at(1) == "box") sc_.film = film_filter::box;
-        else if (p.at(1) == "tent") sc_.film = film_filter::tent;
-        else p.fail(1, "unknown pixel filter " + quoted(p.at(1)) + " (box, tent)");
+        if (p.at(1) == "box")
+            sc_.film = film_filter::box;
+        else if (p.at(1) == "tent")
+            sc_.film = film_filter::tent;
+        else
+            p.fail(1, "unknown pixel filter " + quoted(p.at(1)) + " (box, tent)");
     }
 
     void read_bounces(const line_parser& p) {
         if (have_bounces_) p.fail(0, "duplicate effect 'bounces'");
         p.end(2);
         const double n = p.number(1);
-        if (n < 1 || n > max_bounces || n != std::floor(n)) p.fail(1, "bounces must be an integer in [1, " + std::to_string(max_bounces) + "]");
+        if (n < 1 || n > max_bounces || n != std::floor(n))
+            p.fail(1, "bounces must be an integer in [1, " + std::to_string(max_bounces) + "]");
         sc_.bounces = static_cast<int>(n);
         have_bounces_ = true;
         requests_.push_back({p.line(), "'bounces'", request_kind::per_bounce});
@@ -502,9 +535,12 @@ private:
     void read_light(const line_parser& p) {
         const std::string_view name = p.at(1);
         if (!spec::is_identifier(name)) p.fail(1, "a light's subspace name is an identifier");
-        if (spec::is_keyword(name)) p.fail(1, "a light's name cannot be " + quoted(name) + ", a keyword of the spec language");
-        if (name.size() > max_light_name_length) p.fail(1, "a light's name has at most " + std::to_string(max_light_name_length) + " characters");
-        if (name == "film" || name == "lens" || name == "time" || name == "bounce") p.fail(1, quoted(name) + " is the subspace of another effect");
+        if (spec::is_keyword(name))
+            p.fail(1, "a light's name cannot be " + quoted(name) + ", a keyword of the spec language");
+        if (name.size() > max_light_name_length)
+            p.fail(1, "a light's name has at most " + std::to_string(max_light_name_length) + " characters");
+        if (name == "film" || name == "lens" || name == "time" || name == "bounce")
+            p.fail(1, quoted(name) + " is the subspace of another effect");
         for (const auto& l : sc_.lights)
             if (l.name == name) p.fail(1, "duplicate light " + quoted(name));
         const std::string_view kind = p.at(2);

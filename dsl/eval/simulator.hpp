@@ -46,7 +46,9 @@ inline point2 square_to_triangle(point2 u) noexcept {
 }
 
 /// The tent filter of radius one pixel, importance-sampled: [0,1) → [-1, 1).
-inline double tent(double u) noexcept { return u < 0.5 ? std::sqrt(2 * u) - 1 : 1 - std::sqrt(2 - 2 * u); }
+inline double tent(double u) noexcept {
+    return u < 0.5 ? std::sqrt(2 * u) - 1 : 1 - std::sqrt(2 - 2 * u);
+}
 
 struct ray {
     vec3 origin, direction;
@@ -88,7 +90,9 @@ struct camera {
     }
 };
 
-inline vec3 sphere_centre(const shape& s, double time) noexcept { return s.a + (time - 0.5) * s.velocity; }
+inline vec3 sphere_centre(const shape& s, double time) noexcept {
+    return s.a + (time - 0.5) * s.velocity;
+}
 
 /// Intersects one shape; updates `h` when closer than h.t and farther than t_min.
 inline bool intersect(const shape& s, int index, const ray& r, double time, double t_min, hit& h) noexcept {
@@ -172,7 +176,9 @@ inline double albedo_at(const material& m, vec3 p) noexcept {
     if (m.kind != material_kind::checker) return m.albedo;
     return checker_odd(m, p) ? m.albedo2 : m.albedo;
 }
-inline bool emits(const material& m) noexcept { return m.kind == material_kind::emit || m.kind == material_kind::emit_checker; }
+inline bool emits(const material& m) noexcept {
+    return m.kind == material_kind::emit || m.kind == material_kind::emit_checker;
+}
 inline double emitted(const material& m, vec3 p) noexcept {
     if (m.kind == material_kind::emit_checker) return checker_odd(m, p) ? m.radiance2 : m.radiance;
     return m.radiance;
@@ -244,7 +250,8 @@ double radiance(const scene& sc, const camera& cam, std::uint32_t px, std::uint3
         if (emits(m)) {
             // Lights reached after a scattering are counted by next-event estimation instead; a
             // light emits on its normal's side only, other emitters on both.
-            if ((k == 0 || s.light < 0) && (s.light < 0 || dot(h.geometric, wo) > 0)) result += throughput * emitted(m, h.point);
+            if ((k == 0 || s.light < 0) && (s.light < 0 || dot(h.geometric, wo) > 0))
+                result += throughput * emitted(m, h.point);
             break;
         }
         const vec3 x = h.point + 1e-6 * h.normal;
@@ -258,7 +265,8 @@ double radiance(const scene& sc, const camera& cam, std::uint32_t px, std::uint3
             const double cos_x = dot(h.normal, wi), cos_l = -dot(light_normal(ls), wi);
             if (cos_x <= 0 || cos_l <= 0) continue;
             if (!visible(sc, x, q, time, l.shape)) continue;
-            result += throughput * brdf(m, h.point, h.normal, wo, wi) * l.radiance * cos_x * cos_l / dist2 * light_area(ls);
+            result +=
+                throughput * brdf(m, h.point, h.normal, wo, wi) * l.radiance * cos_x * cos_l / dist2 * light_area(ls);
         }
         if (k == sc.bounces) break;
 
@@ -268,7 +276,8 @@ double radiance(const scene& sc, const camera& cam, std::uint32_t px, std::uint3
         if (m.kind == material_kind::glossy) {
             const vec3 mirror = 2 * dot(wo, h.normal) * h.normal - wo;
             basis(mirror, t, b);
-            const double cos_a = std::pow(u.x, 1 / (m.exponent + 1)), sin_a = std::sqrt(std::max(0.0, 1 - cos_a * cos_a));
+            const double cos_a = std::pow(u.x, 1 / (m.exponent + 1)),
+                         sin_a = std::sqrt(std::max(0.0, 1 - cos_a * cos_a));
             const double phi = 2 * std::numbers::pi * u.y;
             wi = sin_a * std::cos(phi) * t + sin_a * std::sin(phi) * b + cos_a * mirror;
             const double cos_i = dot(wi, h.normal);

@@ -13,9 +13,9 @@
 #include "nile/baseline/by_name.hpp"
 #include "nile/core/fixed_point.hpp"
 #include "nile/element/catalogue.hpp"
+#include "nile/sampler/dynamic_sampler.hpp"
 #include "scene.hpp"
 #include "simulator.hpp"
-#include "nile/sampler/dynamic_sampler.hpp"
 
 #include <algorithm>
 #include <array>
@@ -54,7 +54,9 @@ inline std::vector<std::string> sampler_names() {
     return out;
 }
 
-inline bool is_nile_config(std::string_view name) { return name.substr(0, 5) == "nile-"; }
+inline bool is_nile_config(std::string_view name) {
+    return name.substr(0, 5) == "nile-";
+}
 
 /// One element of a scene's subspaces: array element `k` of subspace `subspace` (k = 0 for one
 /// that is not an array).
@@ -95,7 +97,9 @@ dimension_layout layout_by_vertex(const scene& sc, Width width) {
     dimension_layout out;
     for (const subspace& s : sc.subspaces) out.first.emplace_back(static_cast<std::size_t>(s.count), 0);
     for (std::vector<element_ref> group : vertex_groups(sc)) {
-        std::stable_sort(group.begin(), group.end(), [&](const element_ref& a, const element_ref& b) { return width(a.subspace) > width(b.subspace); });
+        std::stable_sort(group.begin(), group.end(), [&](const element_ref& a, const element_ref& b) {
+            return width(a.subspace) > width(b.subspace);
+        });
         int size = 0;
         for (const element_ref& e : group) size += width(e.subspace);
         const int block = static_cast<int>(std::bit_ceil(static_cast<unsigned>(size)));
@@ -139,14 +143,18 @@ inline std::string element_label(const scene& sc, const element_ref& e) {
 inline std::string nile_spec_text(const scene& sc, std::string_view name, std::uint64_t spp) {
     const std::string element{name.substr(5)};
     const dimension_layout layout = layout_for_nile(sc);
-    std::string text = "# " + std::string{name} + " for scene " + sc.name + ", laid out by path vertex\nsampler eval {\n  spp " +
-                       std::to_string(spp) + ";\n";
+    std::string text = "# " + std::string{name} + " for scene " + sc.name +
+                       ", laid out by path vertex\nsampler eval {\n  spp " + std::to_string(spp) + ";\n";
     for (const std::vector<element_ref>& group : vertex_groups(sc))
         for (const element_ref& e : group) {
             const domain kind = sc.subspaces[static_cast<std::size_t>(e.subspace)].kind;
-            const std::string bound = kind == domain::unit1 ? "start1" : kind == domain::disc ? "disc" : kind == domain::triangle ? "triangle" : element;
-            text += "  dim " + std::to_string(layout.first[static_cast<std::size_t>(e.subspace)][static_cast<std::size_t>(e.k)]) + " = " +
-                    bound + " as " + element_label(sc, e) + ";\n";
+            const std::string bound = kind == domain::unit1      ? "start1"
+                                      : kind == domain::disc     ? "disc"
+                                      : kind == domain::triangle ? "triangle"
+                                                                 : element;
+            text += "  dim " +
+                    std::to_string(layout.first[static_cast<std::size_t>(e.subspace)][static_cast<std::size_t>(e.k)]) +
+                    " = " + bound + " as " + element_label(sc, e) + ";\n";
         }
     return text + "}\n";
 }
@@ -202,11 +210,15 @@ struct dynamic_source {
     }
     point2 get(int subspace, int k) const {
         const any_value v = sample.get((*entries)[static_cast<std::size_t>(subspace)][static_cast<std::size_t>(k)]);
-        return std::visit([](const auto& value) -> point2 {
-            using T = std::decay_t<decltype(value)>;
-            if constexpr (std::is_same_v<T, value1>) return {value.x, 0};
-            else return {value.x, value.y};
-        }, v);
+        return std::visit(
+            [](const auto& value) -> point2 {
+                using T = std::decay_t<decltype(value)>;
+                if constexpr (std::is_same_v<T, value1>)
+                    return {value.x, 0};
+                else
+                    return {value.x, value.y};
+            },
+            v);
     }
 };
 

@@ -35,7 +35,9 @@ using pixel_bounds = std::array<std::uint32_t, 4>; // x0, y0, x1, y1, as --regio
 constexpr cli::value_names names{"spp", "dims", "region (X0, Y0, X1, Y1)"};
 
 /// An image of any Python integers: the library checks the range and says which side is wrong.
-image image_of(std::uint64_t width, std::uint64_t height) { return image{width, height}; }
+image image_of(std::uint64_t width, std::uint64_t height) {
+    return image{width, height};
+}
 
 cli::region region_of(const std::optional<pixel_bounds>& bounds, const image& img) {
     if (!bounds) return {0, 0, img.width, img.height};
@@ -46,7 +48,8 @@ cli::region region_of(const std::optional<pixel_bounds>& bounds, const image& im
 /// writes each sample's `dims` floats, `pixel_of` runs once per pixel (a sampler's pixel handle
 /// holds what its samples share). Run without the GIL: the samplers are pure functions.
 template <class PixelOf, class Fill>
-py::array_t<float> sample_array(const cli::region& r, std::uint64_t spp, std::size_t dims, PixelOf&& pixel_of, Fill&& fill) {
+py::array_t<float> sample_array(const cli::region& r, std::uint64_t spp, std::size_t dims, PixelOf&& pixel_of,
+                                Fill&& fill) {
     const std::size_t rows = r.y1 - r.y0, columns = r.x1 - r.x0;
     py::array_t<float> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(columns),
                                                     static_cast<py::ssize_t>(spp), static_cast<py::ssize_t>(dims)});
@@ -93,22 +96,25 @@ public:
         const auto pixel_of = [&](std::uint32_t x, std::uint32_t y) { return sampler.pixel(x, y); };
         using pixel_handle = dynamic_sampler::pixel_handle;
         if (name == "film")
-            return sample_array(r, sampler.spp(), 2, pixel_of, [](const pixel_handle& pixel, std::uint64_t s, float* out) {
-                const value2 film = pixel.sample(s).film();
-                out[0] = film.x;
-                out[1] = film.y;
-            });
+            return sample_array(r, sampler.spp(), 2, pixel_of,
+                                [](const pixel_handle& pixel, std::uint64_t s, float* out) {
+                                    const value2 film = pixel.sample(s).film();
+                                    out[0] = film.x;
+                                    out[1] = film.y;
+                                });
         const auto entries = list_subspaces(spec_.ast());
-        const auto entry = std::find_if(entries.begin(), entries.end(), [&](const subspace_entry& e) { return e.label == name; });
+        const auto entry =
+            std::find_if(entries.begin(), entries.end(), [&](const subspace_entry& e) { return e.label == name; });
         if (entry == entries.end()) {
             std::vector<std::string> labels = subspaces();
             labels.emplace_back("film");
             throw std::invalid_argument("no subspace '" + name + "' (choices: " + cli::subspace_choices(labels) + ")");
         }
         const std::size_t dims = sampler.pixel(r.x0, r.y0).sample(0).get(*entry).index() + 1;
-        return sample_array(r, sampler.spp(), dims, pixel_of, [&](const pixel_handle& pixel, std::uint64_t s, float* out) {
-            copy_value(pixel.sample(s).get(*entry), out);
-        });
+        return sample_array(r, sampler.spp(), dims, pixel_of,
+                            [&](const pixel_handle& pixel, std::uint64_t s, float* out) {
+                                copy_value(pixel.sample(s).get(*entry), out);
+                            });
     }
 
 private:
@@ -120,13 +126,16 @@ py::array_t<float> baseline_samples(const std::string& name, unsigned dims, std:
                                     std::uint64_t spp, std::uint64_t seed, const std::optional<pixel_bounds>& bounds) {
     const image img = image_of(width, height);
     const any_baseline sampler = cli::checked_baseline(name, img, spp, seed, dims, names);
-    return std::visit([&](const auto& b) {
-        const auto pixel_of = [](std::uint32_t x, std::uint32_t y) { return std::array<std::uint32_t, 2>{x, y}; };
-        return sample_array(region_of(bounds, img), spp, dims, pixel_of,
-                            [&](const std::array<std::uint32_t, 2>& p, std::uint64_t s, float* out) {
-                                for (unsigned d = 0; d < dims; ++d) out[d] = to_unit_float(b.value(p[0], p[1], s, static_cast<int>(d)));
-                            });
-    }, sampler);
+    return std::visit(
+        [&](const auto& b) {
+            const auto pixel_of = [](std::uint32_t x, std::uint32_t y) { return std::array<std::uint32_t, 2>{x, y}; };
+            return sample_array(region_of(bounds, img), spp, dims, pixel_of,
+                                [&](const std::array<std::uint32_t, 2>& p, std::uint64_t s, float* out) {
+                                    for (unsigned d = 0; d < dims; ++d)
+                                        out[d] = to_unit_float(b.value(p[0], p[1], s, static_cast<int>(d)));
+                                });
+        },
+        sampler);
 }
 
 /// One finding of nile.check.
@@ -188,10 +197,18 @@ PYBIND11_MODULE(nile, m) {
              "float32 array (H, W, spp, dims) of subspace `name` ('film' for the film positions); region "
              "(x0, y0, x1, y1) limits it to those pixels, H = y1 - y0, W = x1 - x0");
 
-    m.def("load", [](const std::string& path) { return spec_sampler{nile::load(path), path}; }, py::arg("path"),
-          "the sampler of a spec file; raises SpecError");
-    m.def("load_text", [](const std::string& text, const std::string& file) { return spec_sampler{nile::load_text(text, file), file}; },
-          py::arg("text"), py::arg("file") = "<spec>", "the sampler of spec text; `file` names it in messages");
+    m.def(
+        "load",
+        [](const std::string& path) {
+            return spec_sampler{nile::load(path), path};
+        },
+        py::arg("path"), "the sampler of a spec file; raises SpecError");
+    m.def(
+        "load_text",
+        [](const std::string& text, const std::string& file) {
+            return spec_sampler{nile::load_text(text, file), file};
+        },
+        py::arg("text"), py::arg("file") = "<spec>", "the sampler of spec text; `file` names it in messages");
     m.def("baseline", &baseline_samples, py::arg("name"), py::arg("dims"), py::arg("width"), py::arg("height"),
           py::arg("spp"), py::arg("seed") = 0, py::arg("region") = py::none(),
           "float32 array (H, W, spp, dims) of a baseline's dimensions d0..d<dims-1>");

@@ -61,8 +61,8 @@ std::string format_diagnostic(std::string_view file, std::string_view text, cons
     return format_diagnostic(file, text, err.at, err.message());
 }
 
-std::string format_diagnostic(std::string_view file, std::string_view text, spec::location at,
-                              std::string_view message, severity level) {
+std::string format_diagnostic(std::string_view file, std::string_view text, spec::location at, std::string_view message,
+                              severity level) {
     const std::string_view label = level == severity::warning ? ": warning: " : ": error: ";
     std::ostringstream out;
     out << printable(file);
@@ -77,10 +77,8 @@ std::string format_diagnostic(std::string_view file, std::string_view text, spec
         start = nl == std::string_view::npos ? text.size() : nl + 1;
     }
     std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos)
-        end = text.size();
-    if (end > start && text[end - 1] == '\r')
-        --end;
+    if (end == std::string_view::npos) end = text.size();
+    if (end > start && text[end - 1] == '\r') --end;
     out << source_and_caret(text.substr(start, end - start), at.column - 1);
     return out.str();
 }

@@ -80,7 +80,6 @@ std::string allowed(const spec::parameter_info& p) {
     return std::string{kind} + " in [" + std::to_string(p.min) + ", " + std::to_string(p.max) + "]";
 }
 
-
 const spec::element_info* catalogue_entry(const spec::element& e) {
     return catalogue_rules::find_element(e.kind.view());
 }
@@ -120,8 +119,7 @@ std::string syntax_hint(const spec::spec_ast& ast) {
         if (b.root >= ast.element_count) return "";
         return " of '" + std::string{ast.elements[b.root].kind.view()} + "'";
     }
-    default:
-        return "";
+    default: return "";
     }
 }
 
@@ -131,15 +129,19 @@ std::string hint(const spec::spec_ast& ast) {
     switch (ast.err.code) {
     case spec::errc::unknown_setting:
         for (std::size_t i = 0; i < ast.setting_count; ++i)
-            if (ast.settings[i].at == at) return names_hint(ast.settings[i].key.view(), "settings", names_of(spec::settings));
+            if (ast.settings[i].at == at)
+                return names_hint(ast.settings[i].key.view(), "settings", names_of(spec::settings));
         return "";
     case spec::errc::unknown_element:
         for (std::size_t i = 0; i < ast.element_count; ++i)
-            if (ast.elements[i].at == at) return names_hint(ast.elements[i].kind.view(), "elements", names_of(catalogue_rules::elements));
+            if (ast.elements[i].at == at)
+                return names_hint(ast.elements[i].kind.view(), "elements", names_of(catalogue_rules::elements));
         return "";
     case spec::errc::unknown_role:
         for (std::size_t i = 0; i < ast.element_count; ++i)
-            if (ast.elements[i].role_at == at) return names_hint(ast.elements[i].role.view(), "", {std::begin(spec::role_names), std::end(spec::role_names)});
+            if (ast.elements[i].role_at == at)
+                return names_hint(ast.elements[i].role.view(), "",
+                                  {std::begin(spec::role_names), std::end(spec::role_names)});
         return "";
     case spec::errc::unknown_parameter: {
         const parameter_site site = parameter_where(ast, [&](const spec::param& p) { return p.at == at; });
@@ -161,10 +163,8 @@ std::string hint(const spec::spec_ast& ast) {
             return ": " + std::string{p->name} + " of " + std::string{site.owner->kind.view()} + " is " + allowed(*p);
         return "";
     }
-    case spec::errc::syntax_error:
-        return syntax_hint(ast);
-    default:
-        return "";
+    case spec::errc::syntax_error: return syntax_hint(ast);
+    default: return "";
     }
 }
 

@@ -70,9 +70,9 @@ std::vector<lint_warning> lint_spec(const spec::spec_ast& ast) {
             const bool i_lower = di < dj;
             const placed_subspace& lower = i_lower ? subspaces[i] : subspaces[j];
             const placed_subspace& higher = i_lower ? subspaces[j] : subspaces[i];
-            out.push_back({higher.at, "subspaces " + named(lower, std::min(di, dj)) + " and " +
-                                          named(higher, std::max(di, dj)) + " form a 2D net with t = " +
-                                          std::to_string(t) + " at m = " + std::to_string(m),
+            out.push_back({higher.at,
+                           "subspaces " + named(lower, std::min(di, dj)) + " and " + named(higher, std::max(di, dj)) +
+                               " form a 2D net with t = " + std::to_string(t) + " at m = " + std::to_string(m),
                            lower.label, higher.label});
         }
     std::stable_sort(out.begin(), out.end(), [](const lint_warning& x, const lint_warning& y) {

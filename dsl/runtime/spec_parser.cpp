@@ -56,8 +56,12 @@ struct state_tag;
 /// there rather than recurse further (the builder holds the error).
 struct nested_too_deep {};
 
-parse_state& state(const auto& ctx) { return x3::get<state_tag>(ctx).get(); }
-spec::lexeme token(const auto& ctx) { return state(ctx).lexeme_of(x3::_attr(ctx)); }
+parse_state& state(const auto& ctx) {
+    return x3::get<state_tag>(ctx).get();
+}
+spec::lexeme token(const auto& ctx) {
+    return state(ctx).lexeme_of(x3::_attr(ctx));
+}
 
 /// `p`, an expectation point that expects `r`: it records r before trying p, so that when p fails
 /// (and the `>` before it throws) the last rule recorded is the one that failed.
@@ -86,8 +90,12 @@ const auto ident_def = word[([](auto& ctx) {
 })];
 
 const x3::rule<struct value_tag, spec::literal> value = "value";
-const auto value_def = digits[([](auto& ctx) { x3::_val(ctx) = {true, token(ctx)}; })] |
-                       ident[([](auto& ctx) { x3::_val(ctx) = {false, x3::_attr(ctx)}; })];
+const auto value_def = digits[([](auto& ctx) {
+                           x3::_val(ctx) = {true, token(ctx)};
+                       })] |
+                       ident[([](auto& ctx) {
+                           x3::_val(ctx) = {false, x3::_attr(ctx)};
+                       })];
 
 const auto kw_sampler = keyword("sampler");
 const auto kw_dim = keyword("dim");
@@ -109,10 +117,11 @@ const auto set_range = [](auto& ctx) {
 };
 
 const x3::rule<struct setting_tag> setting = "setting";
-const auto setting_def = ident[([](auto& ctx) { state(ctx).key = x3::_attr(ctx); })] >
-                         need(spec::rule::expected_setting_value,
-                              value[([](auto& ctx) { state(ctx).build.add_setting(state(ctx).key, x3::_attr(ctx)); })]) >
-                         need(spec::rule::expected_semicolon_after_setting, x3::lit(';'));
+const auto
+    setting_def = ident[([](auto& ctx) { state(ctx).key = x3::_attr(ctx); })] >
+                  need(spec::rule::expected_setting_value,
+                       value[([](auto& ctx) { state(ctx).build.add_setting(state(ctx).key, x3::_attr(ctx)); })]) >
+                  need(spec::rule::expected_semicolon_after_setting, x3::lit(';'));
 
 const x3::rule<struct param_tag> param = "parameter";
 const auto param_def = ident[([](auto& ctx) { state(ctx).key = x3::_attr(ctx); })] >
@@ -123,16 +132,15 @@ const auto param_def = ident[([](auto& ctx) { state(ctx).key = x3::_attr(ctx); }
 const x3::rule<struct element_tag> element = "element";
 const x3::rule<struct provider_tag> provider = "provider";
 
-const auto element_def =
-    ident[([](auto& ctx) {
-        parse_state& s = state(ctx);
-        if (!s.build.open_element(x3::_attr(ctx), s.role)) throw nested_too_deep{};
-    })] >
-    -('(' > need(spec::rule::expected_parameter_name, param) >
-      *(',' > need(spec::rule::expected_parameter_name, param)) >
-      need(spec::rule::expected_comma_or_parenthesis, x3::lit(')'))) >
-    -('{' > *provider > need(spec::rule::expected_role, x3::lit('}'))) >
-    x3::eps[([](auto& ctx) { state(ctx).build.close_element(); })];
+const auto element_def = ident[([](auto& ctx) {
+                             parse_state& s = state(ctx);
+                             if (!s.build.open_element(x3::_attr(ctx), s.role)) throw nested_too_deep{};
+                         })] > -('(' > need(spec::rule::expected_parameter_name, param) >
+                                 *(',' > need(spec::rule::expected_parameter_name, param)) >
+                                 need(spec::rule::expected_comma_or_parenthesis, x3::lit(')'))) >
+                         -('{' > *provider >
+                           need(spec::rule::expected_role,
+                                x3::lit('}'))) > x3::eps[([](auto& ctx) { state(ctx).build.close_element(); })];
 
 const auto provider_def = ident[([](auto& ctx) { state(ctx).role = x3::_attr(ctx); })] >
                           need(spec::rule::expected_equals_after_role, x3::lit('=')) >
@@ -142,34 +150,32 @@ const auto provider_def = ident[([](auto& ctx) { state(ctx).role = x3::_attr(ctx
 // `dims` starts as dim and becomes dims_pair or dims_range at its separator.
 const auto first_dimension = need(spec::rule::expected_dimension, digits[set_first]);
 const auto last_dimension = need(spec::rule::expected_last_dimension, digits[set_second]);
-const auto target = x3::omit[(x3::raw[kw_dim][start_target(spec::target_kind::dim)] > first_dimension) |
-                    (x3::raw[kw_dims][start_target(spec::target_kind::dim)] > first_dimension >
-                     need(spec::rule::expected_comma_or_range,
-                          x3::omit[(x3::lit(',')[([](auto& ctx) { state(ctx).target = spec::target_kind::dims_pair; })] >
-                                    last_dimension) |
-                                   (x3::lit("..")[set_range] > last_dimension)])) |
-                    (x3::raw[kw_pairs][start_target(spec::target_kind::pairs_range)] > first_dimension >
-                     need(spec::rule::expected_range_after_pairs, x3::lit("..")) > last_dimension)];
+const auto target =
+    x3::omit[(x3::raw[kw_dim][start_target(spec::target_kind::dim)] > first_dimension) |
+             (x3::raw[kw_dims][start_target(spec::target_kind::dim)] > first_dimension >
+              need(spec::rule::expected_comma_or_range, x3::omit[(x3::lit(',')[([](auto& ctx) {
+                                                                      state(ctx).target = spec::target_kind::dims_pair;
+                                                                  })] > last_dimension) |
+                                                                 (x3::lit("..")[set_range] > last_dimension)])) |
+             (x3::raw[kw_pairs][start_target(spec::target_kind::pairs_range)] > first_dimension >
+              need(spec::rule::expected_range_after_pairs, x3::lit("..")) > last_dimension)];
 
 const x3::rule<struct binding_tag> binding = "binding";
-const auto binding_def =
-    target[([](auto& ctx) {
-        parse_state& s = state(ctx);
-        s.role = {};
-        s.build.begin_binding(s.target, s.binding_at, s.first, s.second);
-    })] >
-    need(spec::rule::expected_equals_after_dimensions, x3::lit('=')) >
-    need(spec::rule::expected_element_name, element) >
-    -(kw_as > need(spec::rule::expected_subspace_name,
-                   ident[([](auto& ctx) { state(ctx).build.subspace(x3::_attr(ctx)); })])) >
-    need(spec::rule::expected_semicolon_after_binding, x3::lit(';'));
+const auto binding_def = target[([](auto& ctx) {
+                             parse_state& s = state(ctx);
+                             s.role = {};
+                             s.build.begin_binding(s.target, s.binding_at, s.first, s.second);
+                         })] > need(spec::rule::expected_equals_after_dimensions, x3::lit('=')) >
+                         need(spec::rule::expected_element_name, element) >
+                         -(kw_as > need(spec::rule::expected_subspace_name,
+                                        ident[([](auto& ctx) { state(ctx).build.subspace(x3::_attr(ctx)); })])) >
+                         need(spec::rule::expected_semicolon_after_binding, x3::lit(';'));
 
 const x3::rule<struct spec_tag> spec_rule = "spec";
-const auto spec_rule_def = kw_sampler >
-                           need(spec::rule::expected_sampler_name,
-                                ident[([](auto& ctx) { state(ctx).build.sampler(x3::_attr(ctx)); })]) >
-                           need(spec::rule::expected_brace_after_sampler_name, x3::lit('{')) >
-                           *(setting | binding) > need(spec::rule::expected_statement, x3::lit('}')) >
+const auto spec_rule_def = kw_sampler > need(spec::rule::expected_sampler_name,
+                                             ident[([](auto& ctx) { state(ctx).build.sampler(x3::_attr(ctx)); })]) >
+                           need(spec::rule::expected_brace_after_sampler_name, x3::lit('{')) > *(setting | binding) >
+                           need(spec::rule::expected_statement, x3::lit('}')) >
                            need(spec::rule::expected_end_after_sampler, x3::eoi);
 
 BOOST_SPIRIT_DEFINE(ident, value, setting, param, element, provider, binding, spec_rule)
@@ -197,8 +203,7 @@ spec::spec_ast parse_spec(std::string_view text) {
         return ast;
     }
     ast.err = st.build.overflow();
-    if (ast.ok())
-        ast.err = spec::check<catalogue_rules>(ast);
+    if (ast.ok()) ast.err = spec::check<catalogue_rules>(ast);
     return ast;
 }
 

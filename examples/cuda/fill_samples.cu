@@ -28,7 +28,9 @@ __global__ void fill(nile_specs::fig1 sampler, pixel_samples* out) {
     }
 }
 
-static bool same(nile::value2 a, nile::value2 b) { return a.x == b.x && a.y == b.y; }
+static bool same(nile::value2 a, nile::value2 b) {
+    return a.x == b.x && a.y == b.y;
+}
 
 int main() {
     int devices = 0;

@@ -38,28 +38,30 @@ std::string expected_csv(const request& q) {
     std::string csv = "px,py,s,film.x,film.y";
     for (int d = 0; d < q.dims; ++d) csv += ",d" + std::to_string(d);
     csv += '\n';
-    std::visit([&](const auto& b) {
-        for (std::uint32_t y = q.y0; y < q.y1; ++y)
-            for (std::uint32_t x = q.x0; x < q.x1; ++x)
-                for (std::uint64_t s = 0; s < q.spp * q.passes; ++s) {
-                    csv += std::to_string(x) + ',' + std::to_string(y) + ',' + std::to_string(s);
-                    const nile::film_fixed f = b.film(x, y, s);
-                    csv += ',' + formatted(f.x) + ',' + formatted(f.y);
-                    for (int d = 0; d < q.dims; ++d) csv += ',' + formatted(b.value(x, y, s, d));
-                    csv += '\n';
-                }
-    }, any);
+    std::visit(
+        [&](const auto& b) {
+            for (std::uint32_t y = q.y0; y < q.y1; ++y)
+                for (std::uint32_t x = q.x0; x < q.x1; ++x)
+                    for (std::uint64_t s = 0; s < q.spp * q.passes; ++s) {
+                        csv += std::to_string(x) + ',' + std::to_string(y) + ',' + std::to_string(s);
+                        const nile::film_fixed f = b.film(x, y, s);
+                        csv += ',' + formatted(f.x) + ',' + formatted(f.y);
+                        for (int d = 0; d < q.dims; ++d) csv += ',' + formatted(b.value(x, y, s, d));
+                        csv += '\n';
+                    }
+        },
+        any);
     return csv;
 }
 
 std::string arguments(const request& q, bool with_region) {
-    std::string a = "sample --baseline " + q.baseline + " --dims " + std::to_string(q.dims) +
-                    " --width " + std::to_string(q.width) + " --height " + std::to_string(q.height) +
-                    " --spp " + std::to_string(q.spp) + " --seed " + std::to_string(q.seed) +
-                    " --passes " + std::to_string(q.passes);
+    std::string a = "sample --baseline " + q.baseline + " --dims " + std::to_string(q.dims) + " --width " +
+                    std::to_string(q.width) + " --height " + std::to_string(q.height) + " --spp " +
+                    std::to_string(q.spp) + " --seed " + std::to_string(q.seed) + " --passes " +
+                    std::to_string(q.passes);
     if (with_region)
-        a += " --region " + std::to_string(q.x0) + ',' + std::to_string(q.y0) + ',' + std::to_string(q.x1) +
-             ',' + std::to_string(q.y1);
+        a += " --region " + std::to_string(q.x0) + ',' + std::to_string(q.y0) + ',' + std::to_string(q.x1) + ',' +
+             std::to_string(q.y1);
     return a;
 }
 

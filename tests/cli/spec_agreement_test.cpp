@@ -33,11 +33,13 @@ void append(std::string& row, float v) {
 }
 
 void append(std::string& row, const nile::any_value& v) {
-    std::visit([&](const auto& value) {
-        if constexpr (requires { value.x; }) append(row, value.x);
-        if constexpr (requires { value.y; }) append(row, value.y);
-        if constexpr (requires { value.z; }) append(row, value.z);
-    }, v);
+    std::visit(
+        [&](const auto& value) {
+            if constexpr (requires { value.x; }) append(row, value.x);
+            if constexpr (requires { value.y; }) append(row, value.y);
+            if constexpr (requires { value.z; }) append(row, value.z);
+        },
+        v);
 }
 
 /// The keys of the padded dimensions every request also asks for (`--padded`).
@@ -84,7 +86,8 @@ std::string expected_csv(const Typed& typed, const nile::dynamic_sampler& dynami
             for (std::uint64_t s = 0; s < samples; ++s) {
                 const auto smp = px.sample(s);
                 const auto dsmp = dpx.sample(s);
-                EXPECT_EQ(nile::test::value_bits(smp.film()), nile::test::value_bits(dsmp.film())) << x << ", " << y << ", " << s;
+                EXPECT_EQ(nile::test::value_bits(smp.film()), nile::test::value_bits(dsmp.film()))
+                    << x << ", " << y << ", " << s;
                 csv += std::to_string(x) + ',' + std::to_string(y) + ',' + std::to_string(s);
                 append(csv, smp.film().x);
                 append(csv, smp.film().y);
@@ -96,7 +99,8 @@ std::string expected_csv(const Typed& typed, const nile::dynamic_sampler& dynami
                 }
                 for (const std::uint64_t key : padded_keys) {
                     const nile::value2 v = smp.template padded<2>(key);
-                    EXPECT_EQ(nile::test::value_bits(v), nile::test::value_bits(dsmp.template padded<2>(key))) << "padded " << key;
+                    EXPECT_EQ(nile::test::value_bits(v), nile::test::value_bits(dsmp.template padded<2>(key)))
+                        << "padded " << key;
                     append(csv, v.x);
                     append(csv, v.y);
                 }
@@ -142,7 +146,8 @@ TEST(SpecAgreement, TypedDynamicAndCliAgreeBitForBitOnEveryExampleSpec) {
 // The list above must name every example spec: a new file fails here until it is added.
 TEST(SpecAgreement, EveryExampleSpecIsCompared) {
     std::size_t specs = 0;
-    for (const auto& file : std::filesystem::directory_iterator{std::filesystem::path{examples::fig1_path}.parent_path()})
+    for (const auto& file :
+         std::filesystem::directory_iterator{std::filesystem::path{examples::fig1_path}.parent_path()})
         specs += file.path().extension() == ".nile";
     EXPECT_EQ(specs, 10u);
 }

@@ -17,4 +17,6 @@ using s = nile::sampler<"sampler s { dim 0 = mine as a; }", nile::bind<"mine", q
 using s = nile::sampler<"sampler s { dim 0 = start as a; }", nile::bind<"start", quadrants>>;
 #endif
 
-int main() { return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16; }
+int main() {
+    return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16;
+}

@@ -17,4 +17,6 @@ struct quadrants {
 
 using s = nile::sampler<"sampler s { dim 0 = mine as a; }", nile::bind<"mine", quadrants>>;
 
-int main() { return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16; }
+int main() {
+    return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16;
+}

@@ -20,4 +20,6 @@ using s = nile::sampler<"sampler s { dim 0 = mine as a; dim 1 = mine as b; }", n
                         nile::bind<"mine", quadrants<1>>>;
 #endif
 
-int main() { return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16; }
+int main() {
+    return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16;
+}

@@ -22,4 +22,6 @@ struct half_shared {
 
 using s = nile::sampler<"sampler s { dim 0 = mine as a; }", nile::bind<"mine", half_shared>>;
 
-int main() { return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16; }
+int main() {
+    return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16;
+}

@@ -16,7 +16,8 @@ struct wide_part {
     constexpr shared_part shared(std::uint32_t v, const nile::element_context& c) const noexcept {
         return {v << c.log2_spp};
     }
-    constexpr nile::fixed1 sample(std::uint32_t v, const nile::element_context& c, const shared_part& part) const noexcept {
+    constexpr nile::fixed1 sample(std::uint32_t v, const nile::element_context& c,
+                                  const shared_part& part) const noexcept {
         return {(v & nile::leading_bits(~0u, c.log2_spp)) | (part[0] >> c.log2_spp)};
     }
     constexpr nile::fixed1 sample(std::uint32_t v, const nile::element_context& c) const noexcept {
@@ -26,4 +27,6 @@ struct wide_part {
 
 using s = nile::sampler<"sampler s { dim 0 = mine as a; }", nile::bind<"mine", wide_part>>;
 
-int main() { return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16; }
+int main() {
+    return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16;
+}

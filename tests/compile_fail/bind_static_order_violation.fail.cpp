@@ -12,4 +12,6 @@ using mine = nile::element::sobol2;
 
 using s = nile::sampler<"sampler s { dim 0 = start; dim 2 = mine as bad; }", nile::bind<"mine", mine>>;
 
-int main() { return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16; }
+int main() {
+    return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16;
+}

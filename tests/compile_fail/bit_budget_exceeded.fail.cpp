@@ -7,11 +7,13 @@
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
   spp 65536;
   dim 0 = cmj as c;
-})nile", nile::catalogue_rules>;
+})nile",
+                                               nile::catalogue_rules>;
 #else
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
   spp 1048576;
   dim 0 = cmj as c;
-})nile", nile::catalogue_rules>;
+})nile",
+                                               nile::catalogue_rules>;
 #endif
 static_assert(spec.binding_count > 0);

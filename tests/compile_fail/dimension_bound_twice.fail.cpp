@@ -7,11 +7,13 @@
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
   dims 0..3 = start as a;
   dim 4 = jg as b;
-})nile", nile::catalogue_rules>;
+})nile",
+                                               nile::catalogue_rules>;
 #else
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
   dims 0..3 = start as a;
   dim 2 = jg as b;
-})nile", nile::catalogue_rules>;
+})nile",
+                                               nile::catalogue_rules>;
 #endif
 static_assert(spec.binding_count > 0);

@@ -7,10 +7,12 @@
 #ifdef NILE_COMPILE_FAIL_CONTROL
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
   dim 0 = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = start; }; }; }; }; }; }; }; }; }; }; }; }; }; }; };
-})nile", nile::catalogue_rules>;
+})nile",
+                                               nile::catalogue_rules>;
 #else
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
   dim 0 = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = jg { order = start; }; }; }; }; }; }; }; }; }; }; }; }; }; }; }; };
-})nile", nile::catalogue_rules>;
+})nile",
+                                               nile::catalogue_rules>;
 #endif
 static_assert(spec.binding_count > 0);

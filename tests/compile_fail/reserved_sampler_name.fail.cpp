@@ -7,10 +7,12 @@
 #ifdef NILE_COMPILE_FAIL_CONTROL
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler linux_sampler {
   dim 0 = start;
-})nile", nile::catalogue_rules>;
+})nile",
+                                               nile::catalogue_rules>;
 #else
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler linux {
   dim 0 = start;
-})nile", nile::catalogue_rules>;
+})nile",
+                                               nile::catalogue_rules>;
 #endif
 static_assert(spec.binding_count > 0);

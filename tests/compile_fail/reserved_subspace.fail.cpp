@@ -6,10 +6,12 @@
 #ifdef NILE_COMPILE_FAIL_CONTROL
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
   dim 0 = start as lens;
-})nile", nile::catalogue_rules>;
+})nile",
+                                               nile::catalogue_rules>;
 #else
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
   dim 0 = start as film;
-})nile", nile::catalogue_rules>;
+})nile",
+                                               nile::catalogue_rules>;
 #endif
 static_assert(spec.binding_count > 0);

@@ -9,4 +9,6 @@ using s = nile::sampler<"sampler s { dim 0 = start; dim 3 = start as bad; }">;
 using s = nile::sampler<"sampler s { dim 0 = start; dim 3 = sobol2 as bad; }">;
 #endif
 
-int main() { return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16; }
+int main() {
+    return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16;
+}

@@ -8,4 +8,6 @@
 
 using s = nile::sampler<"sampler s { sequence sobol; dim 0 = start as a; }">;
 
-int main() { return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16; }
+int main() {
+    return static_cast<int>(s{nile::image{2, 2}}.spp()) - 16;
+}

@@ -6,10 +6,12 @@
 #ifdef NILE_COMPILE_FAIL_CONTROL
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
   dims 2, 3 = o2 as bsdf;
-})nile", nile::catalogue_rules>;
+})nile",
+                                               nile::catalogue_rules>;
 #else
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
   dims 1, 2 = o2 as bsdf;
-})nile", nile::catalogue_rules>;
+})nile",
+                                               nile::catalogue_rules>;
 #endif
 static_assert(spec.binding_count > 0);

@@ -7,11 +7,13 @@
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
   spp 16;
   dim 0 = start;
-})nile", nile::catalogue_rules>;
+})nile",
+                                               nile::catalogue_rules>;
 #else
 constexpr auto& spec = nile::spec::checked_ast<R"nile(sampler s {
   spp_count 16;
   dim 0 = start;
-})nile", nile::catalogue_rules>;
+})nile",
+                                               nile::catalogue_rules>;
 #endif
 static_assert(spec.binding_count > 0);

@@ -88,7 +88,8 @@ NILE_HOST_DEVICE void each_binding_value(const Sample& sample, F& f) {
     } else {
         [&]<std::size_t... Element>(std::index_sequence<Element...>) {
             (each_component(sample.template get<subspace_name<Sampler, Binding, Element>()>(), f), ...);
-        }(std::make_index_sequence<binding_elements<Sampler, Binding>()>{});
+        }
+        (std::make_index_sequence<binding_elements<Sampler, Binding>()>{});
     }
 }
 
@@ -100,7 +101,8 @@ NILE_HOST_DEVICE void each_value(const Sample& sample, F&& f) {
     detail::each_component(sample.film(), f);
     [&]<std::size_t... Binding>(std::index_sequence<Binding...>) {
         (detail::each_binding_value<Sampler, Binding>(sample, f), ...);
-    }(std::make_index_sequence<detail::binding_count<Sampler>()>{});
+    }
+    (std::make_index_sequence<detail::binding_count<Sampler>()>{});
     detail::each_component(sample.template padded<1>(0x7061646431ull), f); // "padd1"
     detail::each_component(sample.template padded<2>(0x7061646432ull), f);
 }

@@ -50,7 +50,8 @@ std::vector<std::uint32_t> values_of(nile::image img, std::uint64_t samples) {
         fill<<<dim3{(img.width + block - 1) / block, img.height}, block>>>(host, samples, width, out);
         std::vector<std::uint32_t> values(count);
         const cudaError_t launched = cudaGetLastError(), done = cudaDeviceSynchronize();
-        const cudaError_t copied = cudaMemcpy(values.data(), out, count * sizeof(std::uint32_t), cudaMemcpyDeviceToHost);
+        const cudaError_t copied =
+            cudaMemcpy(values.data(), out, count * sizeof(std::uint32_t), cudaMemcpyDeviceToHost);
         cudaFree(out);
         check(launched, "the kernel's launch");
         check(done, "the kernel");
@@ -74,10 +75,10 @@ device_info device() {
 
 // Each sampler type named by an alias: nvcc's kernel stub spells a sampler type written inline in a
 // template argument with its spec text in a form g++ does not parse (docs/GPU.md).
-#define NILE_GPU_VALUES_OF(stem)                                                                    \
-    using stem##_sampler = nile::sampler<nile::test::examples::stem>;                               \
-    std::vector<std::uint32_t> values::stem(nile::image img, std::uint64_t samples) {               \
-        return values_of<stem##_sampler>(img, samples);                                             \
+#define NILE_GPU_VALUES_OF(stem)                                                                                       \
+    using stem##_sampler = nile::sampler<nile::test::examples::stem>;                                                  \
+    std::vector<std::uint32_t> values::stem(nile::image img, std::uint64_t samples) {                                  \
+        return values_of<stem##_sampler>(img, samples);                                                                \
     }
 NILE_EXAMPLE_SPECS(NILE_GPU_VALUES_OF)
 #undef NILE_GPU_VALUES_OF

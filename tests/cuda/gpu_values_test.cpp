@@ -70,9 +70,9 @@ bool compare(const char* stem, Gpu gpu) {
     }
     const auto at = static_cast<std::size_t>(h - host.begin());
     const std::size_t row = at / width;
-    std::printf("%-13s DIFFERS: pixel (%zu, %zu) sample %zu, value %zu: CPU %a, GPU %a\n", stem,
-                row / samples % side, row / samples / side, row % samples, at % width,
-                static_cast<double>(std::bit_cast<float>(*h)), static_cast<double>(std::bit_cast<float>(*d)));
+    std::printf("%-13s DIFFERS: pixel (%zu, %zu) sample %zu, value %zu: CPU %a, GPU %a\n", stem, row / samples % side,
+                row / samples / side, row % samples, at % width, static_cast<double>(std::bit_cast<float>(*h)),
+                static_cast<double>(std::bit_cast<float>(*d)));
     return false;
 }
 
@@ -86,7 +86,7 @@ int main() try {
     }
     std::printf("device: %s\n", device.name_or_reason.c_str());
     bool ok = true;
-#define NILE_COMPARE(stem)                                                                          \
+#define NILE_COMPARE(stem)                                                                                             \
     ok = compare<nile::sampler<nile::test::examples::stem>>(#stem, nile::test::gpu::values::stem) && ok;
     NILE_EXAMPLE_SPECS(NILE_COMPARE)
 #undef NILE_COMPARE

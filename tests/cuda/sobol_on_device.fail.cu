@@ -6,4 +6,6 @@
 
 using sobol_sampler = nile::sampler<R"nile(sampler s { sequence sobol; dim 0 = start as a; })nile">;
 
-__global__ void read(sobol_sampler sampler, float* out) { out[0] = sampler.pixel(0, 0).sample(0).get<"a">().x; }
+__global__ void read(sobol_sampler sampler, float* out) {
+    out[0] = sampler.pixel(0, 0).sample(0).get<"a">().x;
+}

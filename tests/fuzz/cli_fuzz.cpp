@@ -42,24 +42,18 @@ action add_eval_command(CLI::App& app) {
 namespace {
 
 constexpr std::size_t max_words = 64;
-constexpr const char* sandbox_folders[] = {"examples/specs", "tests/cli/specs",
-                                           "tests/specs/invalid"};
+constexpr const char* sandbox_folders[] = {"examples/specs", "tests/cli/specs", "tests/specs/invalid"};
 constexpr std::uint64_t row_cap = 16384;
 
 std::vector<std::string> split_words(std::string_view text) {
     std::vector<std::string> words;
     std::size_t i = 0;
     while (i < text.size() && words.size() < max_words) {
-        const auto space = [](char c) {
-            return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\0';
-        };
-        while (i < text.size() && space(text[i]))
-            ++i;
+        const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\0'; };
+        while (i < text.size() && space(text[i])) ++i;
         const std::size_t start = i;
-        while (i < text.size() && !space(text[i]))
-            ++i;
-        if (i > start)
-            words.emplace_back(text.substr(start, i - start));
+        while (i < text.size() && !space(text[i])) ++i;
+        if (i > start) words.emplace_back(text.substr(start, i - start));
     }
     return words;
 }
@@ -67,33 +61,27 @@ std::vector<std::string> split_words(std::string_view text) {
 /// A number as CLI11 2.1 converts one (strtoull, base 0, the whole word), or nothing: then the tool
 /// rejects the value, so it cannot make rows.
 std::optional<std::uint64_t> number(const std::string& word) {
-    if (word.empty() || word[0] == '-')
-        return std::nullopt;
+    if (word.empty() || word[0] == '-') return std::nullopt;
     char* end = nullptr;
     const std::uint64_t v = std::strtoull(word.c_str(), &end, 0);
-    if (end != word.c_str() + word.size())
-        return std::nullopt;
+    if (end != word.c_str() + word.size()) return std::nullopt;
     return v;
 }
 
 std::uint64_t saturating_product(std::uint64_t a, std::uint64_t b) {
-    if (a != 0 && b > UINT64_MAX / a)
-        return UINT64_MAX;
+    if (a != 0 && b > UINT64_MAX / a) return UINT64_MAX;
     return a * b;
 }
 
 /// The values given to option `name`, as `--name V` or `--name=V`; `count` words follow a bare
 /// `--name` (CLI11 takes --region's four numbers as one comma list or separate words).
-std::vector<std::string> values_of(const std::vector<std::string>& words, std::string_view name,
-                                   std::size_t count) {
+std::vector<std::string> values_of(const std::vector<std::string>& words, std::string_view name, std::size_t count) {
     std::vector<std::string> out;
     for (std::size_t i = 0; i < words.size(); ++i) {
         const std::string_view w = words[i];
         if (w == name)
-            for (std::size_t k = i + 1; k < words.size() && k <= i + count; ++k)
-                out.push_back(words[k]);
-        else if (w.size() > name.size() && w.substr(0, name.size()) == name &&
-                 w[name.size()] == '=')
+            for (std::size_t k = i + 1; k < words.size() && k <= i + count; ++k) out.push_back(words[k]);
+        else if (w.size() > name.size() && w.substr(0, name.size()) == name && w[name.size()] == '=')
             out.emplace_back(w.substr(name.size() + 1));
     }
     return out;
@@ -103,8 +91,7 @@ std::vector<std::string> values_of(const std::vector<std::string>& words, std::s
 std::optional<std::uint64_t> largest(const std::vector<std::string>& words, std::string_view name) {
     std::optional<std::uint64_t> best;
     for (const std::string& v : values_of(words, name, 1))
-        if (const auto n = number(v); n && (!best || *n > *best))
-            best = n;
+        if (const auto n = number(v); n && (!best || *n > *best)) best = n;
     return best;
 }
 
@@ -114,8 +101,7 @@ std::uint64_t default_spp(const std::vector<std::string>& words) {
     std::uint64_t spp = 16;
     for (const std::string& w : words) {
         std::error_code ec;
-        if (!std::filesystem::is_regular_file(w, ec))
-            continue;
+        if (!std::filesystem::is_regular_file(w, ec)) continue;
         try {
             spp = std::max(spp, nile::settings_of(nile::load(w).ast()).spp);
         } catch (const nile::spec_error&) {
@@ -126,30 +112,26 @@ std::uint64_t default_spp(const std::vector<std::string>& words) {
 
 /// An upper bound of the rows `nile sample` could print for these words.
 std::uint64_t rows_requested(const std::vector<std::string>& words) {
-    std::uint64_t area = saturating_product(largest(words, "--width").value_or(0),
-                                            largest(words, "--height").value_or(0));
+    std::uint64_t area =
+        saturating_product(largest(words, "--width").value_or(0), largest(words, "--height").value_or(0));
     std::vector<std::uint64_t> region;
     for (const std::string& v : values_of(words, "--region", 4)) {
         std::size_t start = 0;
         while (start <= v.size()) {
             const std::size_t comma = std::min(v.find(',', start), v.size());
-            if (const auto n = number(v.substr(start, comma - start)))
-                region.push_back(*n);
+            if (const auto n = number(v.substr(start, comma - start))) region.push_back(*n);
             start = comma + 1;
         }
     }
     if (region.size() == 4 && region[0] < region[2] && region[1] < region[3])
         area = std::min(area, saturating_product(region[2] - region[0], region[3] - region[1]));
     const std::uint64_t spp = largest(words, "--spp").value_or(default_spp(words));
-    return saturating_product(saturating_product(area, spp),
-                              largest(words, "--passes").value_or(1));
+    return saturating_product(saturating_product(area, spp), largest(words, "--passes").value_or(1));
 }
 
 bool names_a_file_outside_the_tree(const std::vector<std::string>& words) {
     for (const std::string& w : words)
-        if (w.find('/') == 0 || w.find("..") != std::string::npos ||
-            w.find("=/") != std::string::npos)
-            return true;
+        if (w.find('/') == 0 || w.find("..") != std::string::npos || w.find("=/") != std::string::npos) return true;
     return false;
 }
 
@@ -161,8 +143,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     namespace fs = std::filesystem;
     const fs::path root = fs::current_path();
     std::string folder = (fs::temp_directory_path() / "nile-cli-fuzz-XXXXXX").string();
-    if (!mkdtemp(folder.data()))
-        std::abort();
+    if (!mkdtemp(folder.data())) std::abort();
     for (const char* sub : sandbox_folders) {
         fs::create_directories(fs::path{folder} / sub);
         fs::copy(root / sub, fs::path{folder} / sub,
@@ -179,13 +160,11 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::vector<std::string> words = split_words({reinterpret_cast<const char*>(data), size});
-    if (names_a_file_outside_the_tree(words) || rows_requested(words) > row_cap)
-        return -1;
+    if (names_a_file_outside_the_tree(words) || rows_requested(words) > row_cap) return -1;
     std::vector<std::string> storage{"nile"};
     storage.insert(storage.end(), words.begin(), words.end());
     std::vector<char*> argv;
-    for (std::string& w : storage)
-        argv.push_back(w.data());
+    for (std::string& w : storage) argv.push_back(w.data());
     argv.push_back(nullptr);
     (void)nile_main(static_cast<int>(storage.size()), argv.data());
     return 0;

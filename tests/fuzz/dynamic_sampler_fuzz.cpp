@@ -34,8 +34,7 @@ void check_domain(std::string_view kind, const nile::any_value& value, const std
             const float* x = &v.x;
             const std::size_t n = sizeof v / sizeof(float);
             for (std::size_t i = 0; i < n; ++i)
-                if (!std::isfinite(x[i]))
-                    finding(label + ": a value is not finite");
+                if (!std::isfinite(x[i])) finding(label + ": a value is not finite");
             if (kind == "triangle") {
                 if (n != 2 || x[0] < 0.0f || x[1] < 0.0f || double(x[0]) + double(x[1]) > 1.0)
                     finding(label + ": outside the triangle");
@@ -45,8 +44,7 @@ void check_domain(std::string_view kind, const nile::any_value& value, const std
                     finding(label + ": outside the disc");
             } else {
                 for (std::size_t i = 0; i < n; ++i)
-                    if (!(x[i] >= 0.0f && x[i] < 1.0f))
-                        finding(label + ": outside [0, 1)");
+                    if (!(x[i] >= 0.0f && x[i] < 1.0f)) finding(label + ": outside [0, 1)");
             }
         },
         value);
@@ -59,24 +57,20 @@ void sample_everything(const nile::dynamic_sampler& s) {
     const auto entries = nile::list_subspaces(ast);
     const std::uint32_t w = s.frame().width, h = s.frame().height;
     for (const auto& [x, y] : {std::pair{0u, 0u}, std::pair{w - 1, h - 1}, std::pair{w / 2, 0u}})
-        for (const std::uint64_t i :
-             {std::uint64_t{0}, std::uint64_t{s.spp()} - 1, std::uint64_t{s.spp()}}) {
+        for (const std::uint64_t i : {std::uint64_t{0}, std::uint64_t{s.spp()} - 1, std::uint64_t{s.spp()}}) {
             const auto smp = s.pixel(x, y).sample(i);
             const nile::value2 film = smp.film();
-            if (!(film.x >= 0.0f && film.x < 1.0f && film.y >= 0.0f && film.y < 1.0f))
-                finding("film outside [0, 1)");
+            if (!(film.x >= 0.0f && film.x < 1.0f && film.y >= 0.0f && film.y < 1.0f)) finding("film outside [0, 1)");
             for (const auto& entry : entries) {
                 const nile::any_value v = smp.get(entry);
-                check_domain(ast.elements[ast.bindings[entry.binding].root].kind.view(), v,
-                             entry.label);
+                check_domain(ast.elements[ast.bindings[entry.binding].root].kind.view(), v, entry.label);
                 // The same subspace by name, as a user asks for it.
                 const auto bracket = entry.label.find('[');
                 const nile::any_value by_name =
                     bracket == std::string::npos
                         ? smp.get(entry.label)
                         : smp.get(std::string_view{entry.label}.substr(0, bracket), entry.index);
-                if (!(by_name == v))
-                    finding(entry.label + ": get by name differs from get by entry");
+                if (!(by_name == v)) finding(entry.label + ": get by name differs from get by entry");
             }
         }
 }
@@ -119,8 +113,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const auto px = s->pixel(65535, 65535);
         const int index_bits = 32 + static_cast<int>(std::countr_zero(spp));
         const std::uint64_t last_pass = (~std::uint64_t{0}) >> index_bits;
-        for (const auto& entry : nile::list_subspaces(s->ast()))
-            (void)px.sample(last_pass * spp).get(entry);
+        for (const auto& entry : nile::list_subspaces(s->ast())) (void)px.sample(last_pass * spp).get(entry);
         try {
             (void)px.sample((last_pass + 1) * spp);
             finding("a sample past the 64-bit Z-index was accepted");

@@ -69,7 +69,9 @@ inline constexpr std::array<element_subspace, 14> catalogue_elements{{
 /// Which front end computes the samples: the same property must hold through both.
 enum class front { typed, dynamic };
 
-inline const char* name(front f) { return f == front::typed ? "typed" : "dynamic"; }
+inline const char* name(front f) {
+    return f == front::typed ? "typed" : "dynamic";
+}
 
 /// The samples [first, first + spp) of every pixel of a width × height image under seed 5, spp
 /// replacing the spec's 16: computed once per configuration and kept for the whole run.
@@ -80,11 +82,11 @@ inline const sample_table& catalogue_samples(front f, std::uint64_t spp, std::ui
     if (const auto it = cache.find(key); it != cache.end()) return it->second;
     const nile::image img{width, height};
     const auto subspaces = nile::list_subspaces(catalogue_sampler::ast);
-    sample_table t =
-        f == front::typed
-            ? collect_samples(catalogue_sampler{img, 5, nile::samples_per_pixel{spp}}, subspaces, first)
-            : collect_samples(nile::dynamic_sampler{nile::load_text(catalogue_spec), img, 5, nile::samples_per_pixel{spp}},
-                              subspaces, first);
+    sample_table t = f == front::typed
+                         ? collect_samples(catalogue_sampler{img, 5, nile::samples_per_pixel{spp}}, subspaces, first)
+                         : collect_samples(nile::dynamic_sampler{nile::load_text(catalogue_spec), img, 5,
+                                                                 nile::samples_per_pixel{spp}},
+                                           subspaces, first);
     return cache.emplace(key, std::move(t)).first->second;
 }
 

@@ -42,7 +42,8 @@ std::array<sample_table, 2> fig1_samples() {
     const nile::image img{4, 4};
     const auto subspaces = nile::list_subspaces(fig1::ast);
     return {nile::test::collect_samples(fig1{img}, subspaces),
-            nile::test::collect_samples(nile::dynamic_sampler{nile::load_text(nile::test::examples::fig1), img}, subspaces)};
+            nile::test::collect_samples(nile::dynamic_sampler{nile::load_text(nile::test::examples::fig1), img},
+                                        subspaces)};
 }
 
 std::vector<std::size_t> all_rows(const sample_table& t) {
@@ -89,9 +90,9 @@ TEST(Fig1Sampler, TheBlockCoversAll256SubIntervalsOfEachElement) {
 std::string combinations_failure(nile::test::slice_cache& cache, const fig1_element& a, int bits_a,
                                  const fig1_element& b, int bits_b) {
     const sample_table& t = cache.table();
-    return nile::test::combination_failure(cache, t.column(a.label), a.slices, bits_a / nile::test::digit_bits(a.slices),
-                                           t.column(b.label), b.slices, bits_b / nile::test::digit_bits(b.slices),
-                                           all_rows(t));
+    return nile::test::combination_failure(cache, t.column(a.label), a.slices,
+                                           bits_a / nile::test::digit_bits(a.slices), t.column(b.label), b.slices,
+                                           bits_b / nile::test::digit_bits(b.slices), all_rows(t));
 }
 
 // The caption's pairs are the SZ pairs (0, 1), (2, 3), (4, 5), (6, 7); SZ's first 16 dimensions

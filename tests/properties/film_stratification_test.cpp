@@ -65,11 +65,14 @@ TEST(FilmStratification, EachPixelsFilmIsAZeroMTwoNetInEveryPass) {
             for (std::uint32_t y = 0; y < first.height; ++y)
                 for (std::uint32_t x = 0; x < first.width; ++x) {
                     const auto a = pixel_film(first, x, y), b = pixel_film(second, x, y);
-                    ASSERT_TRUE(nile::test::is_dyadic_02_net(a, m)) << name(f) << ", spp " << spp << ", pixel " << x << ", " << y;
-                    ASSERT_TRUE(nile::test::is_dyadic_02_net(b, m)) << name(f) << ", spp " << spp << ", pixel " << x << ", " << y;
+                    ASSERT_TRUE(nile::test::is_dyadic_02_net(a, m))
+                        << name(f) << ", spp " << spp << ", pixel " << x << ", " << y;
+                    ASSERT_TRUE(nile::test::is_dyadic_02_net(b, m))
+                        << name(f) << ", spp " << spp << ", pixel " << x << ", " << y;
                     // A fresh net, not pass 0's again: no sample keeps its position.
                     for (std::uint64_t s = 0; s < spp; ++s)
-                        ASSERT_NE(a[s], b[s]) << name(f) << ", spp " << spp << ", pixel " << x << ", " << y << ", sample " << s;
+                        ASSERT_NE(a[s], b[s])
+                            << name(f) << ", spp " << spp << ", pixel " << x << ", " << y << ", sample " << s;
                 }
         }
 }
@@ -98,10 +101,13 @@ double mean_film_gl2(Make make) {
 TEST(FilmStratification, MeanFilmDiscrepancyAtSixtyFourSppIsANets) {
     const double nile_film = mean_film_gl2([](std::uint64_t seed, std::uint64_t spp) {
         return [s = nile::test::catalogue_sampler{nile::image{16, 16}, seed, nile::samples_per_pixel{spp}}](
-                   std::uint32_t x, std::uint32_t y, std::uint64_t i) { return nile::test::fixed_of(s.pixel(x, y).sample(i).film()); };
+                   std::uint32_t x, std::uint32_t y, std::uint64_t i) {
+            return nile::test::fixed_of(s.pixel(x, y).sample(i).film());
+        };
     });
     const double jittered = mean_film_gl2([](std::uint64_t seed, std::uint64_t spp) {
-        return [b = nile::stratified_baseline{nile::image{16, 16}, spp, seed}](std::uint32_t x, std::uint32_t y, std::uint64_t i) {
+        return [b = nile::stratified_baseline{nile::image{16, 16}, spp, seed}](std::uint32_t x, std::uint32_t y,
+                                                                               std::uint64_t i) {
             const nile::film_fixed f = b.film(x, y, i);
             return std::array<std::uint32_t, 2>{f.x, f.y};
         };
@@ -131,7 +137,8 @@ TEST(FilmStratification, FilmAndEveryElementAreJointlyStratifiedAtEverySplitOfTh
                     for (std::uint32_t y = 0; y < t.height; ++y)
                         for (std::uint32_t x = 0; x < t.width; ++x)
                             for (const auto& cell : rows_by_film_cell(t, x, y, j, j)) {
-                                const std::string failure = nile::test::level_coverage_failure(cache, column, e.slices, cell, m - 2 * j);
+                                const std::string failure =
+                                    nile::test::level_coverage_failure(cache, column, e.slices, cell, m - 2 * j);
                                 ASSERT_EQ(failure, "") << name(f) << ", spp " << spp << ", " << e.label << ", pixel "
                                                        << x << ", " << y << ", film level " << j;
                             }

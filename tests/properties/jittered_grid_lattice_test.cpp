@@ -48,7 +48,8 @@ TEST(JitteredGridLattice, EveryPixelsJgSamplesShareOneOffset) {
         for (std::uint64_t spp : nile::test::property_spps) {
             const sample_table& t = nile::test::catalogue_samples(f, spp);
             for (const char* label : {"jg", "jg_nested"})
-                EXPECT_EQ(first_pixel_not_a_lattice(t, t.column(label)), "") << name(f) << ", spp " << spp << ", " << label;
+                EXPECT_EQ(first_pixel_not_a_lattice(t, t.column(label)), "")
+                    << name(f) << ", spp " << spp << ", " << label;
         }
 }
 

@@ -41,14 +41,16 @@ void expect_every_block_covers_its_level(const sample_table& t, const std::strin
 
 TEST(PixelAndBlockStratification, EveryElementCoversItsLevelInEveryPixelAndAlignedBlock) {
     for (front f : {front::typed, front::dynamic})
-        for (std::uint64_t spp : nile::test::property_spps) expect_every_block_covers_its_level(catalogue_samples(f, spp), name(f));
+        for (std::uint64_t spp : nile::test::property_spps)
+            expect_every_block_covers_its_level(catalogue_samples(f, spp), name(f));
 }
 
 // R = 16 pads the 12 × 10 image; every aligned block inside the image still gets an aligned block
 // of indices.
 TEST(PixelAndBlockStratification, HoldsInANonPowerOfTwoImage) {
     for (front f : {front::typed, front::dynamic})
-        for (std::uint64_t spp : {2u, 16u}) expect_every_block_covers_its_level(catalogue_samples(f, spp, 12, 10), name(f));
+        for (std::uint64_t spp : {2u, 16u})
+            expect_every_block_covers_its_level(catalogue_samples(f, spp, 12, 10), name(f));
 }
 
 // Samples past spp continue into a fresh block of indices per pixel (DESIGN §2): the second pass
@@ -56,7 +58,8 @@ TEST(PixelAndBlockStratification, HoldsInANonPowerOfTwoImage) {
 TEST(PixelAndBlockStratification, HoldsInTheSecondPass) {
     for (front f : {front::typed, front::dynamic})
         for (std::uint64_t spp : {4u, 32u})
-            expect_every_block_covers_its_level(catalogue_samples(f, spp, 16, 16, spp), std::string{name(f)} + " pass 1");
+            expect_every_block_covers_its_level(catalogue_samples(f, spp, 16, 16, spp),
+                                                std::string{name(f)} + " pass 1");
 }
 
 // The two front ends compute every value through sampler_core, so they agree bit for bit on every
@@ -87,7 +90,8 @@ TEST(PixelAndBlockStratification, ValuesLieInTheirElementsDomain) {
             }
             case domain::triangle: {
                 const auto p = std::get<nile::value2>(v);
-                ASSERT_TRUE(p.x > 0.0f && p.y > 0.0f && 1.0f - p.x - p.y > 0.0f) << e.label << " " << p.x << ", " << p.y;
+                ASSERT_TRUE(p.x > 0.0f && p.y > 0.0f && 1.0f - p.x - p.y > 0.0f)
+                    << e.label << " " << p.x << ", " << p.y;
                 break;
             }
             case domain::disc: {

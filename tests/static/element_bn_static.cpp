@@ -14,7 +14,9 @@ namespace data = nile::element::data;
 constexpr int window_length = data::bn_window_length;
 constexpr unsigned window_mask = (1u << window_length) - 1u;
 
-constexpr unsigned thue_morse(unsigned i) { return static_cast<unsigned>(std::popcount(i)) & 1u; }
+constexpr unsigned thue_morse(unsigned i) {
+    return static_cast<unsigned>(std::popcount(i)) & 1u;
+}
 
 /// Whether w occurs in the Thue–Morse word (every window of length L occurs within its first 2^(L+2) letters).
 constexpr bool is_window(unsigned w) {

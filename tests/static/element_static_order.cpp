@@ -51,7 +51,9 @@ static_assert(parse<"sampler s { dim 0 = jg { order = sobol2; }; }", nile::catal
 static_assert(parse<"sampler s { dim 0 = sobol2; }", nile::detail::sampler_rules<>>().ok());
 static_assert(parse<R"nile(sampler s {
   dim 0 = raw; dims 2, 3 = o2(seed = 4); pairs 4..7 = o2; dim 8 = o2; dim 9 = start;
-})nile", nile::catalogue_rules>().ok());
+})nile",
+                    nile::catalogue_rules>()
+                  .ok());
 static_assert(nile::spec::checked_ast<"sampler s { dims 0, 1 = o2; }", nile::catalogue_rules>.binding_count == 1);
 
 } // namespace

@@ -1,7 +1,7 @@
 // The constexpr front end, checked while compiling: valid specs parse (also through checked_ast),
 // bad ones return their error value, so this translation unit compiles when all hold.
-#include "support/catalogue_spec.hpp"
 #include "nile/spec/diagnose.hpp"
+#include "support/catalogue_spec.hpp"
 
 #include "example_specs.hpp" // generated from examples/specs/*.nile
 
@@ -19,7 +19,8 @@ static_assert(fig1.elements[2].kind.view() == "start" && fig1.elements[2].role.v
 static_assert(fig1.bindings[9].target == target_kind::dims_range && fig1.bindings[9].subspace.view() == "bounce");
 
 // checked_ast compiles for a valid spec and is the same AST.
-static_assert(checked_ast<"sampler demo { spp 16; dim 0 = start as light; dims 2,3 = o2 as bsdf; }">.binding_count == 2);
+static_assert(checked_ast<"sampler demo { spp 16; dim 0 = start as light; dims 2,3 = o2 as bsdf; }">.binding_count ==
+              2);
 static_assert(checked_ast<"sampler d { dim 0 = start; }"> == parse<"sampler d { dim 0 = start; }">());
 
 template <fixed_string Text>
@@ -48,7 +49,8 @@ static_assert(fails_with<"sampler unix { }">(errc::reserved_sampler_name, 1, 9))
 static_assert(fails_with<"sampler s { dim 0 = bn { order = start; }; }">(errc::role_not_accepted, 1, 26));
 static_assert(fails_with<"sampler s { dim 0 = jg { order = o2; }; }">(errc::invalid_provider, 1, 34));
 static_assert(fails_with<"sampler s { spp 1048576; dim 0 = cmj; }">(errc::bit_budget_exceeded, 1, 26));
-static_assert(fails_with<"sampler s { dim 0 = whitenet(points = 16, points = 16); }">(errc::duplicate_parameter, 1, 43));
+static_assert(fails_with<"sampler s { dim 0 = whitenet(points = 16, points = 16); }">(errc::duplicate_parameter, 1,
+                                                                                      43));
 static_assert(fails_with<"sampler s { dim 0 = jg { order = start; order = start; }; }">(errc::duplicate_role, 1, 41));
 static_assert(fails_with<"sampler a_name_of_thirty_three_characters { }">(errc::capacity_exceeded, 1, 9));
 

@@ -12,7 +12,9 @@
 
 namespace nile::test {
 
-constexpr spec::spec_ast parse(std::string_view text) noexcept { return spec::parse<catalogue_rules>(text); }
+constexpr spec::spec_ast parse(std::string_view text) noexcept {
+    return spec::parse<catalogue_rules>(text);
+}
 
 template <spec::fixed_string Text>
 consteval spec::spec_ast parse() noexcept {

@@ -29,8 +29,8 @@ inline std::vector<std::uint32_t> pixel_v(const zindex& z, std::uint32_t x, std:
 }
 
 /// V of dimension `dim` for every design sample of the side × side pixel block at (x0, y0).
-inline std::vector<std::uint32_t> block_v(const zindex& z, std::uint32_t x0, std::uint32_t y0,
-                                          std::uint32_t side, int dim) {
+inline std::vector<std::uint32_t> block_v(const zindex& z, std::uint32_t x0, std::uint32_t y0, std::uint32_t side,
+                                          int dim) {
     std::vector<std::uint32_t> v;
     for (std::uint32_t y = y0; y < y0 + side; ++y)
         for (std::uint32_t x = x0; x < x0 + side; ++x) {
@@ -41,9 +41,8 @@ inline std::vector<std::uint32_t> block_v(const zindex& z, std::uint32_t x0, std
 }
 
 /// The (V_2j, V_2j+1) pairs of an aligned SZ pair for the samples of a block.
-inline std::vector<std::array<std::uint32_t, 2>> block_pair_v(const zindex& z, std::uint32_t x0,
-                                                              std::uint32_t y0, std::uint32_t side,
-                                                              int first_dim) {
+inline std::vector<std::array<std::uint32_t, 2>> block_pair_v(const zindex& z, std::uint32_t x0, std::uint32_t y0,
+                                                              std::uint32_t side, int first_dim) {
     const auto a = block_v(z, x0, y0, side, first_dim), b = block_v(z, x0, y0, side, first_dim + 1);
     std::vector<std::array<std::uint32_t, 2>> v;
     for (std::size_t i = 0; i < a.size(); ++i) v.push_back({a[i], b[i]});

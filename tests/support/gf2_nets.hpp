@@ -19,8 +19,8 @@ namespace detail {
 // beyond the matrices' 32 rows are unknown: a split that needs them is checked on the rows that
 // exist (a dependency there already fails it).
 template <std::size_t Columns>
-bool all_splits_independent(std::span<const gf2_matrix<Columns>> dims, std::size_t i, int k,
-                            int cols, int remaining, gf2_row_basis basis) {
+bool all_splits_independent(std::span<const gf2_matrix<Columns>> dims, std::size_t i, int k, int cols, int remaining,
+                            gf2_row_basis basis) {
     const int digits = std::min(remaining, gf2_rows / k);
     const bool last = i + 1 == dims.size();
     for (int d = 0; d <= digits; ++d) {

@@ -15,8 +15,7 @@ constexpr std::uint64_t leading_digits(std::uint32_t v, int bits) {
 }
 
 /// Every one of the 2^bits intervals of width 2^-bits holds exactly `per_cell` values.
-inline bool is_stratified_1d(std::span<const std::uint32_t> values, int bits,
-                             std::size_t per_cell = 1) {
+inline bool is_stratified_1d(std::span<const std::uint32_t> values, int bits, std::size_t per_cell = 1) {
     std::vector<std::size_t> count(std::size_t{1} << bits, 0);
     for (std::uint32_t v : values) ++count[leading_digits(v, bits)];
     for (std::size_t c : count)
@@ -25,17 +24,16 @@ inline bool is_stratified_1d(std::span<const std::uint32_t> values, int bits,
 }
 
 /// Counts of the 2^x_bits × 2^y_bits grid of cells, flattened with x major.
-inline std::vector<std::size_t> cell_counts(std::span<const std::array<std::uint32_t, 2>> points,
-                                            int x_bits, int y_bits) {
+inline std::vector<std::size_t> cell_counts(std::span<const std::array<std::uint32_t, 2>> points, int x_bits,
+                                            int y_bits) {
     std::vector<std::size_t> count(std::size_t{1} << (x_bits + y_bits), 0);
-    for (const auto& p : points)
-        ++count[(leading_digits(p[0], x_bits) << y_bits) | leading_digits(p[1], y_bits)];
+    for (const auto& p : points) ++count[(leading_digits(p[0], x_bits) << y_bits) | leading_digits(p[1], y_bits)];
     return count;
 }
 
 /// Each cell of the 2^x_bits × 2^y_bits grid holds exactly `per_cell` points.
-inline bool is_stratified_2d(std::span<const std::array<std::uint32_t, 2>> points, int x_bits,
-                             int y_bits, std::size_t per_cell = 1) {
+inline bool is_stratified_2d(std::span<const std::array<std::uint32_t, 2>> points, int x_bits, int y_bits,
+                             std::size_t per_cell = 1) {
     for (std::size_t c : cell_counts(points, x_bits, y_bits))
         if (c != per_cell) return false;
     return true;

@@ -39,8 +39,7 @@ struct sample_table {
 };
 
 template <class Sampler>
-sample_table collect_samples(const Sampler& sampler, std::vector<subspace_entry> subspaces,
-                             std::uint64_t first = 0) {
+sample_table collect_samples(const Sampler& sampler, std::vector<subspace_entry> subspaces, std::uint64_t first = 0) {
     sample_table t;
     t.width = sampler.frame().width;
     t.height = sampler.frame().height;

@@ -28,7 +28,9 @@ namespace nile::test {
 enum class domain : std::uint8_t { interval, square, triangle, disc };
 
 /// Binary digits per slice digit: slices of 1D elements halve, those of 2D elements quarter.
-constexpr int digit_bits(domain d) noexcept { return d == domain::interval ? 1 : 2; }
+constexpr int digit_bits(domain d) noexcept {
+    return d == domain::interval ? 1 : 2;
+}
 
 /// The first `bits` binary digits of a value in [0, 1). Exact for bits <= 24: the float is the
 /// fixed-point value truncated to 24 bits (DESIGN §5), so it lies in the same dyadic cell.
@@ -236,14 +238,16 @@ inline std::string level_coverage_failure(slice_cache& cache, std::size_t column
                                           std::span<const std::size_t> rows, int binary_level) {
     if (d == domain::interval || binary_level % 2 == 0) {
         const int level = binary_level / digit_bits(d);
-        const std::string e = assignment_failure(slices_at(cache(column, d, level), rows), std::uint64_t{1} << binary_level, 1, true);
+        const std::string e =
+            assignment_failure(slices_at(cache(column, d, level), rows), std::uint64_t{1} << binary_level, 1, true);
         return e.empty() ? e : "level " + std::to_string(level) + ": " + e;
     }
     const int k = binary_level / 2;
     if (std::string e = assignment_failure(slices_at(cache(column, d, k), rows), std::uint64_t{1} << 2 * k, 2, true);
         !e.empty())
         return "level " + std::to_string(k) + " (two each): " + e;
-    if (std::string e = assignment_failure(slices_at(cache(column, d, k + 1), rows), std::uint64_t{1} << 2 * (k + 1), 1, false);
+    if (std::string e =
+            assignment_failure(slices_at(cache(column, d, k + 1), rows), std::uint64_t{1} << 2 * (k + 1), 1, false);
         !e.empty())
         return "level " + std::to_string(k + 1) + " (at most one each): " + e;
     return "";
@@ -252,11 +256,13 @@ inline std::string level_coverage_failure(slice_cache& cache, std::size_t column
 /// P3: over `rows`, A's slices of `level_a` digits and B's of `level_b` (each in its own slice
 /// digits) meet in every combination equally often. "" when they do.
 inline std::string combination_failure(slice_cache& cache, std::size_t column_a, domain da, int level_a,
-                                       std::size_t column_b, domain db, int level_b, std::span<const std::size_t> rows) {
+                                       std::size_t column_b, domain db, int level_b,
+                                       std::span<const std::size_t> rows) {
     const int bits_b = level_b * digit_bits(db);
     const std::uint64_t combinations = std::uint64_t{1} << (level_a * digit_bits(da) + bits_b);
     if (rows.size() % combinations != 0)
-        return std::to_string(rows.size()) + " samples cannot fill " + std::to_string(combinations) + " combinations evenly";
+        return std::to_string(rows.size()) + " samples cannot fill " + std::to_string(combinations) +
+               " combinations evenly";
     const slice_column &a = cache(column_a, da, level_a), &b = cache(column_b, db, level_b);
     slice_set joint;
     joint.certain.reserve(rows.size());
@@ -268,7 +274,8 @@ inline std::string combination_failure(slice_cache& cache, std::size_t column_a,
         const slice_candidates sa = a.at(r), sb = b.at(r);
         slice_candidates& j = joint.uncertain.emplace_back();
         for (std::size_t x = 0; x < sa.count; ++x)
-            for (std::size_t y = 0; y < sb.count && j.count < j.slice.size(); ++y) j.add(sa.slice[x] << bits_b | sb.slice[y]);
+            for (std::size_t y = 0; y < sb.count && j.count < j.slice.size(); ++y)
+                j.add(sa.slice[x] << bits_b | sb.slice[y]);
     }
     return assignment_failure(joint, combinations, rows.size() / combinations, true);
 }
@@ -288,8 +295,8 @@ inline std::string net3_failure(std::span<const value3> points, int log2_count, 
             for (const value3& p : points) {
                 const std::uint64_t box = (cell_of(p.x, a) << (b + c)) | (cell_of(p.y, b) << c) | cell_of(p.z, c);
                 if (++count[box] > (1u << t))
-                    return "box 2^-" + std::to_string(a) + " x 2^-" + std::to_string(b) + " x 2^-" +
-                           std::to_string(c) + " holds more than " + std::to_string(1u << t) + " points";
+                    return "box 2^-" + std::to_string(a) + " x 2^-" + std::to_string(b) + " x 2^-" + std::to_string(c) +
+                           " holds more than " + std::to_string(1u << t) + " points";
             }
         }
     return "";

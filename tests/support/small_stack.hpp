@@ -21,15 +21,18 @@ inline void run_with_stack(std::size_t stack_bytes, const std::function<void()>&
     pthread_attr_init(&attr);
     pthread_attr_setstacksize(&attr, stack_bytes);
     pthread_t thread;
-    const int started = pthread_create(&thread, &attr, [](void* p) -> void* {
-        auto* run = static_cast<call*>(p);
-        try {
-            (*run->body)();
-        } catch (...) {
-            run->thrown = std::current_exception();
-        }
-        return nullptr;
-    }, &c);
+    const int started = pthread_create(
+        &thread, &attr,
+        [](void* p) -> void* {
+            auto* run = static_cast<call*>(p);
+            try {
+                (*run->body)();
+            } catch (...) {
+                run->thrown = std::current_exception();
+            }
+            return nullptr;
+        },
+        &c);
     pthread_attr_destroy(&attr);
     if (started != 0) throw std::runtime_error("cannot start a thread with a small stack");
     pthread_join(thread, nullptr);

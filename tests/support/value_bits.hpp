@@ -36,9 +36,11 @@ inline std::array<std::uint32_t, 2> fixed_of(value2 v) {
 /// An any_value's alternative, then the bits of its coordinates.
 inline std::vector<std::uint32_t> value_bits(const any_value& v) {
     std::vector<std::uint32_t> out{static_cast<std::uint32_t>(v.index())};
-    std::visit([&out](const auto& value) {
-        for (std::uint32_t w : value_bits(value)) out.push_back(w);
-    }, v);
+    std::visit(
+        [&out](const auto& value) {
+            for (std::uint32_t w : value_bits(value)) out.push_back(w);
+        },
+        v);
     return out;
 }
 

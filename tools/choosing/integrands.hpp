@@ -62,7 +62,9 @@ inline bool below_edge(point p, point through) {
     return edge_normal.x * (p.x - through.x) + edge_normal.y * (p.y - through.y) <= 0;
 }
 
-inline double edge_offset(point through) { return edge_normal.x * through.x + edge_normal.y * through.y; }
+inline double edge_offset(point through) {
+    return edge_normal.x * through.x + edge_normal.y * through.y;
+}
 
 // The light-like integrands are a small disc of value 1, about 3 % of the domain's area, inside it:
 // what an area light is to a direction or point sample (most samples miss, the hits are all-or-nothing).
@@ -74,7 +76,9 @@ inline bool inside_disc(point p, point centre, double radius) {
 // closed forms on all three.
 inline constexpr double smooth_a = 1.7, smooth_b = -1.1;
 
-inline double smooth(point p) { return std::exp(smooth_a * p.x + smooth_b * p.y); }
+inline double smooth(point p) {
+    return std::exp(smooth_a * p.x + smooth_b * p.y);
+}
 
 namespace square {
 inline const point edge_through{0.52, 0.47};
@@ -110,15 +114,15 @@ inline std::array<integrand, 3> integrands(domain d) {
                   std::numbers::pi * square::light_radius * square::light_radius}}};
     case domain::triangle:
         // The integral of exp(a·x + b·y) over x, y >= 0, x + y <= 1: inner integral over y, then x.
-        return {{{"smooth", smooth_text, smooth, (std::exp(b) * (std::exp(a - b) - 1) / (a - b) - (std::exp(a) - 1) / a) / b},
+        return {{{"smooth", smooth_text, smooth,
+                  (std::exp(b) * (std::exp(a - b) - 1) / (a - b) - (std::exp(a) - 1) / a) / b},
                  {"discontinuous", edge_text, [](point p) { return below_edge(p, triangle::edge_through) ? 1.0 : 0.0; },
                   area_below_line(std::array<point, 3>{{{0, 0}, {1, 0}, {0, 1}}}, edge_normal,
                                   edge_offset(triangle::edge_through))},
                  {"light", "1 in a disc of radius 0.07",
                   [](point p) { return inside_disc(p, triangle::light_centre, triangle::light_radius) ? 1.0 : 0.0; },
                   std::numbers::pi * triangle::light_radius * triangle::light_radius}}};
-    case domain::disc:
-        break;
+    case domain::disc: break;
     }
     // Over the unit disc exp(k·x) integrates to 2π I1(|k|) / |k|; the part of the disc with
     // n·x <= c is the disc less the circular segment beyond the line, acos(c) − c·sqrt(1 − c²).

@@ -17,11 +17,11 @@
 
 namespace nile {
 
-using any_baseline = std::variant<independent_baseline, stratified_baseline, global_sobol_baseline,
-                                  zsobol_baseline, padded_sobol_baseline, zsz_baseline>;
+using any_baseline = std::variant<independent_baseline, stratified_baseline, global_sobol_baseline, zsobol_baseline,
+                                  padded_sobol_baseline, zsz_baseline>;
 
-inline constexpr std::array<std::string_view, 7> baseline_names{
-    "independent", "stratified", "sobol", "owensobol", "zsobol", "paddedsobol", "zsz"};
+inline constexpr std::array<std::string_view, 7> baseline_names{"independent", "stratified",  "sobol", "owensobol",
+                                                                "zsobol",      "paddedsobol", "zsz"};
 
 /// Throws std::invalid_argument for an unknown name or a bad spp, like the baselines themselves.
 inline any_baseline make_baseline(std::string_view name, image img, std::uint64_t spp, std::uint64_t seed) {

@@ -28,8 +28,11 @@ enum class film_scramble { none, owen };
 class global_sobol_baseline {
 public:
     global_sobol_baseline(image img, std::uint64_t spp, std::uint64_t seed, film_scramble film = film_scramble::none)
-        : image_{img}, log2_resolution_{img.log2_padded_side()}, seed_key_{seed_key(seed)},
-          high_inverse_{pixel_solve_inverse(log2_resolution_)}, film_scramble_{film} {
+        : image_{img},
+          log2_resolution_{img.log2_padded_side()},
+          seed_key_{seed_key(seed)},
+          high_inverse_{pixel_solve_inverse(log2_resolution_)},
+          film_scramble_{film} {
         (void)checked_log2_spp(spp); // the design spp does not change the global sequence, only its check
     }
 
@@ -62,7 +65,8 @@ public:
 
     std::uint32_t value(std::uint32_t x, std::uint32_t y, std::uint64_t s, int d) const {
         check_baseline_dimension(d, max_dimensions());
-        const fast_owen_scrambler scramble{static_cast<std::uint32_t>(dimension_seed(seed_key_, static_cast<std::uint64_t>(d)))};
+        const fast_owen_scrambler scramble{
+            static_cast<std::uint32_t>(dimension_seed(seed_key_, static_cast<std::uint64_t>(d)))};
         return scramble(sobol_sample(index(x, y, s), d + 2));
     }
 
@@ -79,8 +83,7 @@ private:
         gf2_matrix32 block = gf2_identity();
         const auto& dim1 = sobol_matrix(1);
         for (int c = 0; c < r; ++c)
-            block.columns[static_cast<std::size_t>(c)] =
-                dim1.columns[static_cast<std::size_t>(r + c)] & ~(~0u >> r);
+            block.columns[static_cast<std::size_t>(c)] = dim1.columns[static_cast<std::size_t>(r + c)] & ~(~0u >> r);
         return gf2_inverse(block).inverse;
     }
 

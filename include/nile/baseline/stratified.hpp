@@ -27,9 +27,7 @@ public:
         return (d & 1) == 0 ? p.x : p.y;
     }
 
-    film_fixed film(std::uint32_t x, std::uint32_t y, std::uint64_t s) const {
-        return stratified_pair(x, y, s, 0);
-    }
+    film_fixed film(std::uint32_t x, std::uint32_t y, std::uint64_t s) const { return stratified_pair(x, y, s, 0); }
 
 private:
     film_fixed stratified_pair(std::uint32_t x, std::uint32_t y, std::uint64_t s, std::uint64_t request) const {

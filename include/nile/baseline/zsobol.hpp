@@ -16,8 +16,7 @@ namespace nile {
 
 class zsobol_baseline {
 public:
-    zsobol_baseline(image img, std::uint64_t spp, std::uint64_t seed)
-        : image_{img}, spp_{spp}, seed_{seed} {
+    zsobol_baseline(image img, std::uint64_t spp, std::uint64_t seed) : image_{img}, spp_{spp}, seed_{seed} {
         (void)checked_log2_spp(spp);
     }
 
@@ -34,11 +33,8 @@ public:
     }
 
 private:
-    std::uint64_t request_seed(std::uint64_t request) const noexcept {
-        return hash_words({seed_, request, 1});
-    }
-    std::uint64_t request_index(std::uint32_t x, std::uint32_t y, std::uint64_t s,
-                                std::uint64_t request) const {
+    std::uint64_t request_seed(std::uint64_t request) const noexcept { return hash_words({seed_, request, 1}); }
+    std::uint64_t request_index(std::uint32_t x, std::uint32_t y, std::uint64_t s, std::uint64_t request) const {
         return zindex{image_, spp_, hash_words({seed_, request, 0})}.index(x, y, s);
     }
 

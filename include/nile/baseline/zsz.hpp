@@ -22,7 +22,8 @@ public:
 
     std::uint32_t value(std::uint32_t x, std::uint32_t y, std::uint64_t s, int d) const {
         check_baseline_dimension(d, max_dimensions());
-        const fast_owen_scrambler scramble{static_cast<std::uint32_t>(dimension_seed(seed_key_, static_cast<std::uint64_t>(d)))};
+        const fast_owen_scrambler scramble{
+            static_cast<std::uint32_t>(dimension_seed(seed_key_, static_cast<std::uint64_t>(d)))};
         return scramble(sz_sample(zindex_.index(x, y, s), d));
     }
 

@@ -87,15 +87,23 @@ constexpr morton_point morton_decode(std::uint64_t code) noexcept {
     return {compact_bits(code), compact_bits(code >> 1)};
 }
 
-constexpr int popcount(std::uint64_t v) noexcept { return std::popcount(v); }
+constexpr int popcount(std::uint64_t v) noexcept {
+    return std::popcount(v);
+}
 
-constexpr bool is_power_of_two(std::uint64_t v) noexcept { return std::has_single_bit(v); }
+constexpr bool is_power_of_two(std::uint64_t v) noexcept {
+    return std::has_single_bit(v);
+}
 
 /// floor(log2 v) for v > 0.
-constexpr int log2_floor(std::uint64_t v) noexcept { return static_cast<int>(std::bit_width(v)) - 1; }
+constexpr int log2_floor(std::uint64_t v) noexcept {
+    return static_cast<int>(std::bit_width(v)) - 1;
+}
 
 /// ceil(log2 v) for v > 0: the exponent of the smallest power of two >= v.
-constexpr int log2_ceil(std::uint64_t v) noexcept { return v <= 1 ? 0 : static_cast<int>(std::bit_width(v - 1)); }
+constexpr int log2_ceil(std::uint64_t v) noexcept {
+    return v <= 1 ? 0 : static_cast<int>(std::bit_width(v - 1));
+}
 
 /// Mask of the low `bits` bits, valid for bits in [0, 64].
 constexpr std::uint64_t low_mask(int bits) noexcept {

@@ -36,8 +36,8 @@
 #if defined(__CUDA_ARCH__)
 #define NILE_CHECK_RANGE(ok, what, throwing) assert((ok) && what)
 #else
-#define NILE_CHECK_RANGE(ok, what, throwing)                                                                        \
-    do {                                                                                                           \
-        if (!(ok)) throwing;                                                                                       \
+#define NILE_CHECK_RANGE(ok, what, throwing)                                                                           \
+    do {                                                                                                               \
+        if (!(ok)) throwing;                                                                                           \
     } while (false)
 #endif

@@ -56,8 +56,7 @@ constexpr gf2_matrix<Columns> gf2_pascal() noexcept {
 template <std::size_t Columns>
 constexpr std::uint32_t gf2_apply_index(const gf2_matrix<Columns>& m, std::uint64_t index) noexcept {
     std::uint32_t v = 0;
-    for (std::size_t j = 0; j < Columns; ++j)
-        v ^= m.columns[j] & (0u - static_cast<std::uint32_t>((index >> j) & 1u));
+    for (std::size_t j = 0; j < Columns; ++j) v ^= m.columns[j] & (0u - static_cast<std::uint32_t>((index >> j) & 1u));
     return v;
 }
 
@@ -86,8 +85,7 @@ constexpr gf2_matrix<Columns> operator*(const gf2_matrix32& a, const gf2_matrix<
 
 /// Rank of the sub-matrix made of the first `rows` rows and the first `cols` columns.
 template <std::size_t Columns>
-constexpr int gf2_rank(const gf2_matrix<Columns>& m, int rows = 32,
-                       int cols = static_cast<int>(Columns)) noexcept {
+constexpr int gf2_rank(const gf2_matrix<Columns>& m, int rows = 32, int cols = static_cast<int>(Columns)) noexcept {
     // XOR basis of the truncated column words, keyed by their leading bit.
     std::array<std::uint32_t, 32> basis{};
     const std::uint32_t row_mask = rows >= 32 ? ~0u : ~(~0u >> rows);
@@ -136,8 +134,7 @@ constexpr gf2_inverse_result gf2_inverse(const gf2_matrix32& m) noexcept {
     // Gauss–Jordan on rows: row r of A as a word whose bit j is column j, augmented with I.
     std::array<std::uint32_t, 32> a{}, inv{};
     for (int r = 0; r < 32; ++r) {
-        for (int j = 0; j < 32; ++j)
-            a[static_cast<std::size_t>(r)] |= static_cast<std::uint32_t>(m.at(r, j)) << j;
+        for (int j = 0; j < 32; ++j) a[static_cast<std::size_t>(r)] |= static_cast<std::uint32_t>(m.at(r, j)) << j;
         inv[static_cast<std::size_t>(r)] = 1u << r;
     }
     for (int c = 0; c < 32; ++c) {
@@ -156,8 +153,7 @@ constexpr gf2_inverse_result gf2_inverse(const gf2_matrix32& m) noexcept {
     }
     gf2_matrix32 out;
     for (int r = 0; r < 32; ++r)
-        for (int j = 0; j < 32; ++j)
-            out.set(r, j, static_cast<int>((inv[static_cast<std::size_t>(r)] >> j) & 1u));
+        for (int j = 0; j < 32; ++j) out.set(r, j, static_cast<int>((inv[static_cast<std::size_t>(r)] >> j) & 1u));
     return {out, true};
 }
 

@@ -47,8 +47,8 @@ constexpr std::uint32_t bn_tile_walk(unsigned root, std::uint32_t v, int levels)
 namespace detail {
 /// The spec parameter: slices designed below each order cell (a namespace-scope constant: g++ 12
 /// fails on a string_view member initialised inside a class template's static member).
-inline constexpr spec::parameter_info bn_resolution{"resolution", spec::value_type::power_of_four, 4,
-                                                    std::uint64_t{1} << 16, 16, false, {}};
+inline constexpr spec::parameter_info bn_resolution{
+    "resolution", spec::value_type::power_of_four, 4, std::uint64_t{1} << 16, 16, false, {}};
 } // namespace detail
 
 /// `resolution` (a power of 4, default 16) is the spec parameter: the slices designed below each
@@ -58,12 +58,11 @@ class bn {
 public:
     static constexpr int digit_base = 4;
     static constexpr order_proof order = order_proof::table;
-    static constexpr spec::element_declaration spec_entry{
-        .name = "bn",
-        .role_mask = spec::roles({spec::role::jitter}),
-        .params = {detail::bn_resolution},
-        .param_count = 1,
-        .design = spec::design_rule::log4_of_param};
+    static constexpr spec::element_declaration spec_entry{.name = "bn",
+                                                          .role_mask = spec::roles({spec::role::jitter}),
+                                                          .params = {detail::bn_resolution},
+                                                          .param_count = 1,
+                                                          .design = spec::design_rule::log4_of_param};
     template <class J>
     using with_providers = bn<J>;
 

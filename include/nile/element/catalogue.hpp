@@ -33,9 +33,9 @@ struct element_list {
 };
 
 /// Every catalogue element, each with its default providers and parameters.
-using catalogue = element_list<element::raw, element::start1, element::start, element::jg<>, element::cmj<>,
-                               element::bn<>, element::whitenet<>, element::triangle<>, element::disc<>,
-                               element::o2, element::sobol2>;
+using catalogue =
+    element_list<element::raw, element::start1, element::start, element::jg<>, element::cmj<>, element::bn<>,
+                 element::whitenet<>, element::triangle<>, element::disc<>, element::o2, element::sobol2>;
 
 /// Element I of a list.
 template <std::size_t I, class List>
@@ -56,7 +56,7 @@ constexpr spec::element_info element_info_of(const spec::element_declaration& de
     static_cast<spec::element_declaration&>(e) = declared;
     e.binding = dim_element<Element> && pair_element<Element> ? spec::binds::both
                 : pair_element<Element>                       ? spec::binds::pair
-                                                               : spec::binds::dim;
+                                                              : spec::binds::dim;
     e.base = static_cast<std::uint8_t>(Element::digit_base);
     e.digits = Element::digit_base == 4 ? 16 : 32;
     e.static_order = Element::order != order_proof::violated && digit_map<Element>;

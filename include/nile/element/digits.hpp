@@ -37,8 +37,8 @@ NILE_DEVICE_TABLE(reversed_digit_bytes)
 
 /// The x and y halves of a digit string from its four bytes, first digits' byte first: each
 /// byte's four digits land four bits below the previous byte's.
-constexpr fixed2 split_digit_bytes(const std::array<std::uint32_t, 256>& table, std::uint32_t b0,
-                                   std::uint32_t b1, std::uint32_t b2, std::uint32_t b3) noexcept {
+constexpr fixed2 split_digit_bytes(const std::array<std::uint32_t, 256>& table, std::uint32_t b0, std::uint32_t b1,
+                                   std::uint32_t b2, std::uint32_t b3) noexcept {
     const std::uint32_t halves = table[b0] | table[b1] >> 4 | table[b2] >> 8 | table[b3] >> 12;
     return {halves & 0xffff0000u, halves << 16};
 }

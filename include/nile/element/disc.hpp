@@ -74,7 +74,7 @@ constexpr cos_sinc cos_sinc_q32(std::uint64_t theta) noexcept {
 /// 24 significant bits.
 constexpr value2 concentric_disc(fixed2 p) noexcept {
     constexpr std::uint64_t half = std::uint64_t{1} << 31;
-    constexpr std::uint64_t quarter_pi = 3373259426u; // π/4 in units of 2^-32
+    constexpr std::uint64_t quarter_pi = 3373259426u;              // π/4 in units of 2^-32
     const std::uint64_t a = p.x >= half ? p.x - half : half - p.x; // |a| in units of 2^-31
     const std::uint64_t b = p.y >= half ? p.y - half : half - p.y;
     const std::uint64_t big = a > b ? a : b, small = a > b ? b : a;

@@ -73,8 +73,8 @@ concept dim_element = requires(const E& e, std::uint32_t v, const element_contex
 /// samplers compute it once per pixel, and keep it in one 64-bit word: it must be trivially
 /// copyable and at most 8 bytes.
 template <class E>
-concept pixel_sharing = dim_element<E> && requires(const E& e, std::uint32_t v, const element_context& c,
-                                                   const typename E::shared_part& part) {
+concept pixel_sharing = dim_element<E> &&
+    requires(const E& e, std::uint32_t v, const element_context& c, const typename E::shared_part& part) {
     { e.shared(v, c) } -> std::same_as<typename E::shared_part>;
     { e.sample(v, c, part) } -> std::same_as<decltype(e.sample(v, c))>;
 };
@@ -143,14 +143,13 @@ enum class provider_scope : std::uint8_t {
 /// Replaces V's binary digits [first, last) by the provider's digit map of them. Because the
 /// provider is a bijective tree map, so is the result, and digits outside the range stay put.
 template <digit_map P>
-constexpr std::uint32_t apply_provider(const P& provider, std::uint32_t v, int first, int last,
-                                       provider_scope scope, const element_context& c) noexcept {
+constexpr std::uint32_t apply_provider(const P& provider, std::uint32_t v, int first, int last, provider_scope scope,
+                                       const element_context& c) noexcept {
     if (first >= last) return v;
     const std::uint32_t mask = digit_mask(first, last);
-    const std::uint32_t replaced =
-        scope == provider_scope::range
-            ? (leading_bits(provider.digits(v << first, c), last - first) >> first)
-            : provider.digits(leading_bits(v, last), c) & mask;
+    const std::uint32_t replaced = scope == provider_scope::range
+                                       ? (leading_bits(provider.digits(v << first, c), last - first) >> first)
+                                       : provider.digits(leading_bits(v, last), c) & mask;
     return (v & ~mask) | replaced;
 }
 

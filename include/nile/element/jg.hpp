@@ -64,8 +64,8 @@ private:
     constexpr std::uint32_t stratum(std::uint32_t v, const element_context& c) const noexcept {
         const int full = c.log2_spp & ~1;
         const element_context order_context = provider_context(c, provider_role::order);
-        std::uint32_t cell = leading_bits(
-            apply_provider(order_provider, v, 0, full, provider_scope::range, order_context), full);
+        std::uint32_t cell =
+            leading_bits(apply_provider(order_provider, v, 0, full, provider_scope::range, order_context), full);
         if (c.log2_spp % 2 != 0) {
             const int shift = 30 - full;
             cell |= bayer_digit((v >> shift) & 3u, order_context.seed, full / 2) << shift;

@@ -80,9 +80,7 @@ private:
     /// (defined below the tables).
     static constexpr fixed2 reversed(std::uint32_t v) noexcept;
 
-    constexpr std::uint64_t scramble_key(const element_context& c) const noexcept {
-        return hash_combine(c.seed, seed);
-    }
+    constexpr std::uint64_t scramble_key(const element_context& c) const noexcept { return hash_combine(c.seed, seed); }
 };
 
 namespace detail {

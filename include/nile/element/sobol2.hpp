@@ -31,9 +31,7 @@ struct sobol2 {
         return v;
     }
 
-    constexpr fixed2 sample(std::uint32_t v, const element_context&) const noexcept {
-        return {v, pascal_digits(v)};
-    }
+    constexpr fixed2 sample(std::uint32_t v, const element_context&) const noexcept { return {v, pascal_digits(v)}; }
 };
 
 } // namespace nile::element

@@ -48,14 +48,12 @@ struct square_map : detail::shared_part_of<Base> {
 
     constexpr auto sample(std::uint32_t v, const element_context& c) const noexcept { return Map(base.sample(v, c)); }
 
-    constexpr auto shared(std::uint32_t v, const element_context& c) const noexcept
-        requires pixel_sharing<Base>
-    {
+    constexpr auto shared(std::uint32_t v, const element_context& c) const noexcept requires pixel_sharing<Base> {
         return base.shared(v, c);
     }
 
     template <class Part>
-        requires pixel_sharing<Base>
+    requires pixel_sharing<Base>
     constexpr auto sample(std::uint32_t v, const element_context& c, const Part& part) const noexcept {
         return Map(base.sample(v, c, part));
     }

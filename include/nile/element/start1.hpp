@@ -23,9 +23,7 @@ struct start1 {
     }
 
     /// All 32 digits are scrambled, so the float's 24 bits are a sample of its level-24 interval.
-    constexpr fixed1 sample(std::uint32_t v, const element_context& c) const noexcept {
-        return {digits(v, c)};
-    }
+    constexpr fixed1 sample(std::uint32_t v, const element_context& c) const noexcept { return {digits(v, c)}; }
 };
 
 } // namespace nile::element

@@ -18,12 +18,14 @@ namespace nile {
 /// A GF(2)-linear element: `matrix` (1D) or `matrix_x`, `matrix_y` (2D) over V's binary digits,
 /// column j = digit j (0 = the first), word bit 31 = the first output digit of the axis.
 template <class E>
-concept linear_element =
-    (E::digit_base == 2 && requires { { E::matrix } -> std::convertible_to<gf2_matrix32>; }) ||
-    (E::digit_base == 4 && requires {
-        { E::matrix_x } -> std::convertible_to<gf2_matrix32>;
-        { E::matrix_y } -> std::convertible_to<gf2_matrix32>;
-    });
+concept linear_element = (E::digit_base == 2 &&
+                          requires {
+                              { E::matrix } -> std::convertible_to<gf2_matrix32>;
+                          }) ||
+                         (E::digit_base == 4 && requires {
+                             { E::matrix_x } -> std::convertible_to<gf2_matrix32>;
+                             { E::matrix_y } -> std::convertible_to<gf2_matrix32>;
+                         });
 
 namespace detail {
 
@@ -36,7 +38,8 @@ constexpr gf2_matrix32 output_digits() noexcept {
         return E::matrix;
     } else {
         gf2_matrix32 out;
-        for (std::size_t j = 0; j < 32; ++j) out.columns[j] = interleave({E::matrix_x.columns[j], E::matrix_y.columns[j]});
+        for (std::size_t j = 0; j < 32; ++j)
+            out.columns[j] = interleave({E::matrix_x.columns[j], E::matrix_y.columns[j]});
         return out;
     }
 }

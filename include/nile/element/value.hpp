@@ -35,14 +35,24 @@ struct fixed3 {
     friend constexpr bool operator==(const fixed3&, const fixed3&) = default;
 };
 
-constexpr value1 to_value(fixed1 f) noexcept { return {to_unit_float(f.x)}; }
-constexpr value2 to_value(fixed2 f) noexcept { return {to_unit_float(f.x), to_unit_float(f.y)}; }
+constexpr value1 to_value(fixed1 f) noexcept {
+    return {to_unit_float(f.x)};
+}
+constexpr value2 to_value(fixed2 f) noexcept {
+    return {to_unit_float(f.x), to_unit_float(f.y)};
+}
 constexpr value3 to_value(fixed3 f) noexcept {
     return {to_unit_float(f.x), to_unit_float(f.y), to_unit_float(f.z)};
 }
 // Elements whose domain is not the unit square (triangle, disc) compute floats directly.
-constexpr value1 to_value(value1 v) noexcept { return v; }
-constexpr value2 to_value(value2 v) noexcept { return v; }
-constexpr value3 to_value(value3 v) noexcept { return v; }
+constexpr value1 to_value(value1 v) noexcept {
+    return v;
+}
+constexpr value2 to_value(value2 v) noexcept {
+    return v;
+}
+constexpr value3 to_value(value3 v) noexcept {
+    return v;
+}
 
 } // namespace nile

@@ -50,8 +50,8 @@ constexpr void dyadic_net_point(int m, int k0, std::uint32_t& x, std::uint32_t& 
 namespace detail {
 /// The spec parameter: the net's size, by default the sampler's spp, at most 4^8 (a
 /// namespace-scope constant, as bn_resolution).
-inline constexpr spec::parameter_info whitenet_points{"points", spec::value_type::power_of_four, 1,
-                                                      std::uint64_t{1} << 16, 0, true, {}};
+inline constexpr spec::parameter_info whitenet_points{
+    "points", spec::value_type::power_of_four, 1, std::uint64_t{1} << 16, 0, true, {}};
 } // namespace detail
 
 /// `points` (a power of 4 up to 4^8, the largest net whose order and design digits fit V's 32
@@ -62,12 +62,11 @@ class whitenet {
 public:
     static constexpr int digit_base = 4;
     static constexpr order_proof order = order_proof::by_construction;
-    static constexpr spec::element_declaration spec_entry{
-        .name = "whitenet",
-        .role_mask = spec::roles({spec::role::jitter}),
-        .params = {detail::whitenet_points, spec::seed_parameter},
-        .param_count = 2,
-        .design = spec::design_rule::log4_of_param};
+    static constexpr spec::element_declaration spec_entry{.name = "whitenet",
+                                                          .role_mask = spec::roles({spec::role::jitter}),
+                                                          .params = {detail::whitenet_points, spec::seed_parameter},
+                                                          .param_count = 2,
+                                                          .design = spec::design_rule::log4_of_param};
     template <class J>
     using with_providers = whitenet<J>;
 
@@ -124,8 +123,7 @@ private:
         const std::uint32_t code_x = code.x >> (32 - half), code_y = code.y >> (32 - half);
         dyadic_net_point(m, half, x, y, [&](int k, std::uint32_t block) noexcept {
             // Design digit j complements vector half − j (x) and half − 1 + j (y).
-            const std::uint32_t complement =
-                k < half ? (code_x >> k) & 1u : (code_y >> (m - 1 - k)) & 1u;
+            const std::uint32_t complement = k < half ? (code_x >> k) & 1u : (code_y >> (m - 1 - k)) & 1u;
             const std::uint64_t h = mix64(key ^ ((std::uint64_t(k) << 32) | block));
             return static_cast<std::uint32_t>(h >> 63) ^ complement;
         });

@@ -54,7 +54,8 @@ constexpr film_fixed film_position(std::uint64_t within, int log2_spp, std::uint
     const auto place = [](std::uint32_t cell, int cell_bits, std::uint32_t digits) {
         return static_cast<std::uint32_t>((std::uint64_t{cell} << 32 >> cell_bits) | (digits & (~0u >> cell_bits)));
     };
-    return {place(cx, x_bits, static_cast<std::uint32_t>(below)), place(cy, y_bits, static_cast<std::uint32_t>(below >> 32))};
+    return {place(cx, x_bits, static_cast<std::uint32_t>(below)),
+            place(cy, y_bits, static_cast<std::uint32_t>(below >> 32))};
 }
 
 /// The seed of the film's stream under a sampler's global seed: the film is seeded like a

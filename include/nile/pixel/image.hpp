@@ -19,9 +19,9 @@ inline constexpr std::uint32_t max_image_side = 65536;
 /// The integer types a size or a pixel coordinate may come in: every integral type but bool and the
 /// character types (std::in_range takes no others, and none of them is a count).
 template <class T>
-concept image_integer = std::integral<T> && !std::same_as<T, bool> && !std::same_as<T, char> &&
-                        !std::same_as<T, wchar_t> && !std::same_as<T, char8_t> && !std::same_as<T, char16_t> &&
-                        !std::same_as<T, char32_t>;
+concept image_integer =
+    std::integral<T> && !std::same_as<T, bool> && !std::same_as<T, char> && !std::same_as<T, wchar_t> &&
+    !std::same_as<T, char8_t> && !std::same_as<T, char16_t> && !std::same_as<T, char32_t>;
 
 /// A pixel, (x, y) from the top-left corner.
 struct pixel_position {
@@ -37,9 +37,7 @@ struct image {
 
     /// log2 of the padded square side R, the smallest power of two >= max(width, height): the
     /// resolution of the Morton codes that cover the image.
-    constexpr int log2_padded_side() const noexcept {
-        return log2_ceil(width > height ? width : height);
-    }
+    constexpr int log2_padded_side() const noexcept { return log2_ceil(width > height ? width : height); }
 
     /// (x, y) as a pixel of this image, from any integer types; throws std::out_of_range, naming
     /// the coordinates as given (a negative or 64-bit one is never wrapped), unless it is one (on a
@@ -61,10 +59,9 @@ struct image {
 private:
     template <image_integer T>
     static constexpr std::uint32_t checked_side(T side, const char* what) {
-        if (!std::in_range<std::uint32_t>(side) || side < T{1} ||
-            static_cast<std::uint32_t>(side) > max_image_side)
-            throw std::invalid_argument(std::string{"nile::image: "} + what + " " +
-                                        std::to_string(side) + " is outside [1, 65536]");
+        if (!std::in_range<std::uint32_t>(side) || side < T{1} || static_cast<std::uint32_t>(side) > max_image_side)
+            throw std::invalid_argument(std::string{"nile::image: "} + what + " " + std::to_string(side) +
+                                        " is outside [1, 65536]");
         return static_cast<std::uint32_t>(side);
     }
 };

@@ -33,8 +33,7 @@ constexpr bool is_design_spp(std::uint64_t spp) noexcept {
 /// Checks a design sample count and returns its log2.
 inline int checked_log2_spp(std::uint64_t spp) {
     if (!is_design_spp(spp))
-        throw std::invalid_argument("nile: spp " + std::to_string(spp) +
-                                    " must be a power of two in [1, 2^20]");
+        throw std::invalid_argument("nile: spp " + std::to_string(spp) + " must be a power of two in [1, 2^20]");
     return log2_floor(spp);
 }
 
@@ -42,15 +41,17 @@ class zindex {
 public:
     /// The per-pixel part of the scramble, computed once per pixel (DESIGN §7's pixel handle).
     struct pixel_key {
-        std::uint64_t morton;        ///< morton(p), unscrambled
-        std::uint64_t pass0_digits;  ///< the scrambled pixel digits of pass 0, already shifted
-        std::uint64_t pass0_top;     ///< pass 0's scrambled top sample bits: nibble t is those of t
+        std::uint64_t morton;       ///< morton(p), unscrambled
+        std::uint64_t pass0_digits; ///< the scrambled pixel digits of pass 0, already shifted
+        std::uint64_t pass0_top;    ///< pass 0's scrambled top sample bits: nibble t is those of t
     };
 
     zindex(nile::image img, std::uint64_t spp, std::uint64_t seed, pixel_order order = pixel_order::zorder)
-        : image_{img}, log2_spp_{checked_log2_spp(spp)},
+        : image_{img},
+          log2_spp_{checked_log2_spp(spp)},
           log2_resolution_{img.log2_padded_side()},
-          seed_{seed}, pass0_key_{pass_key(0)},
+          seed_{seed},
+          pass0_key_{pass_key(0)},
           scramble_{log2_spp_, pass_bits(), order == pixel_order::morton} {}
 
     NILE_HOST_DEVICE const nile::image& frame() const noexcept { return image_; }

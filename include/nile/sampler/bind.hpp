@@ -33,15 +33,19 @@ struct bind {
                   "nile::bind: digit_base must be 2 (a 1D element: sample gives fixed1 or value1) or 4 (a 2D "
                   "one: V's bits read in pairs)");
 
-    static_assert(pixel_sharing<Element> || !requires { typename Element::shared_part; },
-                  "nile::bind: the element names a shared_part but not shared(V, context) -> shared_part and "
-                  "sample(V, context, part) (see pixel_sharing in nile/element/element.hpp)");
-    static_assert([] {
-        if constexpr (pixel_sharing<Element>) return fits_pixel_word<typename Element::shared_part>;
-        else return true;
-    }(),
-                  "nile::bind: the element's shared_part must be trivially copyable and at most 8 bytes "
-                  "(a pixel handle keeps it in one 64-bit word)");
+    static_assert(
+        pixel_sharing<Element> || !requires { typename Element::shared_part; },
+        "nile::bind: the element names a shared_part but not shared(V, context) -> shared_part and "
+        "sample(V, context, part) (see pixel_sharing in nile/element/element.hpp)");
+    static_assert(
+        [] {
+            if constexpr (pixel_sharing<Element>)
+                return fits_pixel_word<typename Element::shared_part>;
+            else
+                return true;
+        }(),
+        "nile::bind: the element's shared_part must be trivially copyable and at most 8 bytes "
+        "(a pixel handle keeps it in one 64-bit word)");
 
     using element_type = Element;
     static constexpr spec::fixed_string name = Name;
@@ -74,7 +78,8 @@ constexpr bool distinct_bind_names() noexcept {
 /// checked on the element types themselves (so the error names the type), not by this hook.
 template <class... Binds>
 struct sampler_rules : spec::static_order_unchecked {
-    static_assert((is_bind<Binds> && ...), "nile::sampler<spec, ...>: extra arguments must be nile::bind<\"name\", Element>");
+    static_assert((is_bind<Binds> && ...),
+                  "nile::sampler<spec, ...>: extra arguments must be nile::bind<\"name\", Element>");
     static_assert(distinct_bind_names<Binds...>(),
                   "nile::sampler<spec, ...>: two binds have the same name: give each user element its own");
 

@@ -77,10 +77,11 @@ struct dynamic_node {
     template <class E, class K>
     decltype(auto) providers(K&& k) const {
         constexpr auto roles = roles_of<E>;
-        return [&]<std::size_t... R>(std::index_sequence<R...>) -> decltype(auto) {
+        return [&]<std::size_t... R>(std::index_sequence<R...>)->decltype(auto) {
             if ((is_default(roles[R]) && ...)) return k((void(R), default_provider{})...);
             return k(dynamic_provider_of(roles[R])...);
-        }(std::make_index_sequence<roles.size()>{});
+        }
+        (std::make_index_sequence<roles.size()>{});
     }
 
     template <class E, std::size_t I, class K>

@@ -55,14 +55,15 @@ public:
     /// A sample of a named pixel handle (front.hpp: lifetimes).
     using sample_handle = nile::sample_handle<dynamic_sampler, const pixel_handle*>;
 
-    dynamic_sampler(dynamic_spec spec, image img)
-        : dynamic_sampler(spec, img, settings_of(spec.ast()).seed) {}
+    dynamic_sampler(dynamic_spec spec, image img) : dynamic_sampler(spec, img, settings_of(spec.ast()).seed) {}
     dynamic_sampler(dynamic_spec spec, image img, std::uint64_t seed)
         : dynamic_sampler(spec, img, seed, samples_per_pixel{settings_of(spec.ast()).spp}) {}
     dynamic_sampler(dynamic_spec spec, image img, std::uint64_t seed, samples_per_pixel spp)
         : sampler_front<dynamic_sampler>{sampler_core{spec.ast(), sequence_for(spec.ast()), img, seed, spp.value}},
           spec_{std::move(spec)},
-          bank_{make_bank(spec_.ast(), core())}, slots_{bank_->slots.data()}, facts_{bank_->facts.data()},
+          bank_{make_bank(spec_.ast(), core())},
+          slots_{bank_->slots.data()},
+          facts_{bank_->facts.data()},
           cached_{cached_dimensions_of(spec_.ast())} {}
 
     const spec::spec_ast& ast() const noexcept { return spec_.ast(); }

@@ -80,7 +80,9 @@ inline constexpr auto parameters_of = [] {
 struct integer_argument {
     std::uint64_t value;
     template <std::integral T>
-    constexpr operator T() const noexcept { return static_cast<T>(value); }
+    constexpr operator T() const noexcept {
+        return static_cast<T>(value);
+    }
 };
 
 /// E with these providers and chosen elements as its template arguments (E itself without any).
@@ -116,10 +118,11 @@ constexpr decltype(auto) build_element(const Node& node, F&& f) {
         auto construct = [&](auto... chosen) -> decltype(auto) {
             using T = typename rebind<E, typename Node::template provider_type<decltype(providers)>...,
                                       decltype(chosen)...>::type;
-            return [&]<std::size_t... I>(std::index_sequence<I...>) -> decltype(auto) {
+            return [&]<std::size_t... I>(std::index_sequence<I...>)->decltype(auto) {
                 return f(T{integer_argument{node.template integer<E, parameters_of<E, false>[I]>()}..., providers...,
                            chosen...});
-            }(std::make_index_sequence<parameters_of<E, false>.size()>{});
+            }
+            (std::make_index_sequence<parameters_of<E, false>.size()>{});
         };
         return choose_elements<E, 0>(node, construct);
     });
@@ -143,9 +146,10 @@ struct typed_node {
 
     template <class E, class K>
     static constexpr decltype(auto) providers(K&& k) {
-        return [&]<std::size_t... R>(std::index_sequence<R...>) -> decltype(auto) {
+        return [&]<std::size_t... R>(std::index_sequence<R...>)->decltype(auto) {
             return k(provider<roles_of<E>[R]>()...);
-        }(std::make_index_sequence<roles_of<E>.size()>{});
+        }
+        (std::make_index_sequence<roles_of<E>.size()>{});
     }
 
     template <class E, std::size_t I, class K>

@@ -145,7 +145,8 @@ private:
         const bool array = is_array(ast().bindings[at.binding]);
         if (array && !indexed)
             throw std::invalid_argument("nile: subspace '" + std::string{name} + "' is an array: pass an index");
-        if (!array && indexed) throw std::invalid_argument("nile: subspace '" + std::string{name} + "' is not an array");
+        if (!array && indexed)
+            throw std::invalid_argument("nile: subspace '" + std::string{name} + "' is not an array");
         return at;
     }
 
@@ -157,9 +158,13 @@ template <class Sampler>
 class pixel_handle {
 public:
     /// Sample s, referring to this pixel handle, which must outlive it.
-    NILE_HOST_DEVICE sample_handle<Sampler, const pixel_handle*> sample(std::uint64_t s) const& { return {this, position(s)}; }
+    NILE_HOST_DEVICE sample_handle<Sampler, const pixel_handle*> sample(std::uint64_t s) const& {
+        return {this, position(s)};
+    }
     /// Sample s of a temporary pixel handle, holding a copy of it.
-    NILE_HOST_DEVICE sample_handle<Sampler, pixel_handle> sample(std::uint64_t s) const&& { return {*this, position(s)}; }
+    NILE_HOST_DEVICE sample_handle<Sampler, pixel_handle> sample(std::uint64_t s) const&& {
+        return {*this, position(s)};
+    }
 
     /// Samples first .. first + count - 1 (count <= sample_batch::capacity) as one batch, which
     /// refers to this pixel handle (which must outlive it); std::out_of_range where sample() would
@@ -208,7 +213,9 @@ private:
     friend sample_batch<Sampler>;
 
     NILE_HOST_DEVICE pixel_handle(const sampler_front<Sampler>& sampler, zindex::pixel_key key)
-        : sampler_{&sampler}, key_{key}, film_key_{sampler.core_.first_pass_film_key(key)},
+        : sampler_{&sampler},
+          key_{key},
+          film_key_{sampler.core_.first_pass_film_key(key)},
           values_{sampler.values_of(key)} {}
 
     using named_sample = sample_handle<Sampler, const pixel_handle*>;
@@ -335,8 +342,10 @@ private:
     NILE_HOST_DEVICE sample_handle(Pixel pixel, sample_position at) : pixel_{pixel}, at_{at} {}
 
     NILE_HOST_DEVICE const pixel_handle<Sampler>& pixel() const noexcept {
-        if constexpr (refers) return *pixel_;
-        else return pixel_;
+        if constexpr (refers)
+            return *pixel_;
+        else
+            return pixel_;
     }
     NILE_HOST_DEVICE const sampler_front<Sampler>& front() const noexcept { return *pixel().sampler_; }
 

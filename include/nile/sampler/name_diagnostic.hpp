@@ -51,7 +51,8 @@ constexpr subspace_name nth_subspace_name(const spec::spec_ast& ast, std::size_t
         }
         char digits[20]{};
         std::size_t count = 0;
-        for (std::uint64_t d = element_dimension(b, n); count == 0 || d != 0; d /= 10) digits[count++] = static_cast<char>('0' + d % 10);
+        for (std::uint64_t d = element_dimension(b, n); count == 0 || d != 0; d /= 10)
+            digits[count++] = static_cast<char>('0' + d % 10);
         out.text[out.size++] = 'd';
         while (count > 0) out.text[out.size++] = digits[--count];
         return out;

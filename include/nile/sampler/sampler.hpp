@@ -80,7 +80,7 @@ public:
     typed_sampler(image img, std::uint64_t seed) : typed_sampler(img, seed, samples_per_pixel{defaults.spp}) {}
     typed_sampler(image img, std::uint64_t seed, samples_per_pixel spp)
         : sampler_front<typed_sampler>{sampler_core{ast, sequence_of<defaults.sequence>::tables(), img, seed, spp.value,
-                                                  detail::sampler_rules<Binds...>{}}} {
+                                                    detail::sampler_rules<Binds...>{}}} {
         for (std::size_t b = 0; b < ast.binding_count; ++b)
             for (std::size_t i = 0; i < facts[b].count; ++i)
                 seeds_[seed_offsets[b] + i] = this->core().seeds(facts[b].dimension(i));
@@ -111,7 +111,8 @@ private:
         values v = this->core().template pixel<cached_dimensions>(key, cached_dimensions);
         [&]<std::size_t... Binding>(std::index_sequence<Binding...>) {
             (share<static_cast<int>(Binding)>(v), ...);
-        }(std::make_index_sequence<facts.size()>{});
+        }
+        (std::make_index_sequence<facts.size()>{});
         return v;
     }
 
@@ -133,8 +134,8 @@ private:
     template <int Binding, class Value>
     void fill(std::size_t i, const values& v, std::span<const sample_position> at, Value* out) const {
         constexpr binding_facts f = facts[Binding];
-        this->core().template fill<f.pair>(element_of<Binding>(),
-                                           f.dimension(i), seeds_[seed_offsets[Binding] + i], v, at, out);
+        this->core().template fill<f.pair>(element_of<Binding>(), f.dimension(i), seeds_[seed_offsets[Binding] + i], v,
+                                           at, out);
     }
 
     /// Binding `binding` chosen at run time (a get by entry or by a run-time name).
@@ -144,7 +145,8 @@ private:
             (void)((binding == static_cast<int>(Binding) &&
                     (out = evaluate<static_cast<int>(Binding)>(i, v, at), true)) ||
                    ...);
-        }(std::make_index_sequence<ast.binding_count>{});
+        }
+        (std::make_index_sequence<ast.binding_count>{});
         return out;
     }
 
@@ -174,9 +176,10 @@ template <fixed_string Spec, class... Binds>
 struct checked_sampler : spec::checked_spec<Spec, sampler_rules<Binds...>> {
     static_assert(elements_have_static_order<spec::checked_spec<Spec, sampler_rules<Binds...>>::ast, Binds...>(
         std::make_index_sequence<spec::checked_spec<Spec, sampler_rules<Binds...>>::ast.binding_count>{}));
-    static_assert(requires { sequence_of<settings_of(checked_sampler::ast).sequence>::tables(); },
-                  "nile: a spec with `sequence sobol` needs #include <nile/sequence/sobol.hpp>: the Sobol' "
-                  "table is left out of <nile/nile.hpp> for the specs that do not use it");
+    static_assert(
+        requires { sequence_of<settings_of(checked_sampler::ast).sequence>::tables(); },
+        "nile: a spec with `sequence sobol` needs #include <nile/sequence/sobol.hpp>: the Sobol' "
+        "table is left out of <nile/nile.hpp> for the specs that do not use it");
     using type = typed_sampler<typename spec_text_of<Spec>::type, Binds...>;
 };
 

@@ -107,7 +107,8 @@ private:
 /// An element's shared part as a pixel handle keeps it, and back.
 template <class Part>
 NILE_HOST_DEVICE std::uint64_t pack_shared(const Part& part) noexcept {
-    static_assert(fits_pixel_word<Part>, "nile: an element's shared_part must be trivially copyable and at most 8 bytes");
+    static_assert(fits_pixel_word<Part>,
+                  "nile: an element's shared_part must be trivially copyable and at most 8 bytes");
     std::uint64_t word = 0;
     std::memcpy(&word, &part, sizeof part);
     return word;
@@ -138,7 +139,9 @@ public:
     sampler_core(const spec::spec_ast& ast, const sequence_tables& sequence, image img, std::uint64_t seed,
                  std::uint64_t spp, Rules = {})
         : zindex_{img, rechecked_spp<Rules>(ast, spp), seed, settings_of(ast).pixels},
-          seed_key_{seed_key(seed)}, film_seed_{film_seed(seed)}, sequence_{sequence} {}
+          seed_key_{seed_key(seed)},
+          film_seed_{film_seed(seed)},
+          sequence_{sequence} {}
 
     NILE_HOST_DEVICE const zindex& indexer() const noexcept { return zindex_; }
     NILE_HOST_DEVICE std::uint64_t seed() const noexcept { return zindex_.seed(); }
@@ -181,8 +184,8 @@ public:
     /// below `count`, the ones p keeps, element i from seeds[i], the binding's seeds. Pairs, and
     /// elements that are not pixel_sharing, keep nothing.
     template <class Element, std::size_t Capacity>
-    NILE_HOST_DEVICE void share(const Element& element, const binding_facts& f, const element_seeds* seeds, std::size_t count,
-               pixel_values<Capacity>& p) const {
+    NILE_HOST_DEVICE void share(const Element& element, const binding_facts& f, const element_seeds* seeds,
+                                std::size_t count, pixel_values<Capacity>& p) const {
         if constexpr (pixel_sharing<Element>) {
             if (f.pair) return;
             for (std::size_t i = 0; i < f.count && f.dimension(i) < count; ++i) {
@@ -202,8 +205,8 @@ public:
     /// The element at SZ dimension d (the first of a pair, Pair), whose seeds are `seeds`, for
     /// the sample at `at` of the pixel with values p.
     template <bool Pair, class Element, std::size_t Capacity>
-    NILE_HOST_DEVICE auto evaluate(const Element& element, std::uint64_t d, const element_seeds& seeds, const pixel_values<Capacity>& p,
-                  const sample_position& at) const {
+    NILE_HOST_DEVICE auto evaluate(const Element& element, std::uint64_t d, const element_seeds& seeds,
+                                   const pixel_values<Capacity>& p, const sample_position& at) const {
         const element_context c = context(seeds);
         return element_value<Pair>(element, inputs_of<Pair>(element, d, c, p, at), c);
     }
@@ -236,11 +239,14 @@ public:
     /// The element's sample from its inputs (to_value'd): the part of evaluate that is arithmetic
     /// alone, so fill runs it in a wide loop.
     template <bool Pair, class Element>
-    NILE_HOST_DEVICE static auto element_value(const Element& element, const element_inputs& in, const element_context& c) noexcept {
-        if constexpr (Pair) return to_value(element.sample(in.v, in.w, c));
+    NILE_HOST_DEVICE static auto element_value(const Element& element, const element_inputs& in,
+                                               const element_context& c) noexcept {
+        if constexpr (Pair)
+            return to_value(element.sample(in.v, in.w, c));
         else if constexpr (pixel_sharing<Element>)
             return to_value(element.sample(in.v, c, unpack_shared<typename Element::shared_part>(in.shared)));
-        else return to_value(element.sample(in.v, c));
+        else
+            return to_value(element.sample(in.v, c));
     }
 
     /// The film positions of the samples at `at` (at most batch_capacity) into out, as film gives
@@ -255,11 +261,13 @@ public:
 
 private:
     template <bool Pair, class Element, std::size_t Capacity>
-    [[gnu::always_inline]] NILE_HOST_DEVICE element_inputs inputs_of(const Element& element, std::uint64_t d, const element_context& c,
-                                                    const pixel_values<Capacity>& p,
-                                                    const sample_position& at) const noexcept {
+    [[gnu::always_inline]] NILE_HOST_DEVICE element_inputs inputs_of(const Element& element, std::uint64_t d,
+                                                                     const element_context& c,
+                                                                     const pixel_values<Capacity>& p,
+                                                                     const sample_position& at) const noexcept {
         element_inputs in{sequence_value(p, at, d), 0, 0};
-        if constexpr (Pair) in.w = sequence_value(p, at, d + 1);
+        if constexpr (Pair)
+            in.w = sequence_value(p, at, d + 1);
         else if constexpr (pixel_sharing<Element>)
             in.shared = kept_in_pixel<Capacity>(at, d) ? p.shared(d) : pack_shared(element.shared(in.v, c));
         return in;
@@ -291,17 +299,17 @@ private:
     static std::uint64_t rechecked_spp(const spec::spec_ast& ast, std::uint64_t spp) {
         (void)checked_log2_spp(spp);
         if (const spec::error e = spp_override_error<Rules>(ast, spp))
-            throw std::invalid_argument("nile: spp " + std::to_string(spp) + " does not fit this spec: " +
-                                        std::string{e.message()} + " (line " +
-                                        std::to_string(e.at.line) + ", column " +
-                                        std::to_string(e.at.column) + ")");
+            throw std::invalid_argument("nile: spp " + std::to_string(spp) +
+                                        " does not fit this spec: " + std::string{e.message()} + " (line " +
+                                        std::to_string(e.at.line) + ", column " + std::to_string(e.at.column) + ")");
         return spp;
     }
 
     // Inlined by force: g++ 12 calls them from the dynamic sampler's evaluators otherwise, about
     // 115 more instructions per Fig. 1 composite sample (callgrind).
     // On a GPU the sequence is SZ (the typed sampler asserts it) and sequence_ is host memory.
-    [[gnu::always_inline]] NILE_HOST_DEVICE std::uint32_t sequence_value(std::uint64_t n, std::uint64_t dim) const noexcept {
+    [[gnu::always_inline]] NILE_HOST_DEVICE std::uint32_t sequence_value(std::uint64_t n,
+                                                                         std::uint64_t dim) const noexcept {
 #if defined(__CUDA_ARCH__)
         return sz_sample_by_columns(n, static_cast<std::size_t>(dim));
 #else
@@ -312,8 +320,8 @@ private:
     }
 
     template <std::size_t Capacity>
-    [[gnu::always_inline]] NILE_HOST_DEVICE std::uint32_t sequence_value(const pixel_values<Capacity>& p, const sample_position& at,
-                                                        std::uint64_t d) const noexcept {
+    [[gnu::always_inline]] NILE_HOST_DEVICE std::uint32_t
+    sequence_value(const pixel_values<Capacity>& p, const sample_position& at, std::uint64_t d) const noexcept {
         if (kept_in_pixel<Capacity>(at, d)) return p.high(d) ^ sequence_value(at.below, d);
         return sequence_value(at.n, d);
     }

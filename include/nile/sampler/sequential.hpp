@@ -72,8 +72,10 @@ private:
     enum class domain : std::uint8_t { one_d, two_d, other };
 
     static const spec::spec_ast& ast_of(const Sampler& sampler) noexcept {
-        if constexpr (Sampler::typed) return Sampler::ast;
-        else return sampler.ast();
+        if constexpr (Sampler::typed)
+            return Sampler::ast;
+        else
+            return sampler.ast();
     }
 
     /// [0,1) for 1D catalogue elements, [0,1)² for square 2D ones; anything else (a pair, disc,

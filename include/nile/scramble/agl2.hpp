@@ -31,7 +31,9 @@ constexpr std::uint32_t agl2_apply(std::uint32_t choice, std::uint32_t digit) no
 }
 
 /// Picks one of the 24 maps from 32 hash bits. The modulo bias is below 2^-27 per map.
-constexpr std::uint32_t agl2_choice(std::uint32_t hash) noexcept { return hash % 24u; }
+constexpr std::uint32_t agl2_choice(std::uint32_t hash) noexcept {
+    return hash % 24u;
+}
 
 /// Picks one of the 16 maps that send the halves {0, 1} and {2, 3} of a digit (the split at an
 /// odd binary level, along x) to the halves along x or along y, never to the diagonal pairs

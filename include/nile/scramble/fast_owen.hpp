@@ -15,7 +15,9 @@ namespace nile {
 // Owen scramble in the reversed domain. fast_owen4.hpp inserts its digit coupling between them.
 
 /// Seed-independent mixing before the seed is applied.
-constexpr std::uint32_t lk_premix(std::uint32_t x) noexcept { return x ^ (x * 0x3d20adeau); }
+constexpr std::uint32_t lk_premix(std::uint32_t x) noexcept {
+    return x ^ (x * 0x3d20adeau);
+}
 
 /// The seeded stage: an addition (the digital shift part) and an odd multiplier from the seed's
 /// high half.

@@ -51,9 +51,7 @@ struct owen4_scrambler {
     std::uint64_t seed;
     agl2_maps maps = agl2_maps::all;
 
-    constexpr std::uint32_t operator()(std::uint32_t v) const noexcept {
-        return owen4_scramble(v, seed, 16, maps);
-    }
+    constexpr std::uint32_t operator()(std::uint32_t v) const noexcept { return owen4_scramble(v, seed, 16, maps); }
 };
 
 } // namespace nile

@@ -27,11 +27,15 @@ constexpr std::uint64_t prefix_node_key(std::uint32_t v, int bits) noexcept {
 /// The per-value part of a node hash, computed once per scrambled value. The seed is mixed before
 /// it meets the keys: with `seed ^ key` alone, seeds that differ in low bits would give the same
 /// node hashes on swapped nodes, i.e. related scrambles.
-constexpr std::uint64_t prefix_seed_key(std::uint64_t seed) noexcept { return mix64(seed); }
+constexpr std::uint64_t prefix_seed_key(std::uint64_t seed) noexcept {
+    return mix64(seed);
+}
 
 /// 64 uniform bits for the node with key `node` (node_key) under `seed_key`. Bijective in the key
 /// for a fixed seed, so distinct nodes never get the same hash.
-constexpr std::uint64_t node_hash(std::uint64_t seed_key, std::uint64_t node) noexcept { return mix64(seed_key ^ node); }
+constexpr std::uint64_t node_hash(std::uint64_t seed_key, std::uint64_t node) noexcept {
+    return mix64(seed_key ^ node);
+}
 
 /// node_hash of the depth-`bits` node that holds v.
 constexpr std::uint64_t prefix_node_hash(std::uint64_t seed_key, std::uint32_t v, int bits) noexcept {

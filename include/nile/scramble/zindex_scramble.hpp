@@ -21,7 +21,8 @@ public:
     /// The scramble of B = pass_bits-bit codes whose lowest log2_spp bits are the sample's;
     /// `identity` leaves every digit in place (plain Morton order).
     constexpr zindex_scramble(int log2_spp, int pass_bits, bool identity) noexcept
-        : log2_spp_{static_cast<std::uint8_t>(log2_spp)}, pass_bits_{static_cast<std::uint8_t>(pass_bits)},
+        : log2_spp_{static_cast<std::uint8_t>(log2_spp)},
+          pass_bits_{static_cast<std::uint8_t>(pass_bits)},
           identity_{identity} {}
 
     /// The digits of z in bits [from_bit, to_bit) scrambled under `key`, in place (other bits 0);

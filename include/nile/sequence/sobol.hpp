@@ -38,7 +38,7 @@ inline gf2_matrix64 build_matrix(int dim) noexcept {
         m.fill(1);
     } else {
         const auto n = static_cast<std::size_t>(dim - 1);
-        const unsigned poly = joe_kuo::polynomial(n);  // bit i = coefficient of x^i
+        const unsigned poly = joe_kuo::polynomial(n); // bit i = coefficient of x^i
         const int s = log2_floor(poly);
         for (int k = 0; k < 64; ++k) {
             const auto uk = static_cast<std::size_t>(k);
@@ -66,7 +66,7 @@ struct matrix_table {
 };
 
 inline const matrix_table& matrices() noexcept {
-    static const matrix_table table;  // in static storage, built in place
+    static const matrix_table table; // in static storage, built in place
     return table;
 }
 
@@ -78,7 +78,7 @@ inline constexpr std::size_t tabled_dimensions = 256;
 
 inline const gf2_byte_tables<tabled_dimensions>& tables() noexcept {
     static const gf2_byte_tables<tabled_dimensions> table{
-        [](std::size_t d) -> const gf2_matrix64& { return matrices().dims[d]; }};  // built in place
+        [](std::size_t d) -> const gf2_matrix64& { return matrices().dims[d]; }}; // built in place
     return table;
 }
 
@@ -87,7 +87,9 @@ inline const gf2_byte_tables<tabled_dimensions>& tables() noexcept {
 /// The byte tables of Sobol' dimensions [0, sobol_tabled_dimensions), the ones sobol_sample
 /// evaluates by table, for callers that look them up once per sampler (sampler_core).
 inline constexpr std::size_t sobol_tabled_dimensions = sobol_detail::tabled_dimensions;
-inline const gf2_byte_tables<sobol_tabled_dimensions>& sobol_byte_tables() noexcept { return sobol_detail::tables(); }
+inline const gf2_byte_tables<sobol_tabled_dimensions>& sobol_byte_tables() noexcept {
+    return sobol_detail::tables();
+}
 
 /// Generator matrix of Sobol' dimension `dim` (32 rows, 64 index columns).
 inline const gf2_matrix64& sobol_matrix(int dim) {

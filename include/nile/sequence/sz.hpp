@@ -40,7 +40,7 @@ inline const matrix_table& matrices() noexcept {
 // for all 256 dimensions, built at first use (about 5 ms; a sampler's construction is one).
 inline const gf2_byte_tables<sz_dimensions>& tables() noexcept {
     static const gf2_byte_tables<sz_dimensions> table{
-        [](std::size_t d) -> const gf2_matrix64& { return matrices().dims[d]; }};  // built in place
+        [](std::size_t d) -> const gf2_matrix64& { return matrices().dims[d]; }}; // built in place
     return table;
 }
 
@@ -48,7 +48,9 @@ inline const gf2_byte_tables<sz_dimensions>& tables() noexcept {
 
 /// The byte tables sz_sample evaluates with, for callers that look them up once per sampler
 /// rather than on every value (sampler_core).
-inline const gf2_byte_tables<sz_dimensions>& sz_byte_tables() noexcept { return sz_detail::tables(); }
+inline const gf2_byte_tables<sz_dimensions>& sz_byte_tables() noexcept {
+    return sz_detail::tables();
+}
 
 /// Generator matrix of SZ dimension `dim` (32 rows, 64 index columns). Dimensions 0–3 are the
 /// paper's; 4–255 are nile's construction with the same properties (see sz_matrices.hpp).

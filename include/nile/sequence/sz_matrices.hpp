@@ -35,7 +35,9 @@ namespace sz_detail {
 // row (resp. index bit) k within its block of 2^L rows (bits), as in the 4D construction.
 // c_1 = 1 and c_L = c_{L-1}·b_{L-1}: c_2 = α = 2, c_3 = αβ = 8. Each has absolute trace 1, which
 // makes x² + x + c_L irreducible over F_{L-1}.
-constexpr std::uint32_t field_c(int level) noexcept { return level == 1 ? 1u : level == 2 ? 2u : 8u; }
+constexpr std::uint32_t field_c(int level) noexcept {
+    return level == 1 ? 1u : level == 2 ? 2u : 8u;
+}
 
 constexpr std::uint32_t field_mul(int level, std::uint32_t x, std::uint32_t y) noexcept {
     if (level == 0) return x & y & 1u;
@@ -52,13 +54,14 @@ constexpr std::uint32_t field_mul(int level, std::uint32_t x, std::uint32_t y) n
 /// A 64×64 binary matrix as column words, bit 63 = row 0 (the 64-digit analogue of gf2_matrix).
 using square64 = std::array<std::uint64_t, 64>;
 
-constexpr std::uint64_t row_bit(int row) noexcept { return std::uint64_t{1} << (63 - row); }
+constexpr std::uint64_t row_bit(int row) noexcept {
+    return std::uint64_t{1} << (63 - row);
+}
 
 constexpr square64 multiply(const square64& a, const square64& b) noexcept {
     square64 r{};
     for (std::size_t j = 0; j < 64; ++j)
-        for (int k = 0; k < 64; ++k)
-            r[j] ^= a[static_cast<std::size_t>(k)] & (0 - ((b[j] >> (63 - k)) & 1u));
+        for (int k = 0; k < 64; ++k) r[j] ^= a[static_cast<std::size_t>(k)] & (0 - ((b[j] >> (63 - k)) & 1u));
     return r;
 }
 
@@ -70,8 +73,7 @@ constexpr square64 pascal(int level, std::uint32_t tau) noexcept {
     std::array<std::uint32_t, 64> image{};
     std::uint32_t power = 1;
     for (int e = 0; e < blocks; ++e) {
-        for (int c = 0; c < size; ++c)
-            image[static_cast<std::size_t>(size * e + c)] = field_mul(level, power, 1u << c);
+        for (int c = 0; c < size; ++c) image[static_cast<std::size_t>(size * e + c)] = field_mul(level, power, 1u << c);
         power = field_mul(level, power, tau);
     }
     square64 m{};
@@ -93,7 +95,7 @@ constexpr square64 pascal(int level, std::uint32_t tau) noexcept {
 constexpr square64 sz4(int r) noexcept {
     square64 m = pascal(1, static_cast<std::uint32_t>(r));
     if (r == 1 || r == 2)
-        for (auto& w : m) w ^= (w << 1) & 0xaaaaaaaaaaaaaaaaull;  // row 2i += row 2i+1
+        for (auto& w : m) w ^= (w << 1) & 0xaaaaaaaaaaaaaaaaull; // row 2i += row 2i+1
     return m;
 }
 
@@ -103,7 +105,7 @@ constexpr square64 sz4(int r) noexcept {
 /// built once): about 1 ms at run time.
 constexpr void sz_build_matrices(std::array<gf2_matrix64, sz_dimensions>& out) noexcept {
     using namespace sz_detail;
-    std::array<square64, 16> band{};  // the 16D set, 64 rows
+    std::array<square64, 16> band{}; // the 16D set, 64 rows
     for (int q1 = 0; q1 < 4; ++q1) {
         const square64 right = pascal(2, static_cast<std::uint32_t>(q1) << 2);
         for (int r = 0; r < 4; ++r) band[static_cast<std::size_t>(4 * q1 + r)] = multiply(sz4(r), right);

@@ -34,30 +34,25 @@ public:
     [[nodiscard]] constexpr error overflow() const noexcept { return overflow_; }
 
     constexpr void sampler(lexeme n) noexcept {
-        if (store(ast_.sampler, n))
-            ast_.sampler_at = n.at;
+        if (store(ast_.sampler, n)) ast_.sampler_at = n.at;
     }
 
     constexpr void add_setting(lexeme key, literal v) noexcept {
-        if (full(ast_.setting_count, capacity::settings, key.at))
-            return;
+        if (full(ast_.setting_count, capacity::settings, key.at)) return;
         setting s;
         s.at = key.at;
-        if (!store(s.key, key) || !make_value(s.val, v))
-            return;
+        if (!store(s.key, key) || !make_value(s.val, v)) return;
         ast_.settings[ast_.setting_count++] = s;
     }
 
     /// Starts a binding at its first token; `second` is ignored for `dim`.
     constexpr void begin_binding(target_kind target, location at, lexeme first, lexeme second) noexcept {
-        if (full(ast_.binding_count, capacity::bindings, at))
-            return;
+        if (full(ast_.binding_count, capacity::bindings, at)) return;
         binding b;
         b.target = target;
         b.at = at;
         b.first = make_number(first);
-        if (target != target_kind::dim)
-            b.second = make_number(second);
+        if (target != target_kind::dim) b.second = make_number(second);
         current_binding_ = ast_.binding_count;
         ast_.bindings[ast_.binding_count++] = b;
     }
@@ -68,22 +63,18 @@ public:
     /// or an earlier capacity error, which comes first in the text).
     [[nodiscard]] constexpr bool open_element(lexeme kind, lexeme role) noexcept {
         if (depth_ == capacity::nesting) {
-            if (!overflow_)
-                overflow_ = {errc::capacity_exceeded, kind.at};
+            if (!overflow_) overflow_ = {errc::capacity_exceeded, kind.at};
             return false;
         }
         const std::size_t level = depth_++;
-        if (full(ast_.element_count, capacity::elements, kind.at))
-            return true;
+        if (full(ast_.element_count, capacity::elements, kind.at)) return true;
         element e;
         e.at = kind.at;
-        if (!store(e.kind, kind))
-            return true;
+        if (!store(e.kind, kind)) return true;
         if (level > 0) {
             e.parent = stack_[level - 1];
             e.role_at = role.at;
-            if (!store(e.role, role))
-                return true;
+            if (!store(e.role, role)) return true;
         } else {
             ast_.bindings[current_binding_].root = ast_.element_count;
         }
@@ -96,19 +87,16 @@ public:
     constexpr void close_element() noexcept { --depth_; }
 
     constexpr void add_param(lexeme key, literal v) noexcept {
-        if (overflow_ || full(ast_.param_count, capacity::params, key.at))
-            return;
+        if (overflow_ || full(ast_.param_count, capacity::params, key.at)) return;
         param p;
         p.at = key.at;
-        if (!store(p.key, key) || !make_value(p.val, v))
-            return;
+        if (!store(p.key, key) || !make_value(p.val, v)) return;
         ast_.params[ast_.param_count++] = p;
         ++ast_.elements[stack_[depth_ - 1]].param_count;
     }
 
     constexpr void subspace(lexeme n) noexcept {
-        if (overflow_)
-            return;
+        if (overflow_) return;
         binding& b = ast_.bindings[current_binding_];
         if (store(b.subspace, n)) {
             b.named = true;
@@ -118,23 +106,19 @@ public:
 
 private:
     constexpr bool full(std::size_t count, std::size_t limit, location at) noexcept {
-        if (overflow_)
-            return true;
-        if (count < limit)
-            return false;
+        if (overflow_) return true;
+        if (count < limit) return false;
         overflow_ = {errc::capacity_exceeded, at};
         return true;
     }
 
     constexpr bool store(name& out, lexeme n) noexcept {
-        if (overflow_)
-            return false;
+        if (overflow_) return false;
         if (n.text.size() > capacity::name_length) {
             overflow_ = {errc::capacity_exceeded, n.at};
             return false;
         }
-        for (std::size_t i = 0; i < n.text.size(); ++i)
-            out.text[i] = n.text[i];
+        for (std::size_t i = 0; i < n.text.size(); ++i) out.text[i] = n.text[i];
         out.size = static_cast<std::uint8_t>(n.text.size());
         return true;
     }

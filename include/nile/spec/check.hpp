@@ -42,22 +42,16 @@ namespace detail {
 
 [[nodiscard]] constexpr bool value_fits(const parameter_info& p, const value& v) noexcept {
     if (p.type == value_type::choice) {
-        if (v.kind != value_kind::identifier)
-            return false;
+        if (v.kind != value_kind::identifier) return false;
         for (std::string_view c : p.choices)
-            if (!c.empty() && v.word.view() == c)
-                return true;
+            if (!c.empty() && v.word.view() == c) return true;
         return false;
     }
-    if (v.kind != value_kind::integer || v.integer.overflow)
-        return false;
+    if (v.kind != value_kind::integer || v.integer.overflow) return false;
     const std::uint64_t x = v.integer.value;
-    if (x < p.min || x > p.max)
-        return false;
-    if (p.type == value_type::power_of_two)
-        return std::has_single_bit(x);
-    if (p.type == value_type::power_of_four)
-        return std::has_single_bit(x) && std::countr_zero(x) % 2 == 0;
+    if (x < p.min || x > p.max) return false;
+    if (p.type == value_type::power_of_two) return std::has_single_bit(x);
+    if (p.type == value_type::power_of_four) return std::has_single_bit(x) && std::countr_zero(x) % 2 == 0;
     return true;
 }
 
@@ -75,39 +69,36 @@ namespace detail {
 /// The value a setting has in the spec, or null when it is not given.
 [[nodiscard]] constexpr const value* setting_value(const spec_ast& ast, std::string_view key) noexcept {
     for (std::size_t i = 0; i < ast.setting_count; ++i)
-        if (ast.settings[i].key.view() == key)
-            return &ast.settings[i].val;
+        if (ast.settings[i].key.view() == key) return &ast.settings[i].val;
     return nullptr;
 }
 
 [[nodiscard]] constexpr const parameter_info* find_param(const element_info& e, std::string_view key) noexcept {
     for (std::size_t i = 0; i < e.param_count; ++i)
-        if (e.params[i].name == key)
-            return &e.params[i];
+        if (e.params[i].name == key) return &e.params[i];
     return nullptr;
 }
 
 /// The value the spec gives parameter `key` of element node `index`, or null when it gives none.
 [[nodiscard]] constexpr const value* given_parameter(const spec_ast& ast, std::size_t index,
-                                                    std::string_view key) noexcept {
+                                                     std::string_view key) noexcept {
     const element& node = ast.elements[index];
     for (std::size_t i = node.first_param; i < node.first_param + node.param_count; ++i)
-        if (ast.params[i].key.view() == key)
-            return &ast.params[i].val;
+        if (ast.params[i].key.view() == key) return &ast.params[i].val;
     return nullptr;
 }
 
 /// Integer parameter p of element node `index`: the spec's value, else p's default (0 where the
 /// default follows spp, which the elements read as "the design spp").
 [[nodiscard]] constexpr std::uint64_t integer_parameter(const spec_ast& ast, std::size_t index,
-                                                      const parameter_info& p) noexcept {
+                                                        const parameter_info& p) noexcept {
     if (const value* v = given_parameter(ast, index, p.name)) return v->integer.value;
     return p.fallback;
 }
 
 /// Choice parameter p of element node `index`: the spec's identifier, else p's default choice.
 [[nodiscard]] constexpr std::string_view choice_parameter(const spec_ast& ast, std::size_t index,
-                                                         const parameter_info& p) noexcept {
+                                                          const parameter_info& p) noexcept {
     if (const value* v = given_parameter(ast, index, p.name)) return v->word.view();
     return p.choices[p.fallback];
 }
@@ -158,39 +149,30 @@ template <class Rules>
 /// Checks element `index` and its providers: names, parameters, roles. `host` is the element it
 /// provides for, or null for a binding's own element.
 template <class Rules>
-[[nodiscard]] constexpr error check_element(const spec_ast& ast, std::size_t index,
-                                            const element_info* host) noexcept {
+[[nodiscard]] constexpr error check_element(const spec_ast& ast, std::size_t index, const element_info* host) noexcept {
     const element& node = ast.elements[index];
     const element_info* info = find_element<Rules>(node.kind.view());
-    if (!info)
-        return {errc::unknown_element, node.at};
+    if (!info) return {errc::unknown_element, node.at};
     if (host && (!info->static_order || info->base != host->base || !info->square))
         return {errc::invalid_provider, node.at};
     for (std::size_t i = node.first_param; i < node.first_param + node.param_count; ++i) {
         const param& p = ast.params[i];
         const parameter_info* pi = find_param(*info, p.key.view());
-        if (!pi)
-            return {errc::unknown_parameter, p.at};
+        if (!pi) return {errc::unknown_parameter, p.at};
         for (std::size_t k = node.first_param; k < i; ++k)
-            if (ast.params[k].key == p.key)
-                return {errc::duplicate_parameter, p.at};
-        if (!value_fits(*pi, p.val))
-            return bad_value_of(*pi, p.val.at);
+            if (ast.params[k].key == p.key) return {errc::duplicate_parameter, p.at};
+        if (!value_fits(*pi, p.val)) return bad_value_of(*pi, p.val.at);
     }
     for (std::size_t j = index + 1; j < ast.element_count; ++j) {
         const element& child = ast.elements[j];
-        if (child.parent != index)
-            continue;
+        if (child.parent != index) continue;
         const auto r = find_role(child.role.view());
-        if (!r)
-            return {errc::unknown_role, child.role_at};
-        if (!info->accepts(*r))
-            return {errc::role_not_accepted, child.role_at};
+        if (!r) return {errc::unknown_role, child.role_at};
+        if (!info->accepts(*r)) return {errc::role_not_accepted, child.role_at};
         for (std::size_t k = index + 1; k < j; ++k)
             if (ast.elements[k].parent == index && ast.elements[k].role == child.role)
                 return {errc::duplicate_role, child.role_at};
-        if (const error e = check_element<Rules>(ast, j, info))
-            return e;
+        if (const error e = check_element<Rules>(ast, j, info)) return e;
     }
     return {};
 }
@@ -213,38 +195,29 @@ template <class Rules>
 
 /// Whether `name` is a default subspace name that unnamed binding b also produces.
 [[nodiscard]] constexpr bool is_default_name_of(std::string_view n, const binding& b) noexcept {
-    if (n.size() < 2 || n[0] != 'd' || (n[1] == '0' && n.size() > 2))
-        return false;
+    if (n.size() < 2 || n[0] != 'd' || (n[1] == '0' && n.size() > 2)) return false;
     for (char c : n.substr(1))
-        if (!is_digit(c))
-            return false;
+        if (!is_digit(c)) return false;
     const integer_value d = to_integer(n.substr(1));
     return !d.overflow && names_dimension(b, d.value);
 }
 
 [[nodiscard]] constexpr bool same_subspace_name(const binding& a, const binding& b) noexcept {
-    if (a.named && b.named)
-        return a.subspace == b.subspace;
-    if (a.named)
-        return is_default_name_of(a.subspace.view(), b);
-    if (b.named)
-        return is_default_name_of(b.subspace.view(), a);
+    if (a.named && b.named) return a.subspace == b.subspace;
+    if (a.named) return is_default_name_of(a.subspace.view(), b);
+    if (b.named) return is_default_name_of(b.subspace.view(), a);
     return false; // two default names collide only on a dimension bound twice, reported before
 }
 
 [[nodiscard]] constexpr error check_target(const spec_ast& ast, std::size_t index, const check_context& ctx) noexcept {
     const binding& b = ast.bindings[index];
     const bool has_second = b.target != target_kind::dim;
-    if (b.first.overflow)
-        return {errc::bad_value, b.first.at, rule::dimension_must_fit_64_bits};
-    if (has_second && b.second.overflow)
-        return {errc::bad_value, b.second.at, rule::dimension_must_fit_64_bits};
+    if (b.first.overflow) return {errc::bad_value, b.first.at, rule::dimension_must_fit_64_bits};
+    if (has_second && b.second.overflow) return {errc::bad_value, b.second.at, rule::dimension_must_fit_64_bits};
     const std::uint64_t lo = b.first.value;
     const std::uint64_t hi = has_second ? b.second.value : lo;
-    if (hi < lo)
-        return {errc::bad_value, b.second.at, rule::last_dimension_must_not_be_below_the_first};
-    if (hi >= ctx.sequence->dimensions)
-        return {errc::dimension_out_of_range, b.at};
+    if (hi < lo) return {errc::bad_value, b.second.at, rule::last_dimension_must_not_be_below_the_first};
+    if (hi >= ctx.sequence->dimensions) return {errc::dimension_out_of_range, b.at};
     const bool any_pair = ctx.sequence->every_aligned_pair;
     if (b.target == target_kind::dims_pair && !(lo % 2 == 0 && hi == lo + 1 && (any_pair || lo == 0)))
         return {errc::unaligned_pair, b.at};
@@ -254,8 +227,7 @@ template <class Rules>
         const binding& o = ast.bindings[k];
         const std::uint64_t olo = o.first.value;
         const std::uint64_t ohi = o.target == target_kind::dim ? olo : o.second.value;
-        if (lo <= ohi && olo <= hi)
-            return {errc::dimension_bound_twice, b.at};
+        if (lo <= ohi && olo <= hi) return {errc::dimension_bound_twice, b.at};
     }
     return {};
 }
@@ -263,23 +235,18 @@ template <class Rules>
 template <class Rules>
 [[nodiscard]] constexpr error check_binding(const spec_ast& ast, std::size_t index, const check_context& ctx) noexcept {
     const binding& b = ast.bindings[index];
-    if (const error e = check_target(ast, index, ctx))
-        return e;
-    if (const error e = check_element<Rules>(ast, b.root, nullptr))
-        return e;
+    if (const error e = check_target(ast, index, ctx)) return e;
+    if (const error e = check_element<Rules>(ast, b.root, nullptr)) return e;
     const element_info& info = *find_element<Rules>(ast.elements[b.root].kind.view());
     const bool pair = is_pair_target(b.target);
     if ((pair && info.binding == binds::dim) || (!pair && info.binding == binds::pair))
         return {errc::binding_kind_mismatch, b.at};
-    if (b.named && b.subspace.view() == "film")
-        return {errc::reserved_subspace, b.subspace_at};
+    if (b.named && b.subspace.view() == "film") return {errc::reserved_subspace, b.subspace_at};
     for (std::size_t k = 0; k < index; ++k)
-        if (same_subspace_name(ast.bindings[k], b))
-            return {errc::duplicate_subspace, b.named ? b.subspace_at : b.at};
+        if (same_subspace_name(ast.bindings[k], b)) return {errc::duplicate_subspace, b.named ? b.subspace_at : b.at};
     const unsigned used = order_digits(info, ctx) + design_digits<Rules>(ast, b.root, info, ctx) +
                           provider_design_digits<Rules>(ast, b.root, ctx);
-    if (used > info.digits)
-        return {errc::bit_budget_exceeded, b.at};
+    if (used > info.digits) return {errc::bit_budget_exceeded, b.at};
     return Rules::check(ast, index, ctx);
 }
 
@@ -290,26 +257,19 @@ template <class Rules>
 /// an invalid replacement is errc::bad_value at {0, 0}.
 template <class Rules>
 [[nodiscard]] constexpr error check(const spec_ast& ast, std::uint64_t spp = 0) noexcept {
-    if (is_cpp_keyword(ast.sampler.view()))
-        return {errc::keyword_sampler_name, ast.sampler_at};
-    if (is_reserved_cpp_name(ast.sampler.view()))
-        return {errc::reserved_sampler_name, ast.sampler_at};
+    if (is_cpp_keyword(ast.sampler.view())) return {errc::keyword_sampler_name, ast.sampler_at};
+    if (is_reserved_cpp_name(ast.sampler.view())) return {errc::reserved_sampler_name, ast.sampler_at};
     for (std::size_t i = 0; i < ast.setting_count; ++i) {
         const setting& s = ast.settings[i];
         const parameter_info* info = find_by_name(settings, s.key.view());
-        if (!info)
-            return {errc::unknown_setting, s.at};
+        if (!info) return {errc::unknown_setting, s.at};
         for (std::size_t k = 0; k < i; ++k)
-            if (ast.settings[k].key == s.key)
-                return {errc::duplicate_setting, s.at};
-        if (!detail::value_fits(*info, s.val))
-            return detail::bad_value_of(*info, s.val.at);
+            if (ast.settings[k].key == s.key) return {errc::duplicate_setting, s.at};
+        if (!detail::value_fits(*info, s.val)) return detail::bad_value_of(*info, s.val.at);
     }
     check_context ctx;
-    if (const value* v = detail::setting_value(ast, "sequence"))
-        ctx.sequence = find_by_name(sequences, v->word.view());
-    if (const value* v = detail::setting_value(ast, "spp"))
-        ctx.spp = v->integer.value;
+    if (const value* v = detail::setting_value(ast, "sequence")) ctx.sequence = find_by_name(sequences, v->word.view());
+    if (const value* v = detail::setting_value(ast, "spp")) ctx.spp = v->integer.value;
     if (spp != 0) {
         if (!detail::value_fits(*find_by_name(settings, "spp"), value{value_kind::integer, {spp, false, {}}, {}, {}}))
             return {errc::bad_value, {}};
@@ -317,8 +277,7 @@ template <class Rules>
     }
     ctx.m = static_cast<unsigned>(std::countr_zero(ctx.spp));
     for (std::size_t i = 0; i < ast.binding_count; ++i)
-        if (const error e = detail::check_binding<Rules>(ast, i, ctx))
-            return e;
+        if (const error e = detail::check_binding<Rules>(ast, i, ctx)) return e;
     return {};
 }
 

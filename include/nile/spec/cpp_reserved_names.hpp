@@ -18,21 +18,94 @@ inline constexpr std::string_view cpp_macro_names[] = {
     // The standard library's (<cassert>, <cerrno>, <cstddef>, <csetjmp>, <cstdarg>, <cstdio>,
     // <cstdlib>, <climits>, <cstdint>, <cfloat>, <cmath>, <csignal>, <ctime>, <cwchar>), less those
     // the prefixes below cover.
-    "assert", "errno", "NULL", "offsetof", "setjmp", "va_arg", "va_copy", "va_end", "va_start",
-    "BUFSIZ", "FILENAME_MAX", "FOPEN_MAX", "L_tmpnam", "SEEK_CUR", "SEEK_END", "SEEK_SET", "TMP_MAX",
-    "stdin", "stdout", "stderr", "MB_CUR_MAX", "RAND_MAX", "CHAR_BIT", "CHAR_MAX", "CHAR_MIN",
-    "SCHAR_MAX", "SCHAR_MIN", "UCHAR_MAX", "SHRT_MAX", "SHRT_MIN", "USHRT_MAX", "LONG_MAX",
-    "LONG_MIN", "ULONG_MAX", "LLONG_MAX", "LLONG_MIN", "ULLONG_MAX", "MB_LEN_MAX", "PTRDIFF_MAX",
-    "PTRDIFF_MIN", "SIZE_MAX", "WCHAR_MAX", "WCHAR_MIN", "WINT_MAX", "WINT_MIN", "WEOF",
-    "DECIMAL_DIG", "HUGE_VAL", "HUGE_VALF", "HUGE_VALL", "INFINITY", "NAN", "MATH_ERRNO",
-    "MATH_ERREXCEPT", "math_errhandling", "CLOCKS_PER_SEC",
+    "assert",
+    "errno",
+    "NULL",
+    "offsetof",
+    "setjmp",
+    "va_arg",
+    "va_copy",
+    "va_end",
+    "va_start",
+    "BUFSIZ",
+    "FILENAME_MAX",
+    "FOPEN_MAX",
+    "L_tmpnam",
+    "SEEK_CUR",
+    "SEEK_END",
+    "SEEK_SET",
+    "TMP_MAX",
+    "stdin",
+    "stdout",
+    "stderr",
+    "MB_CUR_MAX",
+    "RAND_MAX",
+    "CHAR_BIT",
+    "CHAR_MAX",
+    "CHAR_MIN",
+    "SCHAR_MAX",
+    "SCHAR_MIN",
+    "UCHAR_MAX",
+    "SHRT_MAX",
+    "SHRT_MIN",
+    "USHRT_MAX",
+    "LONG_MAX",
+    "LONG_MIN",
+    "ULONG_MAX",
+    "LLONG_MAX",
+    "LLONG_MIN",
+    "ULLONG_MAX",
+    "MB_LEN_MAX",
+    "PTRDIFF_MAX",
+    "PTRDIFF_MIN",
+    "SIZE_MAX",
+    "WCHAR_MAX",
+    "WCHAR_MIN",
+    "WINT_MAX",
+    "WINT_MIN",
+    "WEOF",
+    "DECIMAL_DIG",
+    "HUGE_VAL",
+    "HUGE_VALF",
+    "HUGE_VALL",
+    "INFINITY",
+    "NAN",
+    "MATH_ERRNO",
+    "MATH_ERREXCEPT",
+    "math_errhandling",
+    "CLOCKS_PER_SEC",
     // Predefined by gcc and clang in GNU modes (-std=gnu++20, CMake's default) on some target.
-    "linux", "unix", "i386", "sun", "sparc", "mips",
+    "linux",
+    "unix",
+    "i386",
+    "sun",
+    "sparc",
+    "mips",
     // glibc's lower-case macros, which <nile/nile.hpp> includes through the standard headers.
-    "alloca", "assert_perror", "sigmask", "sigsetjmp", "strdupa", "strndupa", "issubnormal",
-    "be16toh", "be32toh", "be64toh", "le16toh", "le32toh", "le64toh", "htobe16", "htobe32",
-    "htobe64", "htole16", "htole32", "htole64", "sa_handler", "sa_sigaction", "sched_priority",
-    "sigev_notify_attributes", "sigev_notify_function",
+    "alloca",
+    "assert_perror",
+    "sigmask",
+    "sigsetjmp",
+    "strdupa",
+    "strndupa",
+    "issubnormal",
+    "be16toh",
+    "be32toh",
+    "be64toh",
+    "le16toh",
+    "le32toh",
+    "le64toh",
+    "htobe16",
+    "htobe32",
+    "htobe64",
+    "htole16",
+    "htole32",
+    "htole64",
+    "sa_handler",
+    "sa_sigaction",
+    "sched_priority",
+    "sigev_notify_attributes",
+    "sigev_notify_function",
 };
 
 /// Prefixes of macro families: those C17 7.31 reserves to the library (LC_, FE_, TIME_; SIG_ and
@@ -42,10 +115,18 @@ inline constexpr std::string_view cpp_macro_prefixes[] = {"LC_", "FE_", "TIME_",
 
 namespace detail {
 
-[[nodiscard]] constexpr bool is_upper(char c) noexcept { return c >= 'A' && c <= 'Z'; }
-[[nodiscard]] constexpr bool is_lower(char c) noexcept { return c >= 'a' && c <= 'z'; }
-[[nodiscard]] constexpr bool is_underscore(char c) noexcept { return c == '_'; }
-[[nodiscard]] constexpr bool is_x(char c) noexcept { return c == 'X'; }
+[[nodiscard]] constexpr bool is_upper(char c) noexcept {
+    return c >= 'A' && c <= 'Z';
+}
+[[nodiscard]] constexpr bool is_lower(char c) noexcept {
+    return c >= 'a' && c <= 'z';
+}
+[[nodiscard]] constexpr bool is_underscore(char c) noexcept {
+    return c == '_';
+}
+[[nodiscard]] constexpr bool is_x(char c) noexcept {
+    return c == 'X';
+}
 
 /// INT or UINT, then anything, then _MAX, _MIN, _WIDTH or _C (C17 7.31.10): <cstdint>'s limits
 /// and constant macros, INT_MAX and UINT64_C among them.

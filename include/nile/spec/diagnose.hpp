@@ -23,11 +23,11 @@ template <std::uint32_t Line, std::uint32_t Column>
 inline constexpr bool at_line_and_column = false;
 
 // One type per rule of errors.hpp and one per error code; instantiating one fails its assertion.
-#define NILE_SPEC_RULE_TYPE(code, name, text)                                                      \
-    template <std::uint32_t Line, std::uint32_t Column>                                            \
-    struct name##_at {                                                                             \
-        static_assert(at_line_and_column<Line, Column>, "NILE spec: " text);                       \
-        static constexpr bool reported = true;                                                     \
+#define NILE_SPEC_RULE_TYPE(code, name, text)                                                                          \
+    template <std::uint32_t Line, std::uint32_t Column>                                                                \
+    struct name##_at {                                                                                                 \
+        static_assert(at_line_and_column<Line, Column>, "NILE spec: " text);                                           \
+        static constexpr bool reported = true;                                                                         \
     };
 #define NILE_SPEC_ERROR_TYPE(name, text) NILE_SPEC_RULE_TYPE(name, name, text)
 NILE_SPEC_RULES(NILE_SPEC_RULE_TYPE)
@@ -45,10 +45,10 @@ template <errc Code, std::uint32_t Line, std::uint32_t Column>
 struct code_type {
     using type = no_error;
 };
-#define NILE_SPEC_CODE_TYPE(name, text)                                                            \
-    template <std::uint32_t Line, std::uint32_t Column>                                            \
-    struct code_type<errc::name, Line, Column> {                                                   \
-        using type = name##_at<Line, Column>;                                                      \
+#define NILE_SPEC_CODE_TYPE(name, text)                                                                                \
+    template <std::uint32_t Line, std::uint32_t Column>                                                                \
+    struct code_type<errc::name, Line, Column> {                                                                       \
+        using type = name##_at<Line, Column>;                                                                          \
     };
 NILE_SPEC_ERRORS(NILE_SPEC_CODE_TYPE)
 #undef NILE_SPEC_CODE_TYPE
@@ -58,10 +58,10 @@ NILE_SPEC_ERRORS(NILE_SPEC_CODE_TYPE)
 /// one error and the next line of the instantiation is the user's.
 template <rule Rule, errc Code, std::uint32_t Line, std::uint32_t Column>
 struct rule_type : code_type<Code, Line, Column> {};
-#define NILE_SPEC_RULE_TYPE_OF(code, name, text)                                                   \
-    template <errc Code, std::uint32_t Line, std::uint32_t Column>                                 \
-    struct rule_type<rule::name, Code, Line, Column> {                                             \
-        using type = name##_at<Line, Column>;                                                      \
+#define NILE_SPEC_RULE_TYPE_OF(code, name, text)                                                                       \
+    template <errc Code, std::uint32_t Line, std::uint32_t Column>                                                     \
+    struct rule_type<rule::name, Code, Line, Column> {                                                                 \
+        using type = name##_at<Line, Column>;                                                                          \
     };
 NILE_SPEC_RULES(NILE_SPEC_RULE_TYPE_OF)
 #undef NILE_SPEC_RULE_TYPE_OF

@@ -14,8 +14,7 @@ struct fixed_string {
     char data[N]{};
 
     constexpr fixed_string(const char (&text)[N]) noexcept {
-        for (std::size_t i = 0; i < N; ++i)
-            data[i] = text[i];
+        for (std::size_t i = 0; i < N; ++i) data[i] = text[i];
     }
 
     /// The text without the terminating NUL.

@@ -44,18 +44,15 @@ public:
         move_to(skip_blank(text_, pos_));
         const std::size_t start = pos_;
         const location at = at_;
-        if (start == text_.size())
-            return {token_kind::end, {text_.substr(start), at}};
+        if (start == text_.size()) return {token_kind::end, {text_.substr(start), at}};
         const char c = text_[start];
         token_kind kind = token_kind::invalid;
         std::size_t end = start + 1;
         if (is_ident_start(c)) {
-            while (end < text_.size() && is_ident_char(text_[end]))
-                ++end;
+            while (end < text_.size() && is_ident_char(text_[end])) ++end;
             kind = keyword_or_identifier(text_.substr(start, end - start));
         } else if (is_digit(c)) {
-            while (end < text_.size() && is_digit(text_[end]))
-                ++end;
+            while (end < text_.size() && is_digit(text_[end])) ++end;
             kind = token_kind::integer;
         } else if (c == '.' && start + 1 < text_.size() && text_[start + 1] == '.') {
             end = start + 2;
@@ -73,8 +70,7 @@ private:
                                         token_kind::kw_pairs, token_kind::kw_as};
         static_assert(std::size(kinds) == std::size(keywords));
         for (std::size_t i = 0; i < std::size(keywords); ++i)
-            if (word == keywords[i])
-                return kinds[i];
+            if (word == keywords[i]) return kinds[i];
         return token_kind::identifier;
     }
 
@@ -92,8 +88,7 @@ private:
     }
 
     constexpr void move_to(std::size_t pos) noexcept {
-        for (; pos_ < pos; ++pos_)
-            advance(at_, text_[pos_]);
+        for (; pos_ < pos; ++pos_) advance(at_, text_[pos_]);
     }
 
     std::string_view text_;

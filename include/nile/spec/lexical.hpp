@@ -12,11 +12,15 @@
 
 namespace nile::spec {
 
-[[nodiscard]] constexpr bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
+[[nodiscard]] constexpr bool is_digit(char c) noexcept {
+    return c >= '0' && c <= '9';
+}
 [[nodiscard]] constexpr bool is_ident_start(char c) noexcept {
     return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
 }
-[[nodiscard]] constexpr bool is_ident_char(char c) noexcept { return is_ident_start(c) || is_digit(c); }
+[[nodiscard]] constexpr bool is_ident_char(char c) noexcept {
+    return is_ident_start(c) || is_digit(c);
+}
 /// Whether a whole word is an identifier (letters, digits, _; not starting with a digit), as a
 /// spec writes names; for the names that reach nile by other ways (binds, scene files).
 [[nodiscard]] constexpr bool is_identifier(std::string_view word) noexcept {
@@ -38,8 +42,7 @@ inline constexpr std::string_view keywords[] = {"sampler", "dim", "dims", "pairs
 
 [[nodiscard]] constexpr bool is_keyword(std::string_view word) noexcept {
     for (std::string_view k : keywords)
-        if (word == k)
-            return true;
+        if (word == k) return true;
     return false;
 }
 
@@ -49,8 +52,7 @@ inline constexpr std::string_view keywords[] = {"sampler", "dim", "dims", "pairs
         if (is_space(text[pos])) {
             ++pos;
         } else if (text[pos] == '#') {
-            while (pos < text.size() && text[pos] != '\n')
-                ++pos;
+            while (pos < text.size() && text[pos] != '\n') ++pos;
         } else {
             break;
         }
@@ -73,8 +75,7 @@ inline constexpr location first_location{1, 1};
 /// The position of byte `offset` of `text` (offset == size gives the end position).
 [[nodiscard]] constexpr location locate(std::string_view text, std::size_t offset) noexcept {
     location at = first_location;
-    for (std::size_t i = 0; i < offset && i < text.size(); ++i)
-        advance(at, text[i]);
+    for (std::size_t i = 0; i < offset && i < text.size(); ++i) advance(at, text[i]);
     return at;
 }
 

@@ -17,8 +17,7 @@ namespace nile::spec {
 template <class Rules>
 [[nodiscard]] constexpr spec_ast parse(std::string_view text) noexcept {
     spec_ast ast = parse_syntax(text);
-    if (ast.ok())
-        ast.err = check<Rules>(ast);
+    if (ast.ok()) ast.err = check<Rules>(ast);
     return ast;
 }
 

@@ -16,15 +16,12 @@ namespace detail {
 
 class parser {
 public:
-    constexpr parser(std::string_view text, spec_ast& ast) noexcept : lex_(text), build_(ast) {
-        tok_ = lex_.next();
-    }
+    constexpr parser(std::string_view text, spec_ast& ast) noexcept : lex_(text), build_(ast) { tok_ = lex_.next(); }
 
     /// The first syntax error, else the first capacity overflow, else none; parsing stops at an
     /// element nested too deep, so a syntax error after it is not looked for.
     [[nodiscard]] constexpr error run() noexcept {
-        if (!spec())
-            return failure_;
+        if (!spec()) return failure_;
         return build_.overflow();
     }
 
@@ -35,11 +32,9 @@ private:
             !expect(token_kind::identifier, rule::expected_sampler_name, &n))
             return false;
         build_.sampler(n);
-        if (!expect(token_kind::lbrace, rule::expected_brace_after_sampler_name))
-            return false;
+        if (!expect(token_kind::lbrace, rule::expected_brace_after_sampler_name)) return false;
         while (tok_.kind != token_kind::rbrace)
-            if (!statement())
-                return false;
+            if (!statement()) return false;
         shift();
         return expect(token_kind::end, rule::expected_end_after_sampler);
     }
@@ -57,8 +52,7 @@ private:
     constexpr bool setting() noexcept {
         const lexeme key = shift();
         literal v;
-        if (!value(v, rule::expected_setting_value))
-            return false;
+        if (!value(v, rule::expected_setting_value)) return false;
         build_.add_setting(key, v);
         return expect(token_kind::semicolon, rule::expected_semicolon_after_setting);
     }
@@ -69,8 +63,7 @@ private:
         lexeme first;
         lexeme second;
         target_kind target = target_kind::dim;
-        if (!expect(token_kind::integer, rule::expected_dimension, &first))
-            return false;
+        if (!expect(token_kind::integer, rule::expected_dimension, &first)) return false;
         if (start.kind == token_kind::kw_dims) {
             if (accept(token_kind::comma))
                 target = target_kind::dims_pair;
@@ -78,8 +71,7 @@ private:
                 target = target_kind::dims_range;
             else
                 return fail(rule::expected_comma_or_range);
-            if (!expect(token_kind::integer, rule::expected_last_dimension, &second))
-                return false;
+            if (!expect(token_kind::integer, rule::expected_last_dimension, &second)) return false;
         } else if (start.kind == token_kind::kw_pairs) {
             target = target_kind::pairs_range;
             if (!expect(token_kind::dotdot, rule::expected_range_after_pairs) ||
@@ -87,12 +79,10 @@ private:
                 return false;
         }
         build_.begin_binding(target, start.lex.at, first, second);
-        if (!expect(token_kind::equals, rule::expected_equals_after_dimensions) || !element({}))
-            return false;
+        if (!expect(token_kind::equals, rule::expected_equals_after_dimensions) || !element({})) return false;
         if (accept(token_kind::kw_as)) {
             lexeme n;
-            if (!expect(token_kind::identifier, rule::expected_subspace_name, &n))
-                return false;
+            if (!expect(token_kind::identifier, rule::expected_subspace_name, &n)) return false;
             build_.subspace(n);
         }
         return expect(token_kind::semicolon, rule::expected_semicolon_after_binding);
@@ -100,8 +90,7 @@ private:
 
     constexpr bool element(lexeme role) noexcept {
         lexeme kind;
-        if (!expect(token_kind::identifier, rule::expected_element_name, &kind))
-            return false;
+        if (!expect(token_kind::identifier, rule::expected_element_name, &kind)) return false;
         if (!build_.open_element(kind, role)) {
             failure_ = build_.overflow(); // nested too deep: stop before recursing any further
             return false;
@@ -116,8 +105,7 @@ private:
                     return false;
                 build_.add_param(key, v);
             } while (accept(token_kind::comma));
-            if (!expect(token_kind::rparen, rule::expected_comma_or_parenthesis))
-                return false;
+            if (!expect(token_kind::rparen, rule::expected_comma_or_parenthesis)) return false;
         }
         if (accept(token_kind::lbrace)) {
             while (tok_.kind != token_kind::rbrace) {
@@ -134,8 +122,7 @@ private:
     }
 
     constexpr bool value(literal& v, rule expected) noexcept {
-        if (tok_.kind != token_kind::integer && tok_.kind != token_kind::identifier)
-            return fail(expected);
+        if (tok_.kind != token_kind::integer && tok_.kind != token_kind::identifier) return fail(expected);
         v.is_integer = tok_.kind == token_kind::integer;
         v.token = shift();
         return true;
@@ -148,19 +135,16 @@ private:
     }
 
     constexpr bool accept(token_kind k) noexcept {
-        if (tok_.kind != k)
-            return false;
+        if (tok_.kind != k) return false;
         shift();
         return true;
     }
 
     /// The token k, else the syntax error of the rule `expected` (what was expected, after what).
     constexpr bool expect(token_kind k, rule expected, lexeme* out = nullptr) noexcept {
-        if (tok_.kind != k)
-            return fail(expected);
+        if (tok_.kind != k) return fail(expected);
         const lexeme l = shift();
-        if (out)
-            *out = l;
+        if (out) *out = l;
         return true;
     }
 

@@ -16,7 +16,7 @@ enum class value_type : std::uint8_t {
     integer,      // any integer in [min, max]
     power_of_two, // a power of two in [min, max]
     power_of_four,
-    choice        // one of the identifiers in `choices`
+    choice // one of the identifiers in `choices`
 };
 
 /// A setting of the sampler or a parameter of an element.
@@ -60,8 +60,8 @@ enum class binds : std::uint8_t { dim, pair, both };
 
 /// Where an element's design digits come from (DESIGN §4: design digits = log_base(resolution)).
 enum class design_rule : std::uint8_t {
-    none,             // no design digits
-    log4_of_param,    // log4 of parameter `design_param` (bn's resolution, whitenet's points)
+    none,              // no design digits
+    log4_of_param,     // log4 of parameter `design_param` (bn's resolution, whitenet's points)
     order_digit_count, // as many as the order digits (cmj's code digits)
     of_base            // those of the square element parameter `design_param` names (disc's and
                        // triangle's base: none for start, cmj's code digits for cmj)
@@ -78,9 +78,7 @@ struct element_declaration {
     design_rule design = design_rule::none;
     std::uint8_t design_param = 0;
 
-    [[nodiscard]] constexpr bool accepts(role r) const noexcept {
-        return (role_mask >> static_cast<unsigned>(r)) & 1u;
-    }
+    [[nodiscard]] constexpr bool accepts(role r) const noexcept { return (role_mask >> static_cast<unsigned>(r)) & 1u; }
 };
 
 /// An element as the checks see it: its declaration and the facts its type implies.
@@ -90,14 +88,13 @@ struct element_info : element_declaration {
     std::uint8_t digits = 16; // how many base-`base` digits of V it reads (32 bits either way)
     bool static_order = true; // can act as a provider: a digit map keeping static order (DESIGN §4;
                               // not o2, sobol2, or disc and triangle, whose samples leave the square)
-    bool square = true; // samples in the unit square: only such elements may be providers (a
-                        // host takes its finest jitter bits from its jitter provider's sample)
+    bool square = true;       // samples in the unit square: only such elements may be providers (a
+                              // host takes its finest jitter bits from its jitter provider's sample)
 };
 
 [[nodiscard]] constexpr std::uint8_t roles(std::initializer_list<role> rs) noexcept {
     std::uint8_t m = 0;
-    for (role r : rs)
-        m = static_cast<std::uint8_t>(m | (1u << static_cast<unsigned>(r)));
+    for (role r : rs) m = static_cast<std::uint8_t>(m | (1u << static_cast<unsigned>(r)));
     return m;
 }
 
@@ -106,18 +103,15 @@ inline constexpr parameter_info seed_parameter{"seed", value_type::integer, 0, ~
 
 /// The entry of a table (an array of entries with a `name`) called `name`, or null.
 template <class Table>
-[[nodiscard]] constexpr auto find_by_name(const Table& table, std::string_view name) noexcept
-    -> decltype(&table[0]) {
+[[nodiscard]] constexpr auto find_by_name(const Table& table, std::string_view name) noexcept -> decltype(&table[0]) {
     for (const auto& entry : table)
-        if (entry.name == name)
-            return &entry;
+        if (entry.name == name) return &entry;
     return nullptr;
 }
 
 [[nodiscard]] constexpr std::optional<role> find_role(std::string_view name) noexcept {
     for (std::size_t i = 0; i < std::size(role_names); ++i)
-        if (role_names[i] == name)
-            return static_cast<role>(i);
+        if (role_names[i] == name) return static_cast<role>(i);
     return std::nullopt;
 }
 

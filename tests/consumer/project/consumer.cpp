@@ -39,7 +39,8 @@ int main() {
                 const auto c = loaded.pixel(x, y).sample(s);
                 for (const auto& entry : nile::list_subspaces(loaded.ast())) {
                     if (a.get(entry) != b.get(entry) || a.get(entry) != c.get(entry)) {
-                        std::cout << "disagree: pixel " << x << ',' << y << " sample " << s << ' ' << entry.label << '\n';
+                        std::cout << "disagree: pixel " << x << ',' << y << " sample " << s << ' ' << entry.label
+                                  << '\n';
                         return 1;
                     }
                     ++compared;

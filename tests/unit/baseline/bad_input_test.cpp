@@ -25,14 +25,16 @@ TEST(BaselineBadInput, PixelOutsideTheImageInEitherAxis) {
     const nile::image img{5, 3};
     for (auto name : nile::baseline_names) {
         const auto any = nile::make_baseline(name, img, 4, 0);
-        std::visit([&](const auto& b) {
-            EXPECT_THROW((void)b.film(5, 0, 0), std::out_of_range) << name;
-            EXPECT_THROW((void)b.film(0, 3, 0), std::out_of_range) << name;
-            EXPECT_THROW((void)b.value(0, 3, 0, 0), std::out_of_range) << name;
-            EXPECT_THROW((void)b.value(~0u, ~0u, 0, 0), std::out_of_range) << name;
-            EXPECT_NO_THROW((void)b.film(4, 2, 0)) << name;
-            EXPECT_NE(message_of([&] { (void)b.film(0, 3, 0); }).find("(0, 3)"), std::string::npos) << name;
-        }, any);
+        std::visit(
+            [&](const auto& b) {
+                EXPECT_THROW((void)b.film(5, 0, 0), std::out_of_range) << name;
+                EXPECT_THROW((void)b.film(0, 3, 0), std::out_of_range) << name;
+                EXPECT_THROW((void)b.value(0, 3, 0, 0), std::out_of_range) << name;
+                EXPECT_THROW((void)b.value(~0u, ~0u, 0, 0), std::out_of_range) << name;
+                EXPECT_NO_THROW((void)b.film(4, 2, 0)) << name;
+                EXPECT_NE(message_of([&] { (void)b.film(0, 3, 0); }).find("(0, 3)"), std::string::npos) << name;
+            },
+            any);
     }
 }
 
@@ -52,16 +54,19 @@ TEST(BaselineBadInput, SamplesPastTheSixtyFourBitIndexAreAnError) {
     EXPECT_NE(message_of([&] { (void)zsz.value(0, 0, first_missing, 0); }).find("4294967296"), std::string::npos);
     for (auto name : {"independent", "stratified", "paddedsobol"}) {
         const auto any = nile::make_baseline(name, img, spp, 0);
-        std::visit([&](const auto& b) {
-            EXPECT_NO_THROW((void)b.value(0, 0, ~std::uint64_t{0}, 0)) << name;
-            EXPECT_NO_THROW((void)b.film(65535, 65535, ~std::uint64_t{0})) << name;
-        }, any);
+        std::visit(
+            [&](const auto& b) {
+                EXPECT_NO_THROW((void)b.value(0, 0, ~std::uint64_t{0}, 0)) << name;
+                EXPECT_NO_THROW((void)b.film(65535, 65535, ~std::uint64_t{0})) << name;
+            },
+            any);
     }
 }
 
 TEST(BaselineBadInput, BadNamesAndSppNameTheProblem) {
     const nile::image img{2, 2};
-    EXPECT_NE(message_of([&] { (void)nile::make_baseline("", img, 4, 0); }).find("known: independent"), std::string::npos);
+    EXPECT_NE(message_of([&] { (void)nile::make_baseline("", img, 4, 0); }).find("known: independent"),
+              std::string::npos);
     EXPECT_THROW((void)nile::make_baseline("ZSZ", img, 4, 0), std::invalid_argument); // names are case-sensitive
     EXPECT_THROW((void)nile::make_baseline("zsz", img, std::uint64_t{1} << 21, 0), std::invalid_argument);
     EXPECT_THROW((void)nile::make_baseline("zsz", img, ~std::uint64_t{0}, 0), std::invalid_argument);

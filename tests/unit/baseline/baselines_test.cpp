@@ -66,14 +66,12 @@ TEST_P(BaselineBySpp, ZszEveryPairIsAPerPixelNet) {
 
 TEST_P(BaselineBySpp, GlobalSobolPixelDimensionsAreAPerPixelNet) {
     const nile::global_sobol_baseline b{img, spp(), 6};
-    for (auto [x, y] : probe_pixels)
-        EXPECT_TRUE(nile::test::is_dyadic_02_net(pixel_film(b, x, y, spp()), m()));
+    for (auto [x, y] : probe_pixels) EXPECT_TRUE(nile::test::is_dyadic_02_net(pixel_film(b, x, y, spp()), m()));
 }
 
 TEST_P(BaselineBySpp, OwenSobolFilmIsStillAPerPixelNet) {
     const nile::global_sobol_baseline b{img, spp(), 6, nile::film_scramble::owen};
-    for (auto [x, y] : probe_pixels)
-        EXPECT_TRUE(nile::test::is_dyadic_02_net(pixel_film(b, x, y, spp()), m()));
+    for (auto [x, y] : probe_pixels) EXPECT_TRUE(nile::test::is_dyadic_02_net(pixel_film(b, x, y, spp()), m()));
 }
 
 TEST_P(BaselineBySpp, StratifiedRequestsHitEveryCellOfTheirGrid) {
@@ -104,13 +102,15 @@ TEST(Baselines, GlobalSobolIndexLandsInItsPixelAndBlock) {
 TEST(Baselines, OwenSobolDiffersFromSobolInItsFilmAlone) {
     const nile::image img{6, 5};
     const nile::global_sobol_baseline plain7{img, 16, 7}, plain8{img, 16, 8};
-    const nile::global_sobol_baseline owen7{img, 16, 7, nile::film_scramble::owen}, owen8{img, 16, 8, nile::film_scramble::owen};
+    const nile::global_sobol_baseline owen7{img, 16, 7, nile::film_scramble::owen},
+        owen8{img, 16, 8, nile::film_scramble::owen};
     int films_differing = 0, plain_films_differing = 0;
     for (auto [x, y] : probe_pixels)
         for (std::uint64_t s = 0; s < 32; ++s) {
             ASSERT_EQ(owen7.index(x, y, s), plain7.index(x, y, s));
             for (int d : {0, 1, 5, 40}) ASSERT_EQ(owen7.value(x, y, s, d), plain7.value(x, y, s, d));
-            const auto a = owen7.film(x, y, s), b = owen8.film(x, y, s), p = plain7.film(x, y, s), q = plain8.film(x, y, s);
+            const auto a = owen7.film(x, y, s), b = owen8.film(x, y, s), p = plain7.film(x, y, s),
+                       q = plain8.film(x, y, s);
             films_differing += a.x != b.x && a.y != b.y;
             plain_films_differing += p.x != q.x || p.y != q.y;
         }
@@ -133,13 +133,15 @@ TEST(Baselines, ValuesDoNotDependOnCallOrder) {
                 for (std::uint64_t s = 0; s < 16; ++s)
                     for (int d = -1; d < 6; ++d) calls.push_back({x, y, s, d});
         auto evaluate = [&](const call& c) {
-            return std::visit([&](const auto& b) {
-                if (c.d < 0) {
-                    const auto f = b.film(c.x, c.y, c.s);
-                    return (std::uint64_t{f.x} << 32) | f.y;
-                }
-                return std::uint64_t{b.value(c.x, c.y, c.s, c.d)};
-            }, any);
+            return std::visit(
+                [&](const auto& b) {
+                    if (c.d < 0) {
+                        const auto f = b.film(c.x, c.y, c.s);
+                        return (std::uint64_t{f.x} << 32) | f.y;
+                    }
+                    return std::uint64_t{b.value(c.x, c.y, c.s, c.d)};
+                },
+                any);
         };
         std::vector<std::uint64_t> forward;
         for (const auto& c : calls) forward.push_back(evaluate(c));
@@ -159,10 +161,12 @@ TEST(Baselines, BadInputIsAnError) {
         EXPECT_THROW((void)nile::make_baseline(name, img, 6, 0), std::invalid_argument) << name;
         EXPECT_THROW((void)nile::make_baseline(name, img, 0, 0), std::invalid_argument) << name;
         const auto b = nile::make_baseline(name, img, 4, 0);
-        std::visit([&](const auto& s) {
-            EXPECT_THROW((void)s.value(4, 0, 0, 0), std::out_of_range) << name;
-            EXPECT_THROW((void)s.value(0, 0, 0, -1), std::out_of_range) << name;
-        }, b);
+        std::visit(
+            [&](const auto& s) {
+                EXPECT_THROW((void)s.value(4, 0, 0, 0), std::out_of_range) << name;
+                EXPECT_THROW((void)s.value(0, 0, 0, -1), std::out_of_range) << name;
+            },
+            b);
     }
     EXPECT_THROW((void)nile::make_baseline("halton", img, 4, 0), std::invalid_argument);
     const nile::zsz_baseline zsz{img, 4, 0};

@@ -28,18 +28,20 @@ std::size_t slot(std::uint32_t x, std::uint32_t y, std::uint64_t s) {
 
 // Every value of pixel (x, y) into its own slots of `out`: the slots never overlap between pixels,
 // so threads writing different pixels need no lock.
-void fill_pixel(const nile::any_baseline& any, std::uint32_t x, std::uint32_t y,
-                std::vector<std::uint32_t>& out, bool reversed) {
-    std::visit([&](const auto& b) {
-        for (std::uint64_t i = 0; i < samples; ++i) {
-            const std::uint64_t s = reversed ? samples - 1 - i : i;
-            const std::size_t at = slot(x, y, s);
-            const nile::film_fixed f = b.film(x, y, s);
-            out[at] = f.x;
-            out[at + 1] = f.y;
-            for (int d = 0; d < dims; ++d) out[at + 2 + static_cast<std::size_t>(d)] = b.value(x, y, s, d);
-        }
-    }, any);
+void fill_pixel(const nile::any_baseline& any, std::uint32_t x, std::uint32_t y, std::vector<std::uint32_t>& out,
+                bool reversed) {
+    std::visit(
+        [&](const auto& b) {
+            for (std::uint64_t i = 0; i < samples; ++i) {
+                const std::uint64_t s = reversed ? samples - 1 - i : i;
+                const std::size_t at = slot(x, y, s);
+                const nile::film_fixed f = b.film(x, y, s);
+                out[at] = f.x;
+                out[at + 1] = f.y;
+                for (int d = 0; d < dims; ++d) out[at + 2 + static_cast<std::size_t>(d)] = b.value(x, y, s, d);
+            }
+        },
+        any);
 }
 
 std::vector<std::uint32_t> single_threaded(const nile::any_baseline& any) {
@@ -61,7 +63,9 @@ std::vector<tile> tiles_of(std::uint32_t w, std::uint32_t h) {
     return tiles;
 }
 
-nile::any_baseline make(std::string_view name) { return nile::make_baseline(name, nile::image{side, side}, spp, 19); }
+nile::any_baseline make(std::string_view name) {
+    return nile::make_baseline(name, nile::image{side, side}, spp, 19);
+}
 
 // A pool of 8 threads takes the 8 x 8 tiles of a 64 x 64 image in an interleaved split (thread t
 // gets tiles t, t + 8, ...); each thread works on its own copy of the sampler, walks its tiles

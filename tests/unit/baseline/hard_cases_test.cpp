@@ -41,30 +41,34 @@ points2 film_of(const B& b, std::uint32_t x, std::uint32_t y, std::uint64_t firs
 
 // What each baseline claims per pixel and pass: the film pair is a (0,m,2)-net (stratified: every
 // cell of its grid) and, except for the global Sobol' sampler, so is every 2D request.
-void expect_pixel_structure(const nile::any_baseline& any, std::uint32_t x, std::uint32_t y,
-                            std::uint64_t spp, std::uint64_t pass, const std::string& what) {
+void expect_pixel_structure(const nile::any_baseline& any, std::uint32_t x, std::uint32_t y, std::uint64_t spp,
+                            std::uint64_t pass, const std::string& what) {
     const int m = nile::log2_floor(spp);
     const std::uint64_t first = pass * spp;
-    std::visit([&](const auto& b) {
-        using B = std::decay_t<decltype(b)>;
-        if constexpr (std::is_same_v<B, nile::independent_baseline>) {
-            // White noise: only that the values are there and distinct.
-            std::set<std::uint32_t> seen;
-            for (std::uint64_t s = first; s < first + spp; ++s) seen.insert(b.value(x, y, s, 0));
-            EXPECT_EQ(seen.size(), spp) << what;
-        } else if constexpr (std::is_same_v<B, nile::stratified_baseline>) {
-            EXPECT_TRUE(is_stratified_2d(film_of(b, x, y, first, spp), (m + 1) / 2, m / 2)) << what;
-            EXPECT_TRUE(is_stratified_2d(pair_of(b, x, y, first, spp, 2), (m + 1) / 2, m / 2)) << what;
-        } else if constexpr (std::is_same_v<B, nile::global_sobol_baseline>) {
-            EXPECT_TRUE(is_dyadic_02_net(film_of(b, x, y, first, spp), m)) << what;
-        } else if constexpr (std::is_same_v<B, nile::zsz_baseline>) {
-            for (int d : {0, 2, 16, 254}) EXPECT_TRUE(is_dyadic_02_net(pair_of(b, x, y, first, spp, d), m)) << what << ", pair " << d;
-            EXPECT_TRUE(is_stratified_2d(film_of(b, x, y, first, spp), (m + 1) / 2, m / 2)) << what;
-        } else {
-            EXPECT_TRUE(is_dyadic_02_net(film_of(b, x, y, first, spp), m)) << what;
-            for (int d : {0, 6}) EXPECT_TRUE(is_dyadic_02_net(pair_of(b, x, y, first, spp, d), m)) << what << ", request " << d;
-        }
-    }, any);
+    std::visit(
+        [&](const auto& b) {
+            using B = std::decay_t<decltype(b)>;
+            if constexpr (std::is_same_v<B, nile::independent_baseline>) {
+                // White noise: only that the values are there and distinct.
+                std::set<std::uint32_t> seen;
+                for (std::uint64_t s = first; s < first + spp; ++s) seen.insert(b.value(x, y, s, 0));
+                EXPECT_EQ(seen.size(), spp) << what;
+            } else if constexpr (std::is_same_v<B, nile::stratified_baseline>) {
+                EXPECT_TRUE(is_stratified_2d(film_of(b, x, y, first, spp), (m + 1) / 2, m / 2)) << what;
+                EXPECT_TRUE(is_stratified_2d(pair_of(b, x, y, first, spp, 2), (m + 1) / 2, m / 2)) << what;
+            } else if constexpr (std::is_same_v<B, nile::global_sobol_baseline>) {
+                EXPECT_TRUE(is_dyadic_02_net(film_of(b, x, y, first, spp), m)) << what;
+            } else if constexpr (std::is_same_v<B, nile::zsz_baseline>) {
+                for (int d : {0, 2, 16, 254})
+                    EXPECT_TRUE(is_dyadic_02_net(pair_of(b, x, y, first, spp, d), m)) << what << ", pair " << d;
+                EXPECT_TRUE(is_stratified_2d(film_of(b, x, y, first, spp), (m + 1) / 2, m / 2)) << what;
+            } else {
+                EXPECT_TRUE(is_dyadic_02_net(film_of(b, x, y, first, spp), m)) << what;
+                for (int d : {0, 6})
+                    EXPECT_TRUE(is_dyadic_02_net(pair_of(b, x, y, first, spp, d), m)) << what << ", request " << d;
+            }
+        },
+        any);
 }
 
 std::string label(std::string_view name, std::uint32_t w, std::uint32_t h, std::uint32_t x, std::uint32_t y,
@@ -76,7 +80,8 @@ std::string label(std::string_view name, std::uint32_t w, std::uint32_t h, std::
 // 1 x 1, 1 x N, N x 1 (N a power of two and not), up to 65536 long; spp 1, 2 (odd log2) and 16;
 // the first, last and a middle pixel; passes 0 to 2.
 TEST(HardCases, DegenerateAndNonPowerOfTwoImagesKeepEveryPixelStructure) {
-    const std::array<std::array<std::uint32_t, 2>, 7> sizes{{{1, 1}, {1, 7}, {7, 1}, {1, 65536}, {65536, 1}, {65535, 3}, {3, 65535}}};
+    const std::array<std::array<std::uint32_t, 2>, 7> sizes{
+        {{1, 1}, {1, 7}, {7, 1}, {1, 65536}, {65536, 1}, {65535, 3}, {3, 65535}}};
     for (auto name : nile::baseline_names)
         for (auto [w, h] : sizes)
             for (std::uint64_t spp : {1u, 2u, 16u}) {
@@ -93,8 +98,10 @@ TEST(HardCases, LargestImageSpotPixelsAtHighPasses) {
     for (auto name : nile::baseline_names)
         for (std::uint64_t spp : {4u, 32u}) {
             const auto any = nile::make_baseline(name, img, spp, 5);
-            for (auto [x, y] : {std::array<std::uint32_t, 2>{0, 0}, {65535, 65535}, {65535, 0}, {0, 65535}, {32768, 32767}})
-                for (std::uint64_t pass : {std::uint64_t{0}, std::uint64_t{1}, std::uint64_t{1000}, std::uint64_t{100000}})
+            for (auto [x, y] :
+                 {std::array<std::uint32_t, 2>{0, 0}, {65535, 65535}, {65535, 0}, {0, 65535}, {32768, 32767}})
+                for (std::uint64_t pass :
+                     {std::uint64_t{0}, std::uint64_t{1}, std::uint64_t{1000}, std::uint64_t{100000}})
                     expect_pixel_structure(any, x, y, spp, pass, label(name, 65536, 65536, x, y, spp, pass));
         }
 }
@@ -162,7 +169,8 @@ TEST(HardCases, ZszLargestSppInTheCornerOfTheLargestImage) {
     EXPECT_TRUE(is_dyadic_02_net(film, 20));
     for (std::uint64_t s = 0; s < 1024; ++s)
         for (int d : {254, 255}) {
-            const nile::fast_owen_scrambler scramble{static_cast<std::uint32_t>(nile::derive_seed(8, static_cast<std::uint64_t>(d)))};
+            const nile::fast_owen_scrambler scramble{
+                static_cast<std::uint32_t>(nile::derive_seed(8, static_cast<std::uint64_t>(d)))};
             ASSERT_EQ(b.value(65535, 65535, s, d), scramble(pair[s][static_cast<std::size_t>(d - 254)])) << s;
         }
     // The last pass that fits (2^12 passes of 52 bits) and the first that does not.
@@ -188,8 +196,8 @@ TEST(HardCases, ZszSmallSppBlocksAreNets) {
                                     p.insert(p.end(), q.begin(), q.end());
                                 }
                             EXPECT_TRUE(is_dyadic_02_net(p, 2 * nile::log2_floor(block) + m))
-                                << "spp " << spp << " pass " << pass << " block " << block << " at (" << bx << ","
-                                << by << ") pair " << d;
+                                << "spp " << spp << " pass " << pass << " block " << block << " at (" << bx << "," << by
+                                << ") pair " << d;
                         }
     }
 }
@@ -199,29 +207,35 @@ TEST(HardCases, ZszSmallSppBlocksAreNets) {
 TEST(HardCases, PassesBeyondSppNeverRepeatASample) {
     for (auto name : nile::baseline_names) {
         const auto any = nile::make_baseline(name, nile::image{9, 4}, 8, 21);
-        std::visit([&](const auto& b) {
-            std::set<std::array<std::uint32_t, 4>> seen;
-            for (std::uint64_t s = 0; s < 6 * 8; ++s) {
-                const auto f = b.film(8, 3, s);
-                EXPECT_TRUE(seen.insert({f.x, f.y, b.value(8, 3, s, 0), b.value(8, 3, s, 1)}).second)
-                    << name << " sample " << s;
-            }
-        }, any);
+        std::visit(
+            [&](const auto& b) {
+                std::set<std::array<std::uint32_t, 4>> seen;
+                for (std::uint64_t s = 0; s < 6 * 8; ++s) {
+                    const auto f = b.film(8, 3, s);
+                    EXPECT_TRUE(seen.insert({f.x, f.y, b.value(8, 3, s, 0), b.value(8, 3, s, 1)}).second)
+                        << name << " sample " << s;
+                }
+            },
+            any);
     }
 }
 
 // Every value a user receives from any baseline at the limits is a float in [0, 1).
 TEST(HardCases, FloatsAtTheLimitsStayBelowOne) {
     for (auto name : nile::baseline_names) {
-        const auto any = nile::make_baseline(name, nile::image{65536, 65536}, std::uint64_t{1} << 20, ~std::uint64_t{0});
-        std::visit([&](const auto& b) {
-            for (std::uint64_t s : {std::uint64_t{0}, std::uint64_t{1} << 19, (std::uint64_t{1} << 20) - 1}) {
-                const auto f = b.film(65535, 65535, s);
-                EXPECT_LT(nile::to_unit_float(f.x), 1.0f);
-                EXPECT_LT(nile::to_unit_float(f.y), 1.0f);
-                for (int d : {0, 1, 254, 255}) EXPECT_LT(nile::to_unit_float(b.value(65535, 65535, s, d)), 1.0f) << name;
-            }
-        }, any);
+        const auto any =
+            nile::make_baseline(name, nile::image{65536, 65536}, std::uint64_t{1} << 20, ~std::uint64_t{0});
+        std::visit(
+            [&](const auto& b) {
+                for (std::uint64_t s : {std::uint64_t{0}, std::uint64_t{1} << 19, (std::uint64_t{1} << 20) - 1}) {
+                    const auto f = b.film(65535, 65535, s);
+                    EXPECT_LT(nile::to_unit_float(f.x), 1.0f);
+                    EXPECT_LT(nile::to_unit_float(f.y), 1.0f);
+                    for (int d : {0, 1, 254, 255})
+                        EXPECT_LT(nile::to_unit_float(b.value(65535, 65535, s, d)), 1.0f) << name;
+                }
+            },
+            any);
     }
 }
 

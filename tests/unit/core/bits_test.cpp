@@ -16,7 +16,8 @@ TEST(Bits, ReverseIsAnInvolutionAndMovesTheLsbToTheMsb) {
 // Every stage of reverse_bits moves bits without combining them (disjoint masks, a byte swap), so it
 // is linear over GF(2): sending each single bit to its mirror position proves it for every input.
 TEST(Bits, ReverseSendsEveryBitToItsMirror) {
-    for (int i = 0; i < 32; ++i) EXPECT_EQ(nile::reverse_bits(std::uint32_t{1} << i), std::uint32_t{1} << (31 - i)) << i;
+    for (int i = 0; i < 32; ++i)
+        EXPECT_EQ(nile::reverse_bits(std::uint32_t{1} << i), std::uint32_t{1} << (31 - i)) << i;
     static_assert(nile::reverse_bits(std::uint32_t{0x12345678}) == 0x1e6a2c48u, "usable in constant expressions");
 }
 

@@ -27,11 +27,11 @@ TEST(Gf2Matrix, PascalIsAnInvolutionWithKnownColumns) {
 TEST(Gf2Matrix, ProductMatchesComposedEvaluation) {
     constexpr auto p = nile::gf2_pascal();
     gf2_matrix32 a;
-    for (int j = 0; j < 32; ++j) a.columns[static_cast<std::size_t>(j)] = 0x9e3779b9u * static_cast<std::uint32_t>(j + 1) ^ 0x7f4a7c15u;
+    for (int j = 0; j < 32; ++j)
+        a.columns[static_cast<std::size_t>(j)] = 0x9e3779b9u * static_cast<std::uint32_t>(j + 1) ^ 0x7f4a7c15u;
     const auto pa = p * a;
     for (std::uint64_t n : {1ull, 5ull, 0xdeadbeefull, 0xffffffffull})
-        EXPECT_EQ(nile::gf2_apply_index(pa, n),
-                  nile::gf2_apply_digits(p, nile::gf2_apply_index(a, n)));
+        EXPECT_EQ(nile::gf2_apply_index(pa, n), nile::gf2_apply_digits(p, nile::gf2_apply_index(a, n)));
 }
 
 TEST(Gf2Matrix, RankOfLeadingBlocks) {
@@ -53,7 +53,7 @@ TEST(Gf2Matrix, InverseOfPascalIsPascalAndSingularIsReported) {
     static_assert(inv.invertible);
     EXPECT_EQ(inv.inverse, p);
     gf2_matrix32 a = nile::gf2_identity();
-    a.columns[9] = a.columns[3];  // now singular
+    a.columns[9] = a.columns[3]; // now singular
     EXPECT_FALSE(nile::gf2_inverse(a).invertible);
     gf2_matrix32 b = nile::gf2_identity();
     b.columns[20] ^= 0xffff0000u;

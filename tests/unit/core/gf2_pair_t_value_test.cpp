@@ -21,7 +21,7 @@ gf2_matrix64 hashed_unit_upper_triangular(std::uint64_t key) {
     for (int j = 0; j < 64; ++j) {
         const auto above = static_cast<std::uint32_t>(nile::mix64(key * 64 + static_cast<std::uint64_t>(j)) >> 32);
         const std::uint32_t diagonal = j < 32 ? 0x80000000u >> j : 0u;
-        const std::uint32_t rows_above = j < 32 ? ~(~0u >> j) : ~0u;  // rows 0 .. j-1
+        const std::uint32_t rows_above = j < 32 ? ~(~0u >> j) : ~0u; // rows 0 .. j-1
         m.columns[static_cast<std::size_t>(j)] = (above & rows_above) | diagonal;
     }
     return m;
@@ -61,7 +61,7 @@ int t_value_by_counting(const gf2_matrix64& a, const gf2_matrix64& b, int m) {
 TEST(Gf2PairTValue, EqualsTheCountOfPointsInElementaryBoxes) {
     std::vector<gf2_matrix64> dims{identity_64(), nile::gf2_pascal<64>()};
     for (std::uint64_t key = 1; key <= 6; ++key) dims.push_back(hashed_unit_upper_triangular(key));
-    std::array<int, 11> seen{};  // how often each t occurred: the sample must not be all t = 0
+    std::array<int, 11> seen{}; // how often each t occurred: the sample must not be all t = 0
     for (std::size_t i = 0; i < dims.size(); ++i)
         for (std::size_t j = 0; j < dims.size(); ++j)
             for (int m = 0; m <= 10; ++m) {
@@ -75,8 +75,8 @@ TEST(Gf2PairTValue, EqualsTheCountOfPointsInElementaryBoxes) {
 TEST(Gf2PairTValue, KnownPairs) {
     const auto identity = identity_64(), pascal = nile::gf2_pascal<64>();
     for (int m = 0; m <= 32; ++m) {
-        EXPECT_EQ(nile::gf2_pair_t_value(identity, pascal, m), 0) << "m " << m;  // Sobol' dimensions 0 and 1
-        EXPECT_EQ(nile::gf2_pair_t_value(identity, identity, m), m == 0 ? 0 : m - 1) << "m " << m;  // the diagonal
+        EXPECT_EQ(nile::gf2_pair_t_value(identity, pascal, m), 0) << "m " << m; // Sobol' dimensions 0 and 1
+        EXPECT_EQ(nile::gf2_pair_t_value(identity, identity, m), m == 0 ? 0 : m - 1) << "m " << m; // the diagonal
     }
 }
 

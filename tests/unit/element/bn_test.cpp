@@ -17,7 +17,9 @@ namespace data = nile::element::data;
 
 static_assert(nile::digit_map<bn<>>);
 
-unsigned thue_morse(std::uint64_t i) { return static_cast<unsigned>(std::popcount(i)) & 1u; }
+unsigned thue_morse(std::uint64_t i) {
+    return static_cast<unsigned>(std::popcount(i)) & 1u;
+}
 
 /// The window of length L ending at letter p of the Thue–Morse word.
 unsigned window_at(std::uint64_t p) {
@@ -47,8 +49,10 @@ TEST(Bn, TileTreeIsTheThueMorseTilingAtEveryLevel) {
                 tile = static_cast<unsigned>(data::bn_tiles[tile] >> (8 + 8 * q)) & 0xffu;
                 x = (x << 1) | (q >> 1);
                 y = (y << 1) | (q & 1u);
-                ASSERT_EQ(data::bn_windows[tile % n], window_at((px << level) + x)) << "root " << root << " level " << level;
-                ASSERT_EQ(data::bn_windows[tile / n], window_at((py << level) + y)) << "root " << root << " level " << level;
+                ASSERT_EQ(data::bn_windows[tile % n], window_at((px << level) + x))
+                    << "root " << root << " level " << level;
+                ASSERT_EQ(data::bn_windows[tile / n], window_at((py << level) + y))
+                    << "root " << root << " level " << level;
             }
         }
     }
@@ -102,7 +106,8 @@ TEST(Bn, WalkStopsAtTheDesignResolution) {
         for (std::uint32_t v = 0; v < 1024; ++v) {
             const std::uint32_t w = v * 0x9e3779b9u;
             ASSERT_EQ(e.digits(w, c) & nile::digit_mask(bits, 32), jitter.digits(w, jc) & nile::digit_mask(bits, 32));
-            ASSERT_EQ(e.digits(w, c) & nile::digit_mask(0, bits), nile::element::bn_tile_walk(data::bn_roots[9], w, bits / 2));
+            ASSERT_EQ(e.digits(w, c) & nile::digit_mask(0, bits),
+                      nile::element::bn_tile_walk(data::bn_roots[9], w, bits / 2));
             ASSERT_EQ(nile::interleave(e.sample(w, c)), e.digits(w, c));
         }
     }

@@ -25,11 +25,14 @@ struct complement_digits {
     }
 };
 
-static_assert(nile::digit_map<complement_digits> && complement_digits::order != nile::order_proof::violated); // a provider has static order
+static_assert(nile::digit_map<complement_digits> &&
+              complement_digits::order != nile::order_proof::violated); // a provider has static order
 static_assert(nile::digit_map<nile::element::cmj<>>);
 static_assert(std::is_trivially_copyable_v<nile::element::cmj<>>);
 
-nile::element_context context(int m) { return {m, nile::derive_seed(5, 3)}; }
+nile::element_context context(int m) {
+    return {m, nile::derive_seed(5, 3)};
+}
 
 using nile::test::sample_points;
 

@@ -37,7 +37,8 @@ std::vector<nile::fixed2> square_points() {
 
 /// pbrt-v4's SampleUniformDiskConcentric in long double.
 std::array<long double, 2> reference(nile::fixed2 p) {
-    const long double a = static_cast<long double>(p.x) * 0x1p-31L - 1, b = static_cast<long double>(p.y) * 0x1p-31L - 1;
+    const long double a = static_cast<long double>(p.x) * 0x1p-31L - 1,
+                      b = static_cast<long double>(p.y) * 0x1p-31L - 1;
     if (a == 0 && b == 0) return {0, 0};
     const long double quarter_pi = 0.785398163397448309615660845819875721L;
     if (std::fabs(a) > std::fabs(b)) return {a * std::cos(quarter_pi * (b / a)), a * std::sin(quarter_pi * (b / a))};
@@ -102,7 +103,8 @@ TEST(Disc, PixelsAndBlocksHitEverySquareCellOfTheirLevel) {
                 cells.push_back({square.x, square.y});
                 ++quarters[(d.x < 0.0f ? 0u : 2u) + (d.y < 0.0f ? 0u : 1u)];
             }
-            EXPECT_TRUE(nile::test::is_stratified_2d(cells, bits / 2, bits / 2, bits % 2 ? 2 : 1)) << "m " << m << " side " << side;
+            EXPECT_TRUE(nile::test::is_stratified_2d(cells, bits / 2, bits / 2, bits % 2 ? 2 : 1))
+                << "m " << m << " side " << side;
             if (bits >= 2) {
                 for (std::size_t q : quarters) EXPECT_EQ(q, cells.size() / 4) << "m " << m << " side " << side;
             }
@@ -141,7 +143,8 @@ TEST(Disc, StaticIntervalOrderAtEveryLevel) {
     std::uint64_t not_the_image = 0;
     const auto square_digits = [&](std::uint32_t v) {
         const nile::fixed2 square = nile::element::start{}.sample(v, c);
-        if (nile::element::disc<nile::element::start>{}.sample(v, c) != nile::element::concentric_disc(square)) ++not_the_image;
+        if (nile::element::disc<nile::element::start>{}.sample(v, c) != nile::element::concentric_disc(square))
+            ++not_the_image;
         return nile::interleave(square);
     };
     EXPECT_EQ(nile::test::first_static_order_failure(square_digits), "");

@@ -58,7 +58,8 @@ TEST(Element, InterleavingPutsTheXBitFirstInEachDigit) {
     EXPECT_EQ(p.x, 0x80000000u);
     EXPECT_EQ(p.y, 0x40000000u);
     EXPECT_EQ(nile::interleave(p), 0x90000000u);
-    for (std::uint32_t v : {0u, 0xffffffffu, 0xdeadbeefu, 0x12345678u}) EXPECT_EQ(nile::interleave(nile::deinterleave(v)), v);
+    for (std::uint32_t v : {0u, 0xffffffffu, 0xdeadbeefu, 0x12345678u})
+        EXPECT_EQ(nile::interleave(nile::deinterleave(v)), v);
 }
 
 // Both splits only move bits (the byte tables' entries for one byte's bits are disjoint, so OR is

@@ -28,11 +28,14 @@ struct morton_digits {
     }
 };
 
-static_assert(nile::digit_map<morton_digits> && morton_digits::order != nile::order_proof::violated); // a provider has static order
+static_assert(nile::digit_map<morton_digits> &&
+              morton_digits::order != nile::order_proof::violated); // a provider has static order
 static_assert(nile::digit_map<nile::element::jg<>>);
 static_assert(std::is_trivially_copyable_v<nile::element::jg<>>);
 
-nile::element_context context(int m) { return {m, nile::derive_seed(3, 2)}; }
+nile::element_context context(int m) {
+    return {m, nile::derive_seed(3, 2)};
+}
 
 using nile::test::sample_points;
 
@@ -47,7 +50,8 @@ testing::AssertionResult is_jittered_grid(const points2& p, int m) {
         if ((s[0] & offset_mask) != (p[0][0] & offset_mask) || (s[1] & offset_mask) != (p[0][1] & offset_mask))
             return testing::AssertionFailure() << "the offset differs between samples";
         const std::uint64_t cx = nile::test::leading_digits(s[0], g), cy = nile::test::leading_digits(s[1], g);
-        if (m % 2 != 0 && (cx + cy) % 2 != (nile::test::leading_digits(p[0][0], g) + nile::test::leading_digits(p[0][1], g)) % 2)
+        if (m % 2 != 0 &&
+            (cx + cy) % 2 != (nile::test::leading_digits(p[0][0], g) + nile::test::leading_digits(p[0][1], g)) % 2)
             return testing::AssertionFailure() << "the cells are not one colour of the checkerboard";
         if (!cells.insert({cx, cy}).second) return testing::AssertionFailure() << "two samples share a cell";
     }
@@ -134,8 +138,7 @@ TEST(Jg, TheBayerDigitDependsOnTheSeed) {
     std::set<std::uint32_t> maps;
     for (std::uint64_t seed = 0; seed < 64; ++seed) {
         std::uint32_t table = 0;
-        for (std::uint32_t digit = 0; digit < 4; ++digit)
-            table = table << 2 | e.digits(digit << 30, {1, seed}) >> 30;
+        for (std::uint32_t digit = 0; digit < 4; ++digit) table = table << 2 | e.digits(digit << 30, {1, seed}) >> 30;
         maps.insert(table);
     }
     EXPECT_EQ(maps.size(), 8u);

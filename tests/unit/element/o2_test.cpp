@@ -62,8 +62,8 @@ constexpr bool is_unit_lower_triangular(const gf2_matrix32& m) {
 static_assert(nile::gf2_inverse(xi_u).invertible);
 static_assert(is_unit_lower_triangular(lower));
 static_assert(lower * xi_u_prime == o2::matrix_y);
-static_assert(lower.columns[0] == 0x80000000u && lower.columns[1] == 0x68808000u &&
-              lower.columns[2] == 0x28808000u && lower.columns[3] == 0x1cc0c000u);
+static_assert(lower.columns[0] == 0x80000000u && lower.columns[1] == 0x68808000u && lower.columns[2] == 0x28808000u &&
+              lower.columns[3] == 0x1cc0c000u);
 
 TEST(O2, TheRecurrenceGivesJoeKuoS2) {
     EXPECT_EQ(sobol_s2, nile::gf2_leading_columns(nile::sobol_matrix(2)));

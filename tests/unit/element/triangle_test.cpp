@@ -58,7 +58,9 @@ path descend(nile::value2 b) {
 }
 
 /// The first 16 digits of the path as a digit string (digits.hpp), as start's digits() gives it.
-std::uint32_t path_word(nile::value2 b) { return static_cast<std::uint32_t>(descend(b).digits >> (2 * levels - 32)); }
+std::uint32_t path_word(nile::value2 b) {
+    return static_cast<std::uint32_t>(descend(b).digits >> (2 * levels - 32));
+}
 
 /// The 22-digit path a square point names (x bit, y bit at each depth).
 std::uint64_t square_path(nile::fixed2 p) {
@@ -86,7 +88,8 @@ TEST(Triangle, TheBasuOwenPointFollowsItsSquarePointsPath) {
 /// The square points whose paths the triangle's samples of `vs` follow, found from the samples'
 /// geometry alone.
 template <class Triangle = nile::element::triangle<>>
-std::vector<std::array<std::uint32_t, 2>> path_points(const std::vector<std::uint32_t>& vs, const nile::element_context& c) {
+std::vector<std::array<std::uint32_t, 2>> path_points(const std::vector<std::uint32_t>& vs,
+                                                      const nile::element_context& c) {
     std::vector<std::array<std::uint32_t, 2>> points;
     for (std::uint32_t v : vs) {
         const auto p = nile::deinterleave(path_word(Triangle{}.sample(v, c)));
@@ -116,8 +119,10 @@ TEST(Triangle, ACmjBaseGivesThePixelTheImageOfANet) {
         for (std::uint32_t p = 0; p < 64; ++p) {
             const auto vs = nile::test::pixel_v(z, p % 8, p / 8, 5);
             for (std::uint32_t v : vs)
-                ASSERT_EQ(cmj_triangle{}.sample(v, c), nile::element::basu_owen_point(nile::element::cmj<>{}.sample(v, c)));
-            ASSERT_TRUE(nile::test::is_dyadic_02_net(path_points<cmj_triangle>(vs, c), m)) << "m " << m << ", pixel " << p;
+                ASSERT_EQ(cmj_triangle{}.sample(v, c),
+                          nile::element::basu_owen_point(nile::element::cmj<>{}.sample(v, c)));
+            ASSERT_TRUE(nile::test::is_dyadic_02_net(path_points<cmj_triangle>(vs, c), m))
+                << "m " << m << ", pixel " << p;
         }
     }
 }

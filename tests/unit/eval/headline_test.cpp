@@ -35,7 +35,8 @@ TEST(Headline, RankingsMergeTiesWithTheLowestOfEachGroup) {
 }
 
 TEST(Headline, TheBestOfEachSideDecides) {
-    const std::vector<measurement> nile{{"nile-start", 0.0030, 0.0001}, {"nile-o2", 0.0028, 0.0001}, {"nile-cmj", 0.00281, 0.0001}};
+    const std::vector<measurement> nile{
+        {"nile-start", 0.0030, 0.0001}, {"nile-o2", 0.0028, 0.0001}, {"nile-cmj", 0.00281, 0.0001}};
     const std::vector<measurement> lower_baselines{{"zsobol", 0.0032, 0.0001}, {"zsz", 0.0036, 0.0001}};
     const comparison win = nile::eval::compare_best(nile, lower_baselines);
     EXPECT_EQ(win.outcome, comparison::verdict::nile_lower);

@@ -11,7 +11,9 @@ using namespace nile::eval;
 
 constexpr const char* camera_line = "camera 0 1 5  0 1 0  40\n";
 
-scene parse(const std::string& text) { return parse_scene(text, "t.scene", "t"); }
+scene parse(const std::string& text) {
+    return parse_scene(text, "t.scene", "t");
+}
 
 /// The message of the scene_error that parsing `text` throws ("" when it parses).
 std::string error_of(const std::string& text) {
@@ -86,7 +88,8 @@ TEST(SceneErrors, ImageSidesAreIntegersUpTo1024GivenOnce) {
     EXPECT_EQ(error_of(std::string{"image 16 2.5\n"} + camera_line),
               "t.scene:1:10: error: an image side must be an integer in [1, 1024]");
     EXPECT_EQ(error_of(std::string{"image 16\n"} + camera_line).substr(0, 19), "t.scene:1:9: error:");
-    EXPECT_EQ(error_of(std::string{"image 16 16\nimage 8 8\n"} + camera_line), "t.scene:2:1: error: duplicate 'image' line");
+    EXPECT_EQ(error_of(std::string{"image 16 16\nimage 8 8\n"} + camera_line),
+              "t.scene:2:1: error: duplicate 'image' line");
 }
 
 TEST(SceneErrors, UnknownKeywordAtItsToken) {
@@ -109,7 +112,8 @@ TEST(SceneErrors, MovingSphereNeedsTheMotionEffect) {
     const std::string e = error_of(std::string{camera_line} + "material m emit 1\nsphere 0 1 0 0.5 m velocity 1 0 0\n");
     EXPECT_EQ(e.substr(0, 20), "t.scene:3:20: error:") << e;
     EXPECT_NE(e.find("motion"), std::string::npos) << e;
-    EXPECT_EQ(error_of(std::string{camera_line} + "motion\nmaterial m emit 1\nsphere 0 1 0 0.5 m velocity 1 0 0\n"), "");
+    EXPECT_EQ(error_of(std::string{camera_line} + "motion\nmaterial m emit 1\nsphere 0 1 0 0.5 m velocity 1 0 0\n"),
+              "");
 }
 
 TEST(SceneErrors, DuplicateEffectAndArgumentCounts) {
@@ -121,10 +125,14 @@ TEST(SceneErrors, DuplicateEffectAndArgumentCounts) {
 }
 
 TEST(SceneErrors, LightNamesMustNotShadowOtherSubspaces) {
-    EXPECT_EQ(error_of(std::string{camera_line} + "light time quad 0 2 0 1 0 0 0 0 1 4\n").substr(0, 19), "t.scene:2:7: error:");
-    EXPECT_EQ(error_of(std::string{camera_line} + "light a quad 0 2 0 1 0 0 0 0 1 4\nlight a quad 0 2 0 1 0 0 0 0 1 4\n").substr(0, 19),
-              "t.scene:3:7: error:");
-    EXPECT_EQ(error_of(std::string{camera_line} + "light a quad 0 2 0 0 0 0 0 0 1 4\n").substr(0, 19), "t.scene:2:14: error");
+    EXPECT_EQ(error_of(std::string{camera_line} + "light time quad 0 2 0 1 0 0 0 0 1 4\n").substr(0, 19),
+              "t.scene:2:7: error:");
+    EXPECT_EQ(
+        error_of(std::string{camera_line} + "light a quad 0 2 0 1 0 0 0 0 1 4\nlight a quad 0 2 0 1 0 0 0 0 1 4\n")
+            .substr(0, 19),
+        "t.scene:3:7: error:");
+    EXPECT_EQ(error_of(std::string{camera_line} + "light a quad 0 2 0 0 0 0 0 0 1 4\n").substr(0, 19),
+              "t.scene:2:14: error");
 }
 
 TEST(SceneErrors, RadianceMustNotBeNegative) {

@@ -18,7 +18,9 @@ namespace {
 
 using namespace nile::eval;
 
-scene parse(const std::string& text) { return parse_scene(text, "t.scene", "t"); }
+scene parse(const std::string& text) {
+    return parse_scene(text, "t.scene", "t");
+}
 
 /// Records every request; answers with a fixed value in the subspace's domain.
 struct recording_source {
@@ -32,7 +34,8 @@ struct recording_source {
     }
     point2 get(int subspace, int k) const {
         requests.emplace_back(subspace, k);
-        return sc->subspaces[static_cast<std::size_t>(subspace)].kind == domain::triangle ? point2{0.2, 0.3} : point2{0.4, 0.45};
+        return sc->subspaces[static_cast<std::size_t>(subspace)].kind == domain::triangle ? point2{0.2, 0.3}
+                                                                                          : point2{0.4, 0.45};
     }
 };
 
@@ -43,7 +46,8 @@ double estimate(const scene& sc, std::uint64_t spp) {
     const dimension_layout layout = layout_for_baselines(sc);
     const camera cam{sc, 1, 1};
     double sum = 0;
-    for (std::uint64_t s = 0; s < spp; ++s) sum += radiance(sc, cam, 0, 0, baseline_source<nile::independent_baseline>{&b, &layout, &sc, 0, 0, s});
+    for (std::uint64_t s = 0; s < spp; ++s)
+        sum += radiance(sc, cam, 0, 0, baseline_source<nile::independent_baseline>{&b, &layout, &sc, 0, 0, s});
     return sum / static_cast<double>(spp);
 }
 
@@ -66,11 +70,11 @@ TEST(Simulator, OnlyTheDeclaredEffectsAreRequested) {
 
     // A deep diffuse box with one light: light[k] at each of the 9 vertices, bounce[k] for k < 8,
     // each exactly once, in path order; and nothing else.
-    const scene deep = parse(
-        "camera 0 1 0.9  0 1 0  50\nmaterial w diffuse 0.7\n"
-        "quad -1 0 -1  2 0 0  0 0 2  w\nquad -1 2 -1  0 0 2  2 0 0  w\nquad -1 0 -1  0 2 0  2 0 0  w\n"
-        "quad -1 0 -1  0 0 2  0 2 0  w\nquad 1 0 -1  0 2 0  0 0 2  w\nquad -1 0 1  2 0 0  0 2 0  w\n"
-        "light sun quad -0.2 1.99 -0.2  0.4 0 0  0 0 0.4  5\nfilm box\nbounces 8\n");
+    const scene deep =
+        parse("camera 0 1 0.9  0 1 0  50\nmaterial w diffuse 0.7\n"
+              "quad -1 0 -1  2 0 0  0 0 2  w\nquad -1 2 -1  0 0 2  2 0 0  w\nquad -1 0 -1  0 2 0  2 0 0  w\n"
+              "quad -1 0 -1  0 0 2  0 2 0  w\nquad 1 0 -1  0 2 0  0 0 2  w\nquad -1 0 1  2 0 0  0 2 0  w\n"
+              "light sun quad -0.2 1.99 -0.2  0.4 0 0  0 0 0.4  5\nfilm box\nbounces 8\n");
     recording_source b{&deep};
     (void)radiance(deep, camera{deep, 8, 8}, 3, 4, b);
     EXPECT_EQ(b.film_calls, 1);
@@ -83,7 +87,8 @@ TEST(Simulator, OnlyTheDeclaredEffectsAreRequested) {
 }
 
 TEST(Simulator, BaselinesReadOnlyTheLaidOutDimensions) {
-    const scene sc = parse("camera 0 0 0 0 0 -1 40\nmotion\nlens 0.1 4\nbounces 2\nmaterial m diffuse 0.5\nplane 0 0 -3 0 0 1 m\nsky 1\n");
+    const scene sc = parse(
+        "camera 0 0 0 0 0 -1 40\nmotion\nlens 0.1 4\nbounces 2\nmaterial m diffuse 0.5\nplane 0 0 -3 0 0 1 m\nsky 1\n");
     const dimension_layout layout = layout_for_baselines(sc);
     // lens on (0, 1), time on 2, bounce[0] on (4, 5), bounce[1] on (6, 7).
     EXPECT_EQ(layout.first, (std::vector<std::vector<int>>{{0}, {2}, {4, 6}}));
@@ -132,7 +137,8 @@ TEST(SimulatorAnalytic, QuadAndTriangleLightsGiveTheFormFactor) {
 
 TEST(SimulatorAnalytic, BoxFilterIntegratesAnEdgeOverThePixel) {
     // fov 90 on a 1 × 1 image: film x maps to sx = 2 fx - 1, and the emitter covers sx >= 0.25.
-    const scene sc = parse("camera 0 0 0  0 0 -1  90\nmaterial e emit 1\nquad 0.25 -10 -1  10 0 0  0 20 0  e\nfilm box\n");
+    const scene sc =
+        parse("camera 0 0 0  0 0 -1  90\nmaterial e emit 1\nquad 0.25 -10 -1  10 0 0  0 20 0  e\nfilm box\n");
     EXPECT_NEAR(estimate(sc, 1 << 14), 0.375, 0.01);
     recording_source src{&sc};
     EXPECT_DOUBLE_EQ(radiance(sc, camera{sc, 1, 1}, 0, 0, src), 0.0); // film x = 0.3: sx = -0.4
@@ -142,7 +148,8 @@ TEST(SimulatorAnalytic, BoxFilterIntegratesAnEdgeOverThePixel) {
 TEST(SimulatorAnalytic, ThinLensBlursAnEdgeByTheCircleOfConfusion) {
     // Lens radius 0.2 focused at 2; an emitter edge at x = -0.1 on the plane z = -4. A lens point
     // (lx, ly) reaches x = -0.2 lx there, so the lit part is lx <= 0.5 of the unit disc.
-    const scene sc = parse("camera 0 0 0  0 0 -1  40\nmaterial e emit 1\nquad -0.1 -10 -4  10 0 0  0 20 0  e\nlens 0.2 2\n");
+    const scene sc =
+        parse("camera 0 0 0  0 0 -1  40\nmaterial e emit 1\nquad -0.1 -10 -4  10 0 0  0 20 0  e\nlens 0.2 2\n");
     const double c = 0.5;
     const double expected = 1 - (std::acos(c) - c * std::sqrt(1 - c * c)) / std::numbers::pi;
     EXPECT_NEAR(estimate(sc, 1 << 14), expected, 0.01);
@@ -162,9 +169,12 @@ TEST(SimulatorAnalytic, DiffuseAndGlossyBouncesUnderAUniformSky) {
     EXPECT_NEAR(estimate(parse(base + "material d diffuse 0.6\nplane 0 0 0 0 1 0 d\nbounces 1\n"), 64), 0.6, 1e-12);
     EXPECT_DOUBLE_EQ(estimate(parse(base + "material d diffuse 0.6\nplane 0 0 0 0 1 0 d\n"), 64), 0.0);
     // A Phong lobe around the normal: the weight's mean is the albedo, E[(n+2)/(n+1) cos] = 1.
-    EXPECT_NEAR(estimate(parse(base + "material g glossy 0.7 10\nplane 0 0 0 0 1 0 g\nbounces 1\n"), 1 << 14), 0.7, 0.005);
+    EXPECT_NEAR(estimate(parse(base + "material g glossy 0.7 10\nplane 0 0 0 0 1 0 g\nbounces 1\n"), 1 << 14), 0.7,
+                0.005);
     // Two facing planes (a furnace without an exit) of albedo 0.5 and emission from neither: 0.
-    EXPECT_DOUBLE_EQ(estimate(parse(base + "material d diffuse 0.5\nplane 0 0 0 0 1 0 d\nplane 0 2 0 0 -1 0 d\nbounces 8\n"), 16), 0.0);
+    EXPECT_DOUBLE_EQ(
+        estimate(parse(base + "material d diffuse 0.5\nplane 0 0 0 0 1 0 d\nplane 0 2 0 0 -1 0 d\nbounces 8\n"), 16),
+        0.0);
 }
 
 TEST(Simulator, CheckerCellsPastEveryIntegerTypeStillHaveAColour) {

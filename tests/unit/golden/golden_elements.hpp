@@ -51,8 +51,7 @@ inline void append(std::vector<std::uint32_t>& out, value2 v) {
 /// (deep digits, beyond 2^32, the top of the 64-bit range).
 inline std::vector<std::uint64_t> element_indices() {
     std::vector<std::uint64_t> n;
-    for (std::uint64_t i = 0; i < element_samples; ++i)
-        n.push_back(i);
+    for (std::uint64_t i = 0; i < element_samples; ++i) n.push_back(i);
     n.insert(n.end(), indices.begin(), indices.end());
     return n;
 }
@@ -61,8 +60,7 @@ template <class Element>
 element_values dim_values(const char* name, const Element& e) {
     const element_context c{element_log2_spp, derive_seed(seed, element_dimension)};
     element_values out{name, {}};
-    for (const std::uint64_t n : element_indices())
-        append(out.words, e.sample(sz_sample(n, element_dimension), c));
+    for (const std::uint64_t n : element_indices()) append(out.words, e.sample(sz_sample(n, element_dimension), c));
     return out;
 }
 
@@ -71,8 +69,7 @@ element_values pair_values(const char* name, const Element& e) {
     const element_context c{element_log2_spp, derive_seed(seed, element_dimension)};
     element_values out{name, {}};
     for (const std::uint64_t n : element_indices())
-        append(out.words,
-               e.sample(sz_sample(n, element_dimension), sz_sample(n, element_dimension + 1), c));
+        append(out.words, e.sample(sz_sample(n, element_dimension), sz_sample(n, element_dimension + 1), c));
     return out;
 }
 

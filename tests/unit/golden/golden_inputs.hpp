@@ -8,7 +8,8 @@
 namespace nile::golden {
 
 // Baselines: every pixel of a 2 x 2 image, 8 samples (two passes of spp 4), film then d0..d3.
-inline constexpr std::array<const char*, 7> baselines{"independent", "stratified", "sobol", "owensobol", "zsobol", "paddedsobol", "zsz"};
+inline constexpr std::array<const char*, 7> baselines{"independent", "stratified",  "sobol", "owensobol",
+                                                      "zsobol",      "paddedsobol", "zsz"};
 inline constexpr std::uint32_t width = 2, height = 2;
 inline constexpr std::uint64_t spp = 4, samples = 8, seed = 7;
 inline constexpr int dims = 4;
@@ -21,8 +22,8 @@ inline constexpr std::array<std::uint64_t, 9> indices{
 
 // Scramblers: these inputs under this seed (the 32-bit scramblers take its low half).
 inline constexpr std::uint64_t scramble_seed = 0x9e3779b97f4a7c15ull;
-inline constexpr std::array<std::uint32_t, 8> scramble_inputs{
-    0u, 1u, 0x80000000u, 0x40000000u, 0x12345678u, 0x9abcdef0u, 0xfffffffeu, 0xffffffffu};
+inline constexpr std::array<std::uint32_t, 8> scramble_inputs{0u,          1u,          0x80000000u, 0x40000000u,
+                                                              0x12345678u, 0x9abcdef0u, 0xfffffffeu, 0xffffffffu};
 inline constexpr int permute_bits_width = 20;
 
 // Z-index: every pixel of a 3 x 2 image (padded to 4 x 4), spp 8, two passes, both pixel orders.

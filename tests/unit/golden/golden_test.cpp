@@ -46,7 +46,7 @@ void expect_golden(const std::vector<T>& got, const std::array<T, N>& want, cons
 
 const std::array<std::uint32_t, 192>& stored_baseline(std::size_t k) {
     static const std::array<const std::array<std::uint32_t, 192>*, 7> all{
-        &g::baseline_independent, &g::baseline_stratified,   &g::baseline_sobol, &g::baseline_owensobol,
+        &g::baseline_independent, &g::baseline_stratified,  &g::baseline_sobol, &g::baseline_owensobol,
         &g::baseline_zsobol,      &g::baseline_paddedsobol, &g::baseline_zsz};
     return *all[k];
 }
@@ -57,16 +57,18 @@ TEST(Golden, Baselines) {
         ASSERT_EQ(std::string_view{g::baselines[k]}, nile::baseline_names[k]);
         const auto any = nile::make_baseline(g::baselines[k], nile::image{g::width, g::height}, g::spp, g::seed);
         std::vector<std::uint32_t> v;
-        std::visit([&](const auto& b) {
-            for (std::uint32_t y = 0; y < g::height; ++y)
-                for (std::uint32_t x = 0; x < g::width; ++x)
-                    for (std::uint64_t s = 0; s < g::samples; ++s) {
-                        const auto f = b.film(x, y, s);
-                        v.push_back(f.x);
-                        v.push_back(f.y);
-                        for (int d = 0; d < g::dims; ++d) v.push_back(b.value(x, y, s, d));
-                    }
-        }, any);
+        std::visit(
+            [&](const auto& b) {
+                for (std::uint32_t y = 0; y < g::height; ++y)
+                    for (std::uint32_t x = 0; x < g::width; ++x)
+                        for (std::uint64_t s = 0; s < g::samples; ++s) {
+                            const auto f = b.film(x, y, s);
+                            v.push_back(f.x);
+                            v.push_back(f.y);
+                            for (int d = 0; d < g::dims; ++d) v.push_back(b.value(x, y, s, d));
+                        }
+            },
+            any);
         expect_golden(v, stored_baseline(k), std::string{"baseline "} + g::baselines[k]);
     }
 }

@@ -75,8 +75,7 @@ TEST(Film, DigitsBelowTheNetAreHashed) {
 TEST(Film, MeanGeneralisedL2DiscrepancyAtSixtyFourSpp) {
     double sum = 0;
     constexpr int nets = 256;
-    for (std::uint64_t key = 0; key < nets; ++key)
-        sum += nile::test::gl2_discrepancy(pixel_film(6, nile::mix64(key)));
+    for (std::uint64_t key = 0; key < nets; ++key) sum += nile::test::gl2_discrepancy(pixel_film(6, nile::mix64(key)));
     EXPECT_LE(sum / nets, 0.014);
 }
 

@@ -134,7 +134,8 @@ TEST(ZIndex, LargestImageAndSppUseSixtyFourBitCodes) {
     for (auto p : {std::array<std::uint32_t, 2>{0, 0}, {65535, 65535}, {65535, 0}, {0, 65535}, {40000, 12345}}) {
         const auto key = z.pixel(p[0], p[1]);
         const auto block = z.index(key, 0) >> 20;
-        for (std::uint64_t s : {std::uint64_t{0}, std::uint64_t{1}, std::uint64_t{777777}, (std::uint64_t{1} << 20) - 1}) {
+        for (std::uint64_t s :
+             {std::uint64_t{0}, std::uint64_t{1}, std::uint64_t{777777}, (std::uint64_t{1} << 20) - 1}) {
             const auto n = z.index(key, s);
             EXPECT_LT(n, std::uint64_t{1} << 52);
             EXPECT_EQ(n >> 20, block);

@@ -70,7 +70,8 @@ TEST(SpecFile, AByteOrderMarkBeforeTheFirstLineIsSkipped) {
     EXPECT_EQ(nile::runtime::read_spec_file(path).sampler.view(), "bom");
     {
         std::ofstream out{path, std::ios::binary};
-        out << "sampler bom {\n  \xEF\xBB\xBF" << "dim 0 = start as light;\n}\n";
+        out << "sampler bom {\n  \xEF\xBB\xBF"
+            << "dim 0 = start as light;\n}\n";
     }
     EXPECT_THROW((void)nile::runtime::read_spec_file(path), nile::spec_error);
     std::filesystem::remove(path);
@@ -119,12 +120,15 @@ TEST(SpecFile, NonPrintableBytesAreShownEscaped) {
               "                   ^\n");
     // A long run of escaped bytes is cut by the columns it takes, not by its bytes.
     const std::string binary = "sampler s { spp " + std::string(1000, '\x02');
-    EXPECT_EQ(nile::runtime::format_diagnostic("r.nile", binary, {errc::syntax_error, {1, 17}}),
-              "r.nile:1:17: error: syntax error\nsampler s { spp " + [] {
-                  std::string escaped;
-                  for (int i = 0; i < 26; ++i) escaped += "\\x02";
-                  return escaped;
-              }() + "...\n" + std::string(16, ' ') + "^\n");
+    EXPECT_EQ(
+        nile::runtime::format_diagnostic("r.nile", binary, {errc::syntax_error, {1, 17}}),
+        "r.nile:1:17: error: syntax error\nsampler s { spp " +
+            [] {
+                std::string escaped;
+                for (int i = 0; i < 26; ++i) escaped += "\\x02";
+                return escaped;
+            }() +
+            "...\n" + std::string(16, ' ') + "^\n");
 }
 
 // File names are shown the same way, so a name cannot start a line of its own.
@@ -139,15 +143,17 @@ TEST(SpecFile, ASpecLargerThanOneMebibyteIsASpecErrorWithoutPosition) {
     const std::string spec = "sampler s { dim 0 = start; }\n";
     std::string at_limit = spec + std::string(nile::runtime::max_spec_bytes - spec.size() - 1, '#') + "\n";
     EXPECT_NO_THROW((void)nile::runtime::parse_spec_or_throw(at_limit, "limit.nile"));
-    for (const auto& read : {std::function<void()>([&] { (void)nile::runtime::parse_spec_or_throw(at_limit + " ", "big.nile"); }),
-                             std::function<void()>([] { (void)nile::runtime::read_spec_file("/dev/zero"); })}) {
+    for (const auto& read :
+         {std::function<void()>([&] { (void)nile::runtime::parse_spec_or_throw(at_limit + " ", "big.nile"); }),
+          std::function<void()>([] { (void)nile::runtime::read_spec_file("/dev/zero"); })}) {
         try {
             read();
             ADD_FAILURE() << "no exception";
         } catch (const nile::spec_error& e) {
             EXPECT_EQ(e.code(), errc::capacity_exceeded);
             EXPECT_EQ(e.line(), 0u);
-            EXPECT_TRUE(std::string(e.what()).ends_with(": error: larger than 1 MiB, the most a spec file holds\n")) << e.what();
+            EXPECT_TRUE(std::string(e.what()).ends_with(": error: larger than 1 MiB, the most a spec file holds\n"))
+                << e.what();
         }
     }
 }

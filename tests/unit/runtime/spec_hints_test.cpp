@@ -53,7 +53,8 @@ TEST(SpecHints, BadValuesSayWhatIsAllowed) {
     EXPECT_EQ(message_of("sampler s { sequence halton; }"), "bad value: sequence is one of sz, sobol");
     EXPECT_EQ(message_of("sampler s { dim 0 = bn(resolution = 8) as a; }"),
               "bad value: resolution of bn is a power of four in [4, 65536]");
-    EXPECT_EQ(message_of("sampler s { dim 0 = disc(base = jg) as a; }"), "bad value: base of disc is one of start, cmj");
+    EXPECT_EQ(message_of("sampler s { dim 0 = disc(base = jg) as a; }"),
+              "bad value: base of disc is one of start, cmj");
 }
 
 // A syntax error says what was expected after what; a missing ';' names the statement it ends.

@@ -22,7 +22,9 @@ namespace fs = std::filesystem;
 using namespace nile::spec;
 
 // The constexpr parser with the checks the X3 parser runs, static interval order included.
-spec_ast parse_checked(std::string_view text) { return parse<nile::catalogue_rules>(text); }
+spec_ast parse_checked(std::string_view text) {
+    return parse<nile::catalogue_rules>(text);
+}
 
 const fs::path repo = fs::path(__FILE__).parent_path().parent_path().parent_path().parent_path();
 
@@ -34,8 +36,7 @@ std::string read(const fs::path& p) {
 std::vector<fs::path> files_in(const fs::path& dir) {
     std::vector<fs::path> out;
     for (const auto& e : fs::directory_iterator(dir))
-        if (e.path().extension() == ".nile")
-            out.push_back(e.path());
+        if (e.path().extension() == ".nile") out.push_back(e.path());
     std::sort(out.begin(), out.end());
     return out;
 }
@@ -175,7 +176,8 @@ TEST(SpecParsers, NestingPastTheLimitIsACapacityErrorAtTheFirstElementTooDeepOnA
         EXPECT_TRUE(ok == parse_checked(at_limit));
         EXPECT_NO_THROW((void)nile::load_text(at_limit));
 
-        for (const std::string& deep : {nested(capacity::nesting + 1, true), nested(30'000, true), nested(40'000, false)}) {
+        for (const std::string& deep :
+             {nested(capacity::nesting + 1, true), nested(30'000, true), nested(40'000, false)}) {
             for (const spec_ast& ast : {nile::runtime::parse_spec(deep), parse_checked(deep)}) {
                 EXPECT_EQ(ast.err.code, errc::capacity_exceeded);
                 EXPECT_EQ(ast.err.at, first_too_deep);

@@ -27,16 +27,12 @@ using demo = nile::sampler<demo_text>;
 TEST(SamplerBadInput, UnknownNamesAreNamedInTheMessage) {
     const nile::dynamic_sampler d{nile::load_text(demo_text), nile::image{2, 2}};
     const auto smp = d.pixel(1, 1).sample(3);
-    EXPECT_NE(message_of<std::invalid_argument>([&] { (void)smp.get("lens"); }).find("'lens'"),
+    EXPECT_NE(message_of<std::invalid_argument>([&] { (void)smp.get("lens"); }).find("'lens'"), std::string::npos);
+    EXPECT_NE(message_of<std::invalid_argument>([&] { (void)smp.get("lens", 0); }).find("'lens'"), std::string::npos);
+    EXPECT_NE(message_of<std::invalid_argument>([&] { (void)smp.get("bounce"); }).find("is an array"),
               std::string::npos);
-    EXPECT_NE(message_of<std::invalid_argument>([&] { (void)smp.get("lens", 0); }).find("'lens'"),
+    EXPECT_NE(message_of<std::invalid_argument>([&] { (void)smp.get("light", 0); }).find("not an array"),
               std::string::npos);
-    EXPECT_NE(
-        message_of<std::invalid_argument>([&] { (void)smp.get("bounce"); }).find("is an array"),
-        std::string::npos);
-    EXPECT_NE(
-        message_of<std::invalid_argument>([&] { (void)smp.get("light", 0); }).find("not an array"),
-        std::string::npos);
     // Names are exact: no case folding, no prefix match, no brackets in the name.
     for (const char* name : {"Light", "ligh", "light ", "bounce[0]", "d0", ""})
         EXPECT_THROW((void)smp.get(name), std::invalid_argument) << name;
@@ -45,10 +41,8 @@ TEST(SamplerBadInput, UnknownNamesAreNamedInTheMessage) {
 TEST(SamplerBadInput, ArrayIndexBeyondTheArrayNamesTheArraySize) {
     const demo t{nile::image{2, 2}};
     const nile::dynamic_sampler d{nile::load_text(demo_text), nile::image{2, 2}};
-    const std::string typed =
-        message_of<std::out_of_range>([&] { (void)t.pixel(0, 0).sample(0).get<"bounce">(4); });
-    const std::string dynamic =
-        message_of<std::out_of_range>([&] { (void)d.pixel(0, 0).sample(0).get("bounce", 4); });
+    const std::string typed = message_of<std::out_of_range>([&] { (void)t.pixel(0, 0).sample(0).get<"bounce">(4); });
+    const std::string dynamic = message_of<std::out_of_range>([&] { (void)d.pixel(0, 0).sample(0).get("bounce", 4); });
     // One front, one message: the index, the array's size and its name.
     EXPECT_EQ(typed, "nile: index 4 of the 4-element subspace array 'bounce'");
     EXPECT_EQ(dynamic, typed);
@@ -110,7 +104,8 @@ TEST(SamplerBadInput, ForeignSubspaceEntriesAreRejected) {
     const demo typed{nile::image{2, 2}};
     const nile::dynamic_sampler dynamic{nile::load_text(demo_text), nile::image{2, 2}};
     const auto own = nile::list_subspaces(dynamic.ast());
-    const auto other = nile::list_subspaces(nile::load_text("sampler other { dim 0 = start as lens; dims 2, 3 = o2; }").ast());
+    const auto other =
+        nile::list_subspaces(nile::load_text("sampler other { dim 0 = start as lens; dims 2, 3 = o2; }").ast());
     const auto typed_sample = typed.pixel(1, 1).sample(3);
     const auto dynamic_sample = dynamic.pixel(1, 1).sample(3);
     for (const auto& entry : own) {
@@ -138,7 +133,8 @@ TEST(SamplerBadInput, GetAsTheWrongValueTypeNamesBothTypes) {
     const auto dynamic_sample = dynamic.pixel(1, 1).sample(3);
     EXPECT_EQ(dynamic_sample.get_as<nile::value2>("light"), std::get<nile::value2>(dynamic_sample.get("light")));
     EXPECT_EQ(typed_sample.get_as<nile::value2>("area"), typed_sample.get<"area">());
-    EXPECT_EQ(dynamic_sample.get_as<nile::value2>("bounce", 2), std::get<nile::value2>(dynamic_sample.get("bounce", 2)));
+    EXPECT_EQ(dynamic_sample.get_as<nile::value2>("bounce", 2),
+              std::get<nile::value2>(dynamic_sample.get("bounce", 2)));
     const auto entries = nile::list_subspaces(dynamic.ast());
     EXPECT_EQ(dynamic_sample.get_as<nile::value2>(entries[1]), std::get<nile::value2>(dynamic_sample.get(entries[1])));
     const auto names_both_types = [&](const auto& smp) {
@@ -159,10 +155,12 @@ TEST(SamplerBadInput, ADynamicSpecNeedsAValidAst) {
     EXPECT_THROW((void)nile::dynamic_spec{bad}, std::invalid_argument);
     // An AST whose parse skipped the static-order hook, or that was edited after its checks, is
     // checked again rather than trusted.
-    const nile::spec::spec_ast unchecked = nile::spec::parse<"sampler d { dim 0 = sobol2 as x; }", nile::detail::sampler_rules<>>();
+    const nile::spec::spec_ast unchecked =
+        nile::spec::parse<"sampler d { dim 0 = sobol2 as x; }", nile::detail::sampler_rules<>>();
     ASSERT_TRUE(unchecked.ok());
-    EXPECT_NE(message_of<std::invalid_argument>([&] { (void)nile::dynamic_spec{unchecked}; }).find("static interval order"),
-              std::string::npos);
+    EXPECT_NE(
+        message_of<std::invalid_argument>([&] { (void)nile::dynamic_spec{unchecked}; }).find("static interval order"),
+        std::string::npos);
     nile::spec::spec_ast edited = nile::runtime::parse_spec("sampler s { dim 0 = start; }");
     ASSERT_TRUE(edited.ok());
     edited.bindings[0].first.value = 100000;

@@ -66,11 +66,8 @@ TEST(Batch, FillEqualsEachSamplesGetForEverySubspace) {
         const batch_sampler s{nile::image{5, 3}, 29, nile::samples_per_pixel{spp}};
         for (const auto& [x, y] : {std::pair{0u, 0u}, std::pair{4u, 2u}}) {
             const auto px = s.pixel(x, y);
-            for (const auto& [first, count] : {std::pair<std::uint64_t, std::size_t>{0, spp},
-                                              {3, 150},
-                                              {spp - 5, 10},
-                                              {3 * spp + 1, 7},
-                                              {0, 0}}) {
+            for (const auto& [first, count] :
+                 {std::pair<std::uint64_t, std::size_t>{0, spp}, {3, 150}, {spp - 5, 10}, {3 * spp + 1, 7}, {0, 0}}) {
                 SCOPED_TRACE(testing::Message() << "spp " << spp << ", pixel (" << x << ", " << y << "), first "
                                                 << first << ", count " << count);
                 expect_fill_equals_gets<"a">(px, first, count);
@@ -140,7 +137,8 @@ TEST(Batch, EveryWideLoopVersionTheCpuRunsGivesTheBaselinesValues) {
         GTEST_SKIP() << "this CPU (or compiler) runs only the baseline version of the wide loop";
     [&]<std::size_t... Binding>(std::index_sequence<Binding...>) {
         (expect_every_version_agrees<static_cast<int>(Binding)>(), ...);
-    }(std::make_index_sequence<batch_sampler::ast.binding_count>{});
+    }
+    (std::make_index_sequence<batch_sampler::ast.binding_count>{});
 }
 
 // A batch's fills (positions found once, shared by its subspaces) against the gets, at 256 spp
@@ -172,7 +170,9 @@ TEST(Batch, ABatchsFillsEqualItsSamplesGets) {
 
 // A batch refers to its pixel handle, so one of a temporary pixel handle is refused.
 template <class Pixel>
-concept batches_when_temporary = requires(Pixel&& px) { std::move(px).batch(0, 1); };
+concept batches_when_temporary = requires(Pixel&& px) {
+    std::move(px).batch(0, 1);
+};
 static_assert(!batches_when_temporary<batch_sampler::pixel_handle>);
 static_assert(requires(const batch_sampler::pixel_handle& px) { px.batch(0, 1); });
 
@@ -180,11 +180,11 @@ TEST(Batch, BadBatchesThrowAsSampleDoes) {
     const batch_sampler s{nile::image{5, 3}, 29};
     const auto px = s.pixel(1, 1);
     std::vector<nile::value2> out(3);
-    EXPECT_THROW(px.fill<"k">(3, 0, out), std::out_of_range); // k has 3 elements
+    EXPECT_THROW(px.fill<"k">(3, 0, out), std::out_of_range);                  // k has 3 elements
     EXPECT_THROW(px.fill<"a">(~std::uint64_t{0} - 1, out), std::out_of_range); // past 2^64 - 1
     EXPECT_THROW(px.fill_film(~std::uint64_t{0} - 1, out), std::out_of_range);
     EXPECT_THROW(px.fill<"a">(~std::uint64_t{0} >> 1, out), std::out_of_range); // more passes than the index holds
-    EXPECT_THROW((void)px.sample(~std::uint64_t{0} >> 1), std::out_of_range); // as sample() does
+    EXPECT_THROW((void)px.sample(~std::uint64_t{0} >> 1), std::out_of_range);   // as sample() does
     EXPECT_NO_THROW(px.fill<"a">(~std::uint64_t{0} - 1, std::span<nile::value2>{}));
     EXPECT_THROW((void)px.batch(0, 65), std::length_error); // past the capacity
     const auto b = px.batch(0, 4);

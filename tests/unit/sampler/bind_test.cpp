@@ -21,7 +21,8 @@ using with_user_element = nile::sampler<R"nile(sampler custom {
   spp 16;
   dim 0 = mine as lens;
   dim 1 = jg { jitter = mine; } as light;
-})nile", nile::bind<"mine", quadrant_walk>>;
+})nile",
+                                        nile::bind<"mine", quadrant_walk>>;
 
 TEST(Bind, AUserElementSamplesWhereTheSpecNamesIt) {
     const with_user_element s{nile::image{4, 4}, 1};
@@ -38,8 +39,10 @@ TEST(Bind, AUserElementStratifiesPixelsAndServesAsAProvider) {
             for (std::uint64_t i = 0; i < 16; ++i) {
                 const auto smp = s.pixel(x, y).sample(i);
                 const auto a = smp.get<"lens">(), b = smp.get<"light">();
-                lens.push_back({static_cast<std::uint32_t>(double(a.x) * 0x1p32), static_cast<std::uint32_t>(double(a.y) * 0x1p32)});
-                light.push_back({static_cast<std::uint32_t>(double(b.x) * 0x1p32), static_cast<std::uint32_t>(double(b.y) * 0x1p32)});
+                lens.push_back({static_cast<std::uint32_t>(double(a.x) * 0x1p32),
+                                static_cast<std::uint32_t>(double(a.y) * 0x1p32)});
+                light.push_back({static_cast<std::uint32_t>(double(b.x) * 0x1p32),
+                                 static_cast<std::uint32_t>(double(b.y) * 0x1p32)});
             }
             EXPECT_TRUE(nile::test::is_stratified_2d(lens, 2, 2));
             EXPECT_TRUE(nile::test::is_stratified_2d(light, 2, 2));
@@ -70,6 +73,7 @@ static_assert(nile::bind<"mine", quadrant_walk>::info.binding == nile::spec::bin
 static_assert(nile::bind<"mine", quadrant_walk>::info.base == 4);
 static_assert(nile::bind<"mine", quadrant_walk>::info.static_order);
 // Without the bind, the spec does not know the name.
-static_assert(nile::spec::parse<"sampler s { dim 0 = mine; }", nile::detail::sampler_rules<>>().err.code == nile::spec::errc::unknown_element);
+static_assert(nile::spec::parse<"sampler s { dim 0 = mine; }", nile::detail::sampler_rules<>>().err.code ==
+              nile::spec::errc::unknown_element);
 
 } // namespace

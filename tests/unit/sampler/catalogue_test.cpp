@@ -39,7 +39,8 @@ static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = raw; }">>, nile::
 static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = start1; }">>, nile::element::start1>);
 static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = start; }">>, nile::element::start>);
 static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = jg; }">>, nile::element::jg<const start, const start>>);
-static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = cmj; }">>, nile::element::cmj<const start, const start, const start>>);
+static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = cmj; }">>,
+                             nile::element::cmj<const start, const start, const start>>);
 static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = bn; }">>, nile::element::bn<const start>>);
 static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = whitenet; }">>, nile::element::whitenet<const start>>);
 static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = triangle; }">>, nile::element::triangle<>>);
@@ -51,7 +52,8 @@ static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = disc(base = start
 static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = jg { jitter = bn(resolution = 64); }; }">>,
                              nile::element::jg<const start, const nile::element::bn<const start>>>);
 static_assert(nile::detail::make_element<ast_of<"sampler s { dim 0 = bn(resolution = 64); }">, 0>().resolution() == 64);
-static_assert(nile::detail::make_element<ast_of<"sampler s { dim 0 = whitenet(points = 256, seed = 9); }">, 0>().seed() == 9);
+static_assert(
+    nile::detail::make_element<ast_of<"sampler s { dim 0 = whitenet(points = 256, seed = 9); }">, 0>().seed() == 9);
 static_assert(nile::detail::make_element<ast_of<"sampler s { dims 0, 1 = o2(seed = 5); }">, 0>().seed == 5);
 
 /// The type the dynamic factory builds for the spec's first binding.
@@ -76,7 +78,8 @@ TEST(Catalogue, TheDynamicFactoryBuildsTheTypedFactorysTypes) {
         }();
         EXPECT_EQ(dynamic_type(spec), expected) << name;
     }
-    EXPECT_EQ(dynamic_type("sampler s { dim 0 = disc(base = start); }"), typeid(nile::element::disc<nile::element::start>).name());
+    EXPECT_EQ(dynamic_type("sampler s { dim 0 = disc(base = start); }"),
+              typeid(nile::element::disc<nile::element::start>).name());
     // Providers other than StART go through dynamic_provider.
     EXPECT_EQ(dynamic_type("sampler s { dim 0 = jg { jitter = bn; }; }"),
               (typeid(nile::element::jg<nile::dynamic_provider, nile::dynamic_provider>).name()));

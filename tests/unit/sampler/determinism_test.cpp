@@ -40,8 +40,7 @@ struct layout {
     }
 };
 
-std::size_t words_per_sample(const std::vector<nile::subspace_entry>& entries,
-                             const nile::dynamic_sampler& d) {
+std::size_t words_per_sample(const std::vector<nile::subspace_entry>& entries, const nile::dynamic_sampler& d) {
     std::size_t words = 2;
     const auto smp = d.pixel(0, 0).sample(0);
     for (const auto& e : entries)
@@ -50,9 +49,8 @@ std::size_t words_per_sample(const std::vector<nile::subspace_entry>& entries,
 }
 
 template <class Sampler>
-void write_pixel(const Sampler& sampler, const std::vector<nile::subspace_entry>& entries,
-                 const layout& l, std::uint32_t x, std::uint32_t y, bool reversed,
-                 std::vector<std::uint32_t>& out) {
+void write_pixel(const Sampler& sampler, const std::vector<nile::subspace_entry>& entries, const layout& l,
+                 std::uint32_t x, std::uint32_t y, bool reversed, std::vector<std::uint32_t>& out) {
     const auto px = sampler.pixel(x, y);
     for (std::uint64_t i = 0; i < l.samples; ++i) {
         const std::uint64_t s = reversed ? l.samples - 1 - i : i;
@@ -74,13 +72,11 @@ void write_pixel(const Sampler& sampler, const std::vector<nile::subspace_entry>
 
 /// One thread, scanline order: the reference.
 template <class Sampler>
-std::vector<std::uint32_t> single_pass(const Sampler& sampler,
-                                       const std::vector<nile::subspace_entry>& entries,
+std::vector<std::uint32_t> single_pass(const Sampler& sampler, const std::vector<nile::subspace_entry>& entries,
                                        const layout& l) {
     std::vector<std::uint32_t> out(l.at(0, height, 0));
     for (std::uint32_t y = 0; y < height; ++y)
-        for (std::uint32_t x = 0; x < width; ++x)
-            write_pixel(sampler, entries, l, x, y, false, out);
+        for (std::uint32_t x = 0; x < width; ++x) write_pixel(sampler, entries, l, x, y, false, out);
     return out;
 }
 
@@ -94,19 +90,16 @@ struct tiling {
 /// backwards and their samples in reverse, so the call order differs from the reference everywhere.
 /// Each thread works on its own copy of the sampler, as a renderer's workers do.
 template <class Sampler>
-std::vector<std::uint32_t> pooled_pass(const Sampler& sampler,
-                                       const std::vector<nile::subspace_entry>& entries,
+std::vector<std::uint32_t> pooled_pass(const Sampler& sampler, const std::vector<nile::subspace_entry>& entries,
                                        const layout& l, tiling t) {
     constexpr unsigned threads = 8;
-    const std::uint32_t tiles_x = (width + t.tile_w - 1) / t.tile_w,
-                        tiles_y = (height + t.tile_h - 1) / t.tile_h;
+    const std::uint32_t tiles_x = (width + t.tile_w - 1) / t.tile_w, tiles_y = (height + t.tile_h - 1) / t.tile_h;
     const std::uint32_t tiles = tiles_x * tiles_y;
     std::vector<std::uint32_t> out(l.at(0, height, 0));
     std::atomic<std::uint32_t> next{0};
     const auto run_tile = [&](const Sampler& own, std::uint32_t tile) {
         const std::uint32_t x0 = tile % tiles_x * t.tile_w, y0 = tile / tiles_x * t.tile_h;
-        const std::uint32_t x1 = std::min(x0 + t.tile_w, width),
-                            y1 = std::min(y0 + t.tile_h, height);
+        const std::uint32_t x1 = std::min(x0 + t.tile_w, width), y1 = std::min(y0 + t.tile_h, height);
         const bool reversed = tile % 2 == 1;
         for (std::uint32_t i = 0; i < (x1 - x0) * (y1 - y0); ++i) {
             const std::uint32_t k = reversed ? (x1 - x0) * (y1 - y0) - 1 - i : i;
@@ -116,39 +109,31 @@ std::vector<std::uint32_t> pooled_pass(const Sampler& sampler,
     nile::test::on_threads(threads, [&](unsigned id) {
         const Sampler own = sampler;
         if (t.dynamic_schedule)
-            for (std::uint32_t tile; (tile = next.fetch_add(1)) < tiles;)
-                run_tile(own, tile);
+            for (std::uint32_t tile; (tile = next.fetch_add(1)) < tiles;) run_tile(own, tile);
         else
-            for (std::uint32_t tile = id; tile < tiles; tile += threads)
-                run_tile(own, tile);
+            for (std::uint32_t tile = id; tile < tiles; tile += threads) run_tile(own, tile);
     });
     return out;
 }
 
-constexpr tiling tilings[] = {
-    {1, 1, false}, {8, 8, false}, {5, 3, true}, {width, 1, true}, {3, 13, false}};
+constexpr tiling tilings[] = {{1, 1, false}, {8, 8, false}, {5, 3, true}, {width, 1, true}, {3, 13, false}};
 
 /// "" when the two buffers are equal, else where they first differ: pixel, sample and word.
-std::string first_difference(const std::vector<std::uint32_t>& got,
-                             const std::vector<std::uint32_t>& want, const layout& l) {
-    if (got.size() != want.size())
-        return "sizes differ";
+std::string first_difference(const std::vector<std::uint32_t>& got, const std::vector<std::uint32_t>& want,
+                             const layout& l) {
+    if (got.size() != want.size()) return "sizes differ";
     const auto at = std::mismatch(got.begin(), got.end(), want.begin()).first - got.begin();
-    if (at == static_cast<std::ptrdiff_t>(got.size()))
-        return "";
-    const auto word = static_cast<std::size_t>(at) % l.words,
-               sample = static_cast<std::size_t>(at) / l.words;
+    if (at == static_cast<std::ptrdiff_t>(got.size())) return "";
+    const auto word = static_cast<std::size_t>(at) % l.words, sample = static_cast<std::size_t>(at) / l.words;
     const std::size_t s = sample % l.samples, pixel = sample / l.samples;
-    return "first difference at pixel (" + std::to_string(pixel % width) + ", " +
-           std::to_string(pixel / width) + "), sample " + std::to_string(s) + ", word " +
-           std::to_string(word) + " (0, 1: film)";
+    return "first difference at pixel (" + std::to_string(pixel % width) + ", " + std::to_string(pixel / width) +
+           "), sample " + std::to_string(s) + ", word " + std::to_string(word) + " (0, 1: film)";
 }
 
 template <class Sampler>
-void expect_deterministic(const Sampler& sampler, const std::vector<nile::subspace_entry>& entries,
-                          const layout& l, const std::vector<std::uint32_t>& reference) {
-    EXPECT_EQ(first_difference(single_pass(sampler, entries, l), reference, l), "")
-        << "a second single-threaded pass";
+void expect_deterministic(const Sampler& sampler, const std::vector<nile::subspace_entry>& entries, const layout& l,
+                          const std::vector<std::uint32_t>& reference) {
+    EXPECT_EQ(first_difference(single_pass(sampler, entries, l), reference, l), "") << "a second single-threaded pass";
     for (const tiling& t : tilings)
         EXPECT_EQ(first_difference(pooled_pass(sampler, entries, l, t), reference, l), "")
             << "8 threads, " << t.tile_w << " x " << t.tile_h << " tiles, "

@@ -68,7 +68,8 @@ TEST(DynamicSampler, LoadReportsSpecErrorsWithTheirPosition) {
 TEST(ValueBits, TellSignedZerosAndAlternativesApart) {
     EXPECT_EQ(nile::value1{0.0f}, nile::value1{-0.0f});
     EXPECT_NE(value_bits(nile::value1{0.0f}), value_bits(nile::value1{-0.0f}));
-    EXPECT_NE(value_bits(nile::any_value{nile::value2{0.5f, 0.0f}}), value_bits(nile::any_value{nile::value2{0.5f, -0.0f}}));
+    EXPECT_NE(value_bits(nile::any_value{nile::value2{0.5f, 0.0f}}),
+              value_bits(nile::any_value{nile::value2{0.5f, -0.0f}}));
     EXPECT_NE(value_bits(nile::any_value{nile::value1{0.5f}}), value_bits(nile::any_value{nile::value2{0.5f, 0.0f}}));
     EXPECT_EQ(value_bits(std::vector<nile::value2>{{0.25f, 0.5f}}), value_bits(nile::value2{0.25f, 0.5f}));
 }

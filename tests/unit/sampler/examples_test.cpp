@@ -27,7 +27,8 @@ void expect_typed_equals_dynamic(const char* path) {
                 const auto b = dynamic.pixel(x, y).sample(s);
                 ASSERT_EQ(nile::test::value_bits(a.film()), nile::test::value_bits(b.film()));
                 for (const auto& entry : subspaces)
-                    ASSERT_EQ(nile::test::value_bits(a.get(entry)), nile::test::value_bits(b.get(entry))) << entry.label;
+                    ASSERT_EQ(nile::test::value_bits(a.get(entry)), nile::test::value_bits(b.get(entry)))
+                        << entry.label;
             }
 }
 

@@ -28,8 +28,7 @@ static_assert(sizeof(fig1_sample) <= 64);
 static_assert(sizeof(fig1_sample) == sizeof(void*) + sizeof(nile::sample_position));
 // The pixel handle refers to the sampler and keeps its film key and 12 bytes per SZ dimension the
 // spec reads.
-static_assert(sizeof(fig1_pixel) ==
-              sizeof(void*) + sizeof(nile::zindex::pixel_key) + 8 + 12 * fig1::cached_dimensions);
+static_assert(sizeof(fig1_pixel) == sizeof(void*) + sizeof(nile::zindex::pixel_key) + 8 + 12 * fig1::cached_dimensions);
 // A sample of a temporary pixel handle holds that handle.
 static_assert(sizeof(fig1_owning_sample) == sizeof(fig1_pixel) + sizeof(nile::sample_position));
 static_assert(std::is_same_v<fig1_sample, fig1::sample_handle>);
@@ -68,8 +67,9 @@ TEST(SamplerFront, BothSamplersGiveTheSameMessages) {
               "nile: the spec defines no subspace 'len'");
     EXPECT_EQ(same([](const auto& smp) { return message_of<std::invalid_argument>([&] { (void)smp.get("bounce"); }); }),
               "nile: subspace 'bounce' is an array: pass an index");
-    EXPECT_EQ(same([](const auto& smp) { return message_of<std::invalid_argument>([&] { (void)smp.get("lens", 0); }); }),
-              "nile: subspace 'lens' is not an array");
+    EXPECT_EQ(
+        same([](const auto& smp) { return message_of<std::invalid_argument>([&] { (void)smp.get("lens", 0); }); }),
+        "nile: subspace 'lens' is not an array");
     EXPECT_EQ(same([](const auto& smp) { return message_of<std::out_of_range>([&] { (void)smp.get("bounce", 4); }); }),
               "nile: index 4 of the 4-element subspace array 'bounce'");
     EXPECT_EQ(message_of<std::out_of_range>([&] { (void)typed.get<"bounce">(4); }),

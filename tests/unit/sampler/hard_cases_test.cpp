@@ -34,9 +34,8 @@ void expect_in_unit_square(nile::value2 v) {
 /// Every sample of `pixel` of both samplers: bit-identical film and subspaces (the dynamic one
 /// holds the list of subspaces).
 template <class Typed>
-void expect_typed_equals_dynamic(const Typed& typed, const nile::dynamic_sampler& dynamic,
-                                 std::uint32_t x, std::uint32_t y, std::uint64_t first,
-                                 std::uint64_t count) {
+void expect_typed_equals_dynamic(const Typed& typed, const nile::dynamic_sampler& dynamic, std::uint32_t x,
+                                 std::uint32_t y, std::uint64_t first, std::uint64_t count) {
     const auto entries = nile::list_subspaces(dynamic.ast());
     const auto tp = typed.pixel(x, y);
     const auto dp = dynamic.pixel(x, y);
@@ -44,7 +43,8 @@ void expect_typed_equals_dynamic(const Typed& typed, const nile::dynamic_sampler
         const auto a = tp.sample(s);
         const auto b = dp.sample(s);
         ASSERT_EQ(a.index(), b.index()) << x << "," << y << " sample " << s;
-        ASSERT_EQ(nile::test::value_bits(a.film()), nile::test::value_bits(b.film())) << x << "," << y << " sample " << s;
+        ASSERT_EQ(nile::test::value_bits(a.film()), nile::test::value_bits(b.film()))
+            << x << "," << y << " sample " << s;
         for (const auto& e : entries)
             ASSERT_EQ(nile::test::value_bits(a.get(e)), nile::test::value_bits(b.get(e)))
                 << e.label << " at " << x << "," << y << " sample " << s;
@@ -72,8 +72,7 @@ TEST(SamplerHardCases, DeepNestingWithTheBitBudgetExactlyFullSamplesAndStratifie
     ASSERT_EQ(typed.spp(), 4096u);
     // P1 at the deepest level the budget allows: CMJ's 4096 samples per pixel hit each of the
     // 64 × 64 cells once, for a pixel inside the image and the last one.
-    for (const auto& [x, y] :
-         {std::array<std::uint32_t, 2>{0, 0}, std::array<std::uint32_t, 2>{2, 1}}) {
+    for (const auto& [x, y] : {std::array<std::uint32_t, 2>{0, 0}, std::array<std::uint32_t, 2>{2, 1}}) {
         std::vector<std::array<std::uint32_t, 2>> deep;
         const auto px = typed.pixel(x, y);
         for (std::uint64_t s = 0; s < 4096; ++s) {
@@ -89,11 +88,10 @@ TEST(SamplerHardCases, DeepNestingWithTheBitBudgetExactlyFullSamplesAndStratifie
 
 TEST(SamplerHardCases, OneDigitOverTheBitBudgetIsAnError) {
     // spp 8192 (m = 13): 7 order + 7 code digits + 2 + 2 = 18 > 16.
-    EXPECT_THROW((full_budget{nile::image{2, 2}, 0, nile::samples_per_pixel{8192}}),
-                 std::invalid_argument);
-    EXPECT_THROW((nile::dynamic_sampler{nile::load_text(full_budget_text), nile::image{2, 2}, 0,
-                                        nile::samples_per_pixel{8192}}),
-                 std::invalid_argument);
+    EXPECT_THROW((full_budget{nile::image{2, 2}, 0, nile::samples_per_pixel{8192}}), std::invalid_argument);
+    EXPECT_THROW(
+        (nile::dynamic_sampler{nile::load_text(full_budget_text), nile::image{2, 2}, 0, nile::samples_per_pixel{8192}}),
+        std::invalid_argument);
     // Written into the spec, it is the spec error at the binding.
     std::string over = full_budget_text;
     over.replace(over.find("spp 4096"), 8, "spp 8192");
@@ -141,8 +139,7 @@ TEST(SamplerHardCases, OneSamplePerPixelStratifiesAlignedBlocks) {
             EXPECT_TRUE(is_stratified_1d(t, 4)) << "block " << bx << "," << by;
         }
     for (std::uint32_t y = 0; y < 9; y += 4)
-        for (std::uint32_t x = 0; x < 9; x += 4)
-            expect_typed_equals_dynamic(typed, dynamic, x, y, 0, 3);
+        for (std::uint32_t x = 0; x < 9; x += 4) expect_typed_equals_dynamic(typed, dynamic, x, y, 0, 3);
     expect_typed_equals_dynamic(typed, dynamic, 8, 8, 0, 3);
 }
 
@@ -153,8 +150,7 @@ TEST(SamplerHardCases, TwoToTheTwentySamplesPerPixel) {
     constexpr std::uint64_t spp = std::uint64_t{1} << 20;
     const nile::image img{5, 3};
     const extremes typed{img, 8, nile::samples_per_pixel{spp}};
-    const nile::dynamic_sampler dynamic{nile::load_text(extremes_text), img, 8,
-                                        nile::samples_per_pixel{spp}};
+    const nile::dynamic_sampler dynamic{nile::load_text(extremes_text), img, 8, nile::samples_per_pixel{spp}};
     ASSERT_EQ(typed.spp(), spp);
     std::vector<std::array<std::uint32_t, 2>> a, film;
     std::vector<std::uint32_t> t;
@@ -186,8 +182,7 @@ TEST(SamplerHardCases, OddLogTwoSppFollowsTheOddLevelRule) {
         const int m = std::countr_zero(spp), k = m / 2;
         const nile::image img{3, 3};
         const extremes typed{img, 21, nile::samples_per_pixel{spp}};
-        const nile::dynamic_sampler dynamic{nile::load_text(extremes_text), img, 21,
-                                            nile::samples_per_pixel{spp}};
+        const nile::dynamic_sampler dynamic{nile::load_text(extremes_text), img, 21, nile::samples_per_pixel{spp}};
         for (std::uint32_t y = 0; y < 3; ++y)
             for (std::uint32_t x = 0; x < 3; ++x) {
                 std::vector<std::array<std::uint32_t, 2>> a, j, film;
@@ -202,8 +197,7 @@ TEST(SamplerHardCases, OddLogTwoSppFollowsTheOddLevelRule) {
                 }
                 for (const auto* set : {&a, &j}) {
                     EXPECT_TRUE(is_stratified_2d(*set, k, k, 2)) << x << "," << y;
-                    for (std::size_t c : nile::test::cell_counts(*set, k + 1, k + 1))
-                        EXPECT_LE(c, 1u) << x << "," << y;
+                    for (std::size_t c : nile::test::cell_counts(*set, k + 1, k + 1)) EXPECT_LE(c, 1u) << x << "," << y;
                 }
                 EXPECT_TRUE(is_stratified_1d(t, m)) << x << "," << y;
                 EXPECT_TRUE(is_stratified_2d(film, k + 1, k)) << x << "," << y;
@@ -250,13 +244,11 @@ TEST(SamplerHardCases, LargestImageSpotPixelsUpToTheLastPass) {
     // pass the index holds is 2^12 - 1, and the next sample is an error.
     const nile::image img{65536, 65536};
     const extremes typed{img, 4, nile::samples_per_pixel{16}};
-    const nile::dynamic_sampler dynamic{nile::load_text(extremes_text), img, 4,
-                                        nile::samples_per_pixel{16}};
+    const nile::dynamic_sampler dynamic{nile::load_text(extremes_text), img, 4, nile::samples_per_pixel{16}};
     std::set<std::uint64_t> indices;
-    for (const auto& [x, y] :
-         {std::array<std::uint32_t, 2>{0, 0}, std::array<std::uint32_t, 2>{65535, 0},
-          std::array<std::uint32_t, 2>{0, 65535}, std::array<std::uint32_t, 2>{65535, 65535},
-          std::array<std::uint32_t, 2>{12345, 54321}}) {
+    for (const auto& [x, y] : {std::array<std::uint32_t, 2>{0, 0}, std::array<std::uint32_t, 2>{65535, 0},
+                               std::array<std::uint32_t, 2>{0, 65535}, std::array<std::uint32_t, 2>{65535, 65535},
+                               std::array<std::uint32_t, 2>{12345, 54321}}) {
         std::vector<std::array<std::uint32_t, 2>> a, film;
         for (std::uint64_t s = 0; s < 16; ++s) {
             const auto smp = typed.pixel(x, y).sample(s);
@@ -272,15 +264,12 @@ TEST(SamplerHardCases, LargestImageSpotPixelsUpToTheLastPass) {
 
     constexpr std::uint64_t spp = std::uint64_t{1} << 20, last_pass = (std::uint64_t{1} << 12) - 1;
     const extremes deepest{img, 4, nile::samples_per_pixel{spp}};
-    const nile::dynamic_sampler deepest_dynamic{nile::load_text(extremes_text), img, 4,
-                                                nile::samples_per_pixel{spp}};
+    const nile::dynamic_sampler deepest_dynamic{nile::load_text(extremes_text), img, 4, nile::samples_per_pixel{spp}};
     const auto corner = deepest.pixel(65535, 65535);
     EXPECT_EQ(corner.sample(last_pass * spp).index() >> 52, last_pass);
-    expect_typed_equals_dynamic(deepest, deepest_dynamic, 65535, 65535, (last_pass + 1) * spp - 8,
-                                8);
+    expect_typed_equals_dynamic(deepest, deepest_dynamic, 65535, 65535, (last_pass + 1) * spp - 8, 8);
     EXPECT_THROW((void)corner.sample((last_pass + 1) * spp), std::out_of_range);
-    EXPECT_THROW((void)deepest_dynamic.pixel(65535, 65535).sample((last_pass + 1) * spp),
-                 std::out_of_range);
+    EXPECT_THROW((void)deepest_dynamic.pixel(65535, 65535).sample((last_pass + 1) * spp), std::out_of_range);
     EXPECT_THROW((void)deepest.pixel(65536, 0), std::out_of_range);
 }
 

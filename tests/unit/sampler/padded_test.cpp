@@ -16,7 +16,9 @@ namespace {
 constexpr char spec_text[] = "sampler padded { spp 16; dim 0 = start as lens; }";
 using sampler16 = nile::sampler<spec_text>;
 
-std::uint32_t fixed(float v) { return static_cast<std::uint32_t>(static_cast<double>(v) * 4294967296.0); }
+std::uint32_t fixed(float v) {
+    return static_cast<std::uint32_t>(static_cast<double>(v) * 4294967296.0);
+}
 
 // Odd and even m, spp 1, and passes past the first.
 TEST(Padded, EveryPassOfEveryPixelIsANetForEveryKey) {

@@ -37,18 +37,18 @@ using bits = std::vector<std::uint32_t>;
 
 // The bindings all three specs share; each adds its own pairs (Sobol' pairs only dimensions 0
 // and 1) and a last dimension.
-#define NILE_REFERENCE_COMMON                                              \
-    "  dim 3 = jg { jitter = cmj { order = start; }; } as nested;\n"       \
-    "  dims 8..9 = start;\n"                                               \
-    "  dims 10..11 = start1 as arr;\n"                                     \
-    "  dims 12..13 = whitenet(points = 16) as nets;\n"                     \
-    "  dims 18..21 = bn(resolution = 16) as bounce;\n"                     \
+#define NILE_REFERENCE_COMMON                                                                                          \
+    "  dim 3 = jg { jitter = cmj { order = start; }; } as nested;\n"                                                   \
+    "  dims 8..9 = start;\n"                                                                                           \
+    "  dims 10..11 = start1 as arr;\n"                                                                                 \
+    "  dims 12..13 = whitenet(points = 16) as nets;\n"                                                                 \
+    "  dims 18..21 = bn(resolution = 16) as bounce;\n"                                                                 \
     "  dim 40 = whitenet(points = 16) as far;\n"
-#define NILE_REFERENCE_SZ                                                  \
-    "  dim 0 = cmj as c;\n"                                                \
-    "  pairs 4..7 = o2 as pp;\n"                                           \
-    "  dims 14, 15 = o2 as near_pair;\n"                                   \
-    "  dims 16, 17 = o2(seed = 9) as far_o2;\n"                            \
+#define NILE_REFERENCE_SZ                                                                                              \
+    "  dim 0 = cmj as c;\n"                                                                                            \
+    "  pairs 4..7 = o2 as pp;\n"                                                                                       \
+    "  dims 14, 15 = o2 as near_pair;\n"                                                                               \
+    "  dims 16, 17 = o2(seed = 9) as far_o2;\n"                                                                        \
     "  dim 255 = start as last;\n" NILE_REFERENCE_COMMON
 
 constexpr char sz_spec[] = "sampler reference_sz {\n  spp 16; seed 5;\n" NILE_REFERENCE_SZ "}";
@@ -88,7 +88,10 @@ expected reference_values(const reference& r) {
         {"nested", [=](std::uint64_t n) { return r.at(nested, n, 3); }},
         {"d8", [=](std::uint64_t n) { return r.at(el::start{}, n, 8); }},
         {"d9", [=](std::uint64_t n) { return r.at(el::start{}, n, 9); }},
-        {"far", [=](std::uint64_t n) { return r.at(el::whitenet<>{16, 0}, n, 40); }},
+        {"far",
+         [=](std::uint64_t n) {
+             return r.at(el::whitenet<>{16, 0}, n, 40);
+         }},
         {"c", [=](std::uint64_t n) { return r.at(el::cmj<>{}, n, r.sobol ? 2 : 0); }},
         {"near_pair", [=](std::uint64_t n) { return r.pair_at(el::o2{0}, n, r.sobol ? 0 : 14); }},
         {"far_o2", [=](std::uint64_t n) { return r.sobol ? r.at(el::o2{9}, n, 16) : r.pair_at(el::o2{9}, n, 16); }},
@@ -99,7 +102,9 @@ expected reference_values(const reference& r) {
     for (std::uint64_t k = 0; k < 4; ++k)
         out["bounce[" + std::to_string(k) + "]"] = [=](std::uint64_t n) { return r.at(el::bn<>{16}, n, 18 + k); };
     for (std::uint64_t k = 0; k < 2; ++k) // elements sharing per-pixel work, in an array, in the cache
-        out["nets[" + std::to_string(k) + "]"] = [=](std::uint64_t n) { return r.at(el::whitenet<>{16, 0}, n, 12 + k); };
+        out["nets[" + std::to_string(k) + "]"] = [=](std::uint64_t n) {
+            return r.at(el::whitenet<>{16, 0}, n, 12 + k);
+        };
     if (!r.sobol)
         for (std::uint64_t k = 0; k < 2; ++k)
             out["pp[" + std::to_string(k) + "]"] = [=](std::uint64_t n) { return r.pair_at(el::o2{0}, n, 4 + 2 * k); };
@@ -114,15 +119,20 @@ bits any_bits(const nile::any_value& v) {
 template <class Sample>
 std::map<std::string, bits> typed_named(const Sample& smp) {
     std::map<std::string, bits> out{
-        {"nested", value_bits(smp.template get<"nested">())},   {"d8", value_bits(smp.template get<"d8">())},
-        {"d9", value_bits(smp.template get<"d9">())},           {"far", value_bits(smp.template get<"far">())},
-        {"c", value_bits(smp.template get<"c">())},             {"near_pair", value_bits(smp.template get<"near_pair">())},
-        {"far_o2", value_bits(smp.template get<"far_o2">())},   {"last", value_bits(smp.template get<"last">())},
+        {"nested", value_bits(smp.template get<"nested">())},
+        {"d8", value_bits(smp.template get<"d8">())},
+        {"d9", value_bits(smp.template get<"d9">())},
+        {"far", value_bits(smp.template get<"far">())},
+        {"c", value_bits(smp.template get<"c">())},
+        {"near_pair", value_bits(smp.template get<"near_pair">())},
+        {"far_o2", value_bits(smp.template get<"far_o2">())},
+        {"last", value_bits(smp.template get<"last">())},
     };
     for (std::size_t k = 0; k < 2; ++k) out["arr[" + std::to_string(k) + "]"] = value_bits(smp.template get<"arr">(k));
     for (std::size_t k = 0; k < 4; ++k)
         out["bounce[" + std::to_string(k) + "]"] = value_bits(smp.template get<"bounce">(k));
-    for (std::size_t k = 0; k < 2; ++k) out["nets[" + std::to_string(k) + "]"] = value_bits(smp.template get<"nets">(k));
+    for (std::size_t k = 0; k < 2; ++k)
+        out["nets[" + std::to_string(k) + "]"] = value_bits(smp.template get<"nets">(k));
     return out;
 }
 
@@ -139,7 +149,9 @@ std::map<std::string, bits> dynamic_named(const Sample& smp, const std::vector<n
     return out;
 }
 
-const nile::spec::spec_ast& ast_of(const nile::dynamic_sampler& s) { return s.ast(); }
+const nile::spec::spec_ast& ast_of(const nile::dynamic_sampler& s) {
+    return s.ast();
+}
 template <class Typed>
 const nile::spec::spec_ast& ast_of(const Typed&) {
     return Typed::ast;
@@ -171,8 +183,10 @@ void expect_reference(const Sampler& s, const reference& r, Named named) {
                         ++compared;
                     }
                 };
-                if (i == 1) check(s.pixel(x, y).sample(i)); // the sample holds its temporary pixel handle
-                else check(px.sample(i));                  // the sample refers to px
+                if (i == 1)
+                    check(s.pixel(x, y).sample(i)); // the sample holds its temporary pixel handle
+                else
+                    check(px.sample(i)); // the sample refers to px
             }
         }
     EXPECT_EQ(compared, std::size_t{s.frame().width} * s.frame().height * 2 * s.spp() * want.size());
@@ -193,10 +207,16 @@ void expect_both_samplers(bool sobol) {
     }
 }
 
-TEST(SamplerReference, EveryGetIsItsElementAtTheSzValue) { expect_both_samplers<sz_spec>(false); }
+TEST(SamplerReference, EveryGetIsItsElementAtTheSzValue) {
+    expect_both_samplers<sz_spec>(false);
+}
 
-TEST(SamplerReference, EveryGetIsItsElementInMortonPixelOrder) { expect_both_samplers<morton_spec>(false); }
+TEST(SamplerReference, EveryGetIsItsElementInMortonPixelOrder) {
+    expect_both_samplers<morton_spec>(false);
+}
 
-TEST(SamplerReference, EveryGetIsItsElementAtTheSobolValue) { expect_both_samplers<sobol_spec>(true); }
+TEST(SamplerReference, EveryGetIsItsElementAtTheSobolValue) {
+    expect_both_samplers<sobol_spec>(true);
+}
 
 } // namespace

@@ -35,12 +35,12 @@ void expect_spec_order(const Sampler& s) {
                 // A 2D request where the cursor is at `time` (1D): padded, request 0; the cursor stays.
                 const nile::value2 early = seq.get_2d();
                 EXPECT_NE(early.x, std::get<nile::value2>(smp.get("lens")).x);
-                EXPECT_EQ(seq.get_1d(), std::get<nile::value1>(smp.get("time")).x);                 // request 1
-                const nile::value2 lens = seq.get_2d();                                               // request 2
+                EXPECT_EQ(seq.get_1d(), std::get<nile::value1>(smp.get("time")).x); // request 1
+                const nile::value2 lens = seq.get_2d();                             // request 2
                 EXPECT_EQ(lens.x, std::get<nile::value2>(smp.get("lens")).x);
                 EXPECT_EQ(lens.y, std::get<nile::value2>(smp.get("lens")).y);
-                EXPECT_EQ(seq.get_2d().y, v2("bounce", 0).y);                                           // request 3
-                EXPECT_EQ(seq.get_2d().x, v2("bounce", 1).x);                                           // request 4
+                EXPECT_EQ(seq.get_2d().y, v2("bounce", 0).y); // request 3
+                EXPECT_EQ(seq.get_2d().x, v2("bounce", 1).x); // request 4
                 // The cursor is at the disc, which no request matches: `after` is read by name only.
                 const nile::value2 padded = seq.get_2d();
                 EXPECT_NE(padded.x, std::get<nile::value2>(smp.get("after")).x);

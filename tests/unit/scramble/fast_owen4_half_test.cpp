@@ -39,8 +39,12 @@ std::map<std::uint32_t, int> half_preserving_maps() {
     return maps;
 }
 
-std::uint64_t seed_of(std::uint64_t i) { return nile::derive_seed(i, 5); }
-std::uint32_t prefix_of(std::uint64_t i) { return static_cast<std::uint32_t>(nile::mix64(~i) >> 32); }
+std::uint64_t seed_of(std::uint64_t i) {
+    return nile::derive_seed(i, 5);
+}
+std::uint32_t prefix_of(std::uint64_t i) {
+    return static_cast<std::uint32_t>(nile::mix64(~i) >> 32);
+}
 
 TEST(FastOwen4HalfScrambler, EveryDigitTakesEachHalfPreservingMapAboutEquallyOften) {
     const auto maps = half_preserving_maps();
@@ -82,7 +86,9 @@ TEST(FastOwen4HalfScrambler, IsANestedBijection) {
 }
 
 // Whether a map exchanges the axes: the input y bit moves the output x bit.
-bool swaps(std::uint32_t packed) { return ((packed ^ (packed >> 2)) & 3u) == 2u; }
+bool swaps(std::uint32_t packed) {
+    return ((packed ^ (packed >> 2)) & 3u) == 2u;
+}
 
 TEST(FastOwen4HalfScrambler, SiblingNodesSwapIndependently) {
     // Taking the swap coins from the hash's output bits instead of its flip bits would make every

@@ -16,7 +16,9 @@ std::uint32_t vegdahl_only(std::uint32_t v, std::uint32_t seed) {
     return nile::reverse_bits(nile::fast_owen4_reversed(nile::reverse_bits(v), seed));
 }
 
-std::uint32_t seed_of(std::uint64_t i) { return static_cast<std::uint32_t>(nile::derive_seed(i, 0)); }
+std::uint32_t seed_of(std::uint64_t i) {
+    return static_cast<std::uint32_t>(nile::derive_seed(i, 0));
+}
 
 /// Images of 0..3 under the map on digit k, packed two bits each; digits before k are taken from v.
 std::uint32_t hash_permutation(std::uint32_t seed, std::uint32_t v, int k) {
@@ -55,7 +57,7 @@ TEST(FastOwen4Scrambler, TheFixChangesTheTopDigitOnly) {
     for (std::uint64_t i = 0; i < 4000; ++i) {
         const std::uint32_t seed = seed_of(i / 8);
         const auto v = static_cast<std::uint32_t>(nile::mix64(i) >> 32);
-        EXPECT_EQ(nile::fast_owen4_scrambler{seed}(v) & 0x3fffffffu, vegdahl_only(v, seed) & 0x3fffffffu);
+        EXPECT_EQ(nile::fast_owen4_scrambler{seed}(v)&0x3fffffffu, vegdahl_only(v, seed) & 0x3fffffffu);
     }
 }
 

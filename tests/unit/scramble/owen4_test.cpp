@@ -113,11 +113,10 @@ TYPED_TEST(Base4Owen, DistinctNodesGetUnrelatedPermutations) {
         int same = 0;
         for (std::uint64_t i = 0; i < trials; ++i) {
             const auto scramble = make_scrambler<TypeParam>(i);
-            same += digit_permutation(scramble, at(a), a.level, i) ==
-                    digit_permutation(scramble, at(b), b.level, i);
+            same += digit_permutation(scramble, at(a), a.level, i) == digit_permutation(scramble, at(b), b.level, i);
         }
-        EXPECT_LT(same, 0.15 * trials) << "nodes (" << a.level << ", " << a.prefix << ") and ("
-                                       << b.level << ", " << b.prefix << ")";
+        EXPECT_LT(same, 0.15 * trials) << "nodes (" << a.level << ", " << a.prefix << ") and (" << b.level << ", "
+                                       << b.prefix << ")";
     }
 }
 
@@ -133,8 +132,7 @@ TYPED_TEST(Base4Owen, MayBreakNonSquareElementaryIntervals) {
     for (int m = 2; m <= 8; m += 2) {
         std::vector<std::uint32_t> values;
         for (std::uint64_t n = 0; n < (std::uint64_t{1} << m); ++n)
-            values.push_back(interleave(nile::gf2_apply_index(identity, n),
-                                        nile::gf2_apply_index(pascal, n)));
+            values.push_back(interleave(nile::gf2_apply_index(identity, n), nile::gf2_apply_index(pascal, n)));
         auto points_of = [&](auto scramble) {
             std::vector<std::array<std::uint32_t, 2>> points;
             for (std::uint32_t v : values) points.push_back(deinterleave(scramble(v)));

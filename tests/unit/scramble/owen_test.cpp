@@ -38,8 +38,8 @@ TYPED_TEST(Base2Owen, PerAxisScramblingKeepsEveryElementaryIntervalOfIPNets) {
             for (std::uint64_t block : {0u, 1u, 7u, 4099u}) {
                 std::vector<std::array<std::uint32_t, 2>> points;
                 for (std::uint64_t n = block << m; n < (block + 1) << m; ++n)
-                    points.push_back({scramble_x(nile::gf2_apply_index(identity, n)),
-                                      scramble_y(nile::gf2_apply_index(pascal, n))});
+                    points.push_back(
+                        {scramble_x(nile::gf2_apply_index(identity, n)), scramble_y(nile::gf2_apply_index(pascal, n))});
                 EXPECT_TRUE(nile::test::is_dyadic_02_net(points, m))
                     << "seed " << s << ", m " << m << ", block " << block;
             }
@@ -87,14 +87,14 @@ TEST(OwenScrambler, NodeFlipsAreUniformAndIndependent) {
     for (int b = 0; b < 31; ++b) {
         int ones = 0, sibling = 0, child = 0, next_seed = 0, crossed = 0;
         for (std::uint64_t i = 0; i < trials; ++i) {
-            const std::uint32_t v = static_cast<std::uint32_t>(
-                (std::uint64_t{random_word(i + 77)} >> (32 - b)) << (32 - b));
+            const std::uint32_t v =
+                static_cast<std::uint32_t>((std::uint64_t{random_word(i + 77)} >> (32 - b)) << (32 - b));
             const std::uint32_t bit = 1u << (31 - b);
             const std::uint32_t image = nile::owen_scrambler{i}(v);
             const std::uint32_t flip = image & bit;
             ones += flip != 0;
             child += ((image << 1) & bit) == flip;
-            next_seed += (nile::owen_scrambler{i + 1}(v) & bit) == flip;
+            next_seed += (nile::owen_scrambler{i + 1}(v)&bit) == flip;
             if (b > 0) {
                 sibling += (nile::owen_scrambler{i}(v ^ (bit << 1)) & bit) == flip;
                 crossed += (nile::owen_scrambler{i ^ 1}(v ^ (bit << 1)) & bit) == flip;

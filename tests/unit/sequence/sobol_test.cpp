@@ -15,7 +15,9 @@ namespace {
 using nile::gf2_matrix64;
 using joe_kuo = boost::random::detail::qrng_tables::sobol;
 
-TEST(Sobol, TableSize) { EXPECT_EQ(nile::sobol_dimensions, 3667); }
+TEST(Sobol, TableSize) {
+    EXPECT_EQ(nile::sobol_dimensions, 3667);
+}
 
 // Direction numbers by hand: v_k = m_k / 2^(k+1) with, for x^s + a_1 x^(s-1) + ... + 1,
 // m_k = m_(k-s) ^ (m_(k-s) << s) ^ XOR a_i (m_(k-i) << i).
@@ -51,7 +53,8 @@ TEST(Sobol, ColumnsFollowTheDirectionRecurrence) {
         const int s = nile::log2_floor(poly);
         const auto& c = nile::sobol_matrix(d).columns;
         for (int k = 0; k < s; ++k)
-            ASSERT_EQ(c[static_cast<std::size_t>(k)], std::uint32_t(joe_kuo::minit(n, static_cast<std::size_t>(k))) << (31 - k))
+            ASSERT_EQ(c[static_cast<std::size_t>(k)], std::uint32_t(joe_kuo::minit(n, static_cast<std::size_t>(k)))
+                                                          << (31 - k))
                 << "dimension " << d << ", column " << k;
         for (int k = s; k < 64; ++k) {
             const std::uint32_t back = c[static_cast<std::size_t>(k - s)];
@@ -80,7 +83,8 @@ TEST(Sobol, SampleEqualsTheMatrixProduct) {
         for (std::uint64_t i = 0; i < 64; ++i) {
             const std::uint64_t n = nile::mix64(i);
             EXPECT_EQ(nile::sobol_sample(n, d), nile::gf2_apply_index(nile::sobol_matrix(d), n));
-            EXPECT_EQ(nile::sobol_sample(n & 0xffffffffu, d), nile::gf2_apply_index(nile::sobol_matrix(d), n & 0xffffffffu));
+            EXPECT_EQ(nile::sobol_sample(n & 0xffffffffu, d),
+                      nile::gf2_apply_index(nile::sobol_matrix(d), n & 0xffffffffu));
         }
 }
 

@@ -51,7 +51,9 @@ constexpr std::array<class_row, static_cast<std::size_t>(pair_class::count)> tab
     {"other", {0, 1, 2, 1, 2, 3, 3, 3, 4, 5, 6, 7}, 0},
 }};
 
-int t_value(int a, int b, int m) { return nile::gf2_pair_t_value(nile::sz_matrix(a), nile::sz_matrix(b), m); }
+int t_value(int a, int b, int m) {
+    return nile::gf2_pair_t_value(nile::sz_matrix(a), nile::sz_matrix(b), m);
+}
 
 TEST(SzPairTValues, MatchTheDocumentedTable) {
     std::array<std::array<int, max_m>, table.size()> worst_seen{};

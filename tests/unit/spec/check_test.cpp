@@ -1,6 +1,6 @@
-#include "support/catalogue_spec.hpp"
 #include "nile/spec/check.hpp"
 #include "nile/spec/parse.hpp"
+#include "support/catalogue_spec.hpp"
 
 #include "nile/element/catalogue.hpp"
 
@@ -18,9 +18,13 @@ using nile::test::check;
 using nile::test::checked_ast;
 using nile::test::parse;
 
-error first_error(std::string_view text) { return parse(text).err; }
+error first_error(std::string_view text) {
+    return parse(text).err;
+}
 
-std::string with(const std::string& body) { return "sampler s {\n" + body + "\n}"; }
+std::string with(const std::string& body) {
+    return "sampler s {\n" + body + "\n}";
+}
 
 TEST(Check, AcceptsTheDesignExample) {
     EXPECT_TRUE(parse(nile::test::examples::fig1).ok());
@@ -86,7 +90,8 @@ TEST(Check, EachErrorKindAtItsToken) {
         {"spp 262144; dim 0 = triangle(base = cmj);", errc::bit_budget_exceeded, {2, 13}},
         {"spp 1048576; dim 0 = whitenet;", errc::bit_budget_exceeded, {2, 14}},
         {"spp 4096; dim 0 = bn(resolution = 16384) { jitter = bn(resolution = 256); };",
-         errc::bit_budget_exceeded, {2, 11}},
+         errc::bit_budget_exceeded,
+         {2, 11}},
     };
     for (const auto& c : cases) {
         const error e = first_error(with(c.body));
@@ -122,7 +127,8 @@ TEST(Check, NamesThatAreNotErrors) {
 
 // A disc or triangle takes its base's bit budget: CMJ's code digits count, StART has none.
 TEST(Check, ABaseBringsItsDesignDigits) {
-    EXPECT_TRUE(first_error(with("spp 65536; dim 0 = disc(base = cmj); dim 1 = triangle(base = cmj);")).code == errc::none);
+    EXPECT_TRUE(first_error(with("spp 65536; dim 0 = disc(base = cmj); dim 1 = triangle(base = cmj);")).code ==
+                errc::none);
     EXPECT_TRUE(first_error(with("spp 1048576; dim 0 = disc(base = start); dim 1 = triangle;")).code == errc::none);
 }
 
@@ -135,16 +141,17 @@ TEST(Check, SamplerNamesThatAreCppKeywords) {
 // Names that are macros or reserved identifiers would break the generated header (nile compile):
 // one of each list and rule of cpp_reserved_names.hpp, and names close to them that are fine.
 TEST(Check, SamplerNamesThatAreCppMacrosOrReserved) {
-    for (const char* name : {"linux", "unix", "NULL", "errno", "assert", "stdout", "va_arg", "alloca", "EOF",
-                             "EXIT_FAILURE", "E2BIG", "SIGINT", "SIG_IGN", "LC_ALL", "FE_ALL_EXCEPT", "TIME_UTC",
-                             "FLT_MAX", "FP_NAN", "PRId64", "SCNxPTR", "INT_MAX", "UINT64_C", "INTPTR_WIDTH",
-                             "si_pid", "_Upper", "a__b", "__x", "trailing_", "BIG_ENDIAN", "PATH_MAX", "SCHED_RR",
-                             "BOOST_JOIN", "PRIME", "FIG1", "A"}) {
+    for (const char* name :
+         {"linux",         "unix",         "NULL",         "errno",      "assert", "stdout",  "va_arg",
+          "alloca",        "EOF",          "EXIT_FAILURE", "E2BIG",      "SIGINT", "SIG_IGN", "LC_ALL",
+          "FE_ALL_EXCEPT", "TIME_UTC",     "FLT_MAX",      "FP_NAN",     "PRId64", "SCNxPTR", "INT_MAX",
+          "UINT64_C",      "INTPTR_WIDTH", "si_pid",       "_Upper",     "a__b",   "__x",     "trailing_",
+          "BIG_ENDIAN",    "PATH_MAX",     "SCHED_RR",     "BOOST_JOIN", "PRIME",  "FIG1",    "A"}) {
         const std::string spec = std::string("sampler ") + name + " {}";
         EXPECT_EQ(first_error(spec), (error{errc::reserved_sampler_name, {1, 9}})) << name;
     }
-    for (const char* name : {"Linux", "unix2", "nullptr_like", "Errno", "Eof", "Signal", "Prime", "Int",
-                             "INTERIOr", "_lower", "a_b", "std", "size_t", "main", "fig1", "Fig1"}) {
+    for (const char* name : {"Linux", "unix2", "nullptr_like", "Errno", "Eof", "Signal", "Prime", "Int", "INTERIOr",
+                             "_lower", "a_b", "std", "size_t", "main", "fig1", "Fig1"}) {
         const std::string spec = std::string("sampler ") + name + " {}";
         EXPECT_TRUE(parse(std::string_view(spec)).ok()) << name;
     }
@@ -195,7 +202,8 @@ TEST(Check, TheStaticOrderHookRunsAfterTheRegistryChecks) {
     constexpr std::string_view text = "sampler s { dim 0 = start; dim 1 = sobol2; }";
     EXPECT_TRUE(nile::spec::parse<unhooked_catalogue>(text).ok());
     EXPECT_EQ(nile::spec::parse<nile::catalogue_rules>(text).err, (error{errc::static_order_violation, {1, 36}}));
-    EXPECT_EQ(nile::spec::parse<nile::catalogue_rules>("sampler s { dim 1 = sobol2 as film; }").err.code, errc::reserved_subspace);
+    EXPECT_EQ(nile::spec::parse<nile::catalogue_rules>("sampler s { dim 1 = sobol2 as film; }").err.code,
+              errc::reserved_subspace);
 }
 
 } // namespace

@@ -14,8 +14,7 @@ std::vector<nile::spec::token> tokens(std::string_view text) {
     std::vector<nile::spec::token> out;
     for (auto t = lex.next();; t = lex.next()) {
         out.push_back(t);
-        if (t.kind == token_kind::end)
-            return out;
+        if (t.kind == token_kind::end) return out;
     }
 }
 
@@ -42,12 +41,11 @@ TEST(Lexical, DigitsThenLettersAreTwoTokens) {
 
 TEST(Lexical, PunctuationAndInvalidBytes) {
     const auto t = tokens("{}();,=..@.");
-    const token_kind want[] = {token_kind::lbrace, token_kind::rbrace, token_kind::lparen, token_kind::rparen,
-                               token_kind::semicolon, token_kind::comma, token_kind::equals, token_kind::dotdot,
-                               token_kind::invalid, token_kind::invalid, token_kind::end};
+    const token_kind want[] = {token_kind::lbrace,    token_kind::rbrace,  token_kind::lparen, token_kind::rparen,
+                               token_kind::semicolon, token_kind::comma,   token_kind::equals, token_kind::dotdot,
+                               token_kind::invalid,   token_kind::invalid, token_kind::end};
     ASSERT_EQ(t.size(), std::size(want));
-    for (std::size_t i = 0; i < t.size(); ++i)
-        EXPECT_EQ(t[i].kind, want[i]) << i;
+    for (std::size_t i = 0; i < t.size(); ++i) EXPECT_EQ(t[i].kind, want[i]) << i;
 }
 
 TEST(Lexical, PositionsAreOneBasedBytesWithTabAsOneColumnAndCrlf) {

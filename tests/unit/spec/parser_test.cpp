@@ -1,6 +1,6 @@
-#include "support/catalogue_spec.hpp"
 #include "nile/spec/parse.hpp"
 #include "nile/spec/parser.hpp"
+#include "support/catalogue_spec.hpp"
 
 #include <gtest/gtest.h>
 
@@ -80,7 +80,7 @@ TEST(Parser, SyntaxErrorsLandOnTheFirstTokenThatFitsNoRuleAndSayWhatWasExpected)
         {"sampler s", {1, 10}, rule::expected_brace_after_sampler_name},
         {"sampler s {", {1, 12}, rule::expected_statement},
         {"sampler s { dim0 = start; }", {1, 18}, rule::expected_setting_value}, // dim0 is a setting name
-        {"sampler s { as 1; }", {1, 13}, rule::expected_statement}, // a keyword cannot start a statement
+        {"sampler s { as 1; }", {1, 13}, rule::expected_statement},             // a keyword cannot start a statement
         {"sampler s { dim x = start; }", {1, 17}, rule::expected_dimension},
         {"sampler s { dims 1.2 = o2; }", {1, 19}, rule::expected_comma_or_range}, // '.' alone is no token
         {"sampler s { dims 1 2 = o2; }", {1, 20}, rule::expected_comma_or_range},
@@ -122,8 +122,7 @@ TEST(Parser, SyntaxErrorsLandOnTheFirstTokenThatFitsNoRuleAndSayWhatWasExpected)
 
 TEST(Parser, CapacityErrorsLandOnTheTokenThatDoesNotFit) {
     std::string many = "sampler s {\n";
-    for (std::size_t i = 0; i <= capacity::bindings; ++i)
-        many += "dim " + std::to_string(i) + " = start;\n";
+    for (std::size_t i = 0; i <= capacity::bindings; ++i) many += "dim " + std::to_string(i) + " = start;\n";
     many += "}";
     const spec_ast ast = parse_syntax(many);
     EXPECT_EQ(ast.err.code, errc::capacity_exceeded);
@@ -136,7 +135,8 @@ TEST(Parser, CapacityErrorsLandOnTheTokenThatDoesNotFit) {
 
 TEST(Parser, ASyntaxErrorAfterACapacityOverflowWins) {
     const std::string long_name(capacity::name_length + 1, 'x');
-    EXPECT_EQ(parse_syntax("sampler " + long_name + " { ; }").err, (error{errc::syntax_error, {1, 45}, rule::expected_statement}));
+    EXPECT_EQ(parse_syntax("sampler " + long_name + " { ; }").err,
+              (error{errc::syntax_error, {1, 45}, rule::expected_statement}));
 }
 
 TEST(Parser, IntegerOverflowIsKeptForTheChecks) {

@@ -17,7 +17,8 @@ const element_info& get(std::string_view name) {
 }
 
 TEST(Registry, HoldsTheDesignCatalogue) {
-    for (std::string_view n : {"raw", "start1", "start", "jg", "cmj", "bn", "whitenet", "triangle", "disc", "o2", "sobol2"})
+    for (std::string_view n :
+         {"raw", "start1", "start", "jg", "cmj", "bn", "whitenet", "triangle", "disc", "o2", "sobol2"})
         get(n);
     EXPECT_EQ(std::size(nile::catalogue_rules::elements), 11u);
 }
@@ -39,8 +40,7 @@ TEST(Registry, ProviderRoles) {
     EXPECT_TRUE(get("jg").accepts(role::order));
     EXPECT_FALSE(get("jg").accepts(role::sequence));
     EXPECT_TRUE(get("jg").accepts(role::jitter));
-    for (role r : {role::order, role::sequence, role::jitter})
-        EXPECT_TRUE(get("cmj").accepts(r));
+    for (role r : {role::order, role::sequence, role::jitter}) EXPECT_TRUE(get("cmj").accepts(r));
     EXPECT_TRUE(get("bn").accepts(role::jitter));
     EXPECT_FALSE(get("bn").accepts(role::order));
     EXPECT_EQ(get("start").role_mask, 0);

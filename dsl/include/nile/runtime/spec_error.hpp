@@ -16,7 +16,9 @@ public:
     /// `diagnostic` is the full message (see format_diagnostic in spec_file.hpp), `message` the
     /// one line after "error: " (the error code's message when not given).
     spec_error(std::string file, spec::error err, const std::string& diagnostic, std::string message = {})
-        : std::runtime_error(diagnostic), file_(std::move(file)), error_(err),
+        : std::runtime_error(diagnostic),
+          file_(std::move(file)),
+          error_(err),
           message_(message.empty() ? std::string{err.message()} : std::move(message)) {}
 
     [[nodiscard]] const std::string& file() const noexcept { return file_; }

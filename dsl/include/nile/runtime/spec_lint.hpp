@@ -19,7 +19,9 @@ struct lint_warning {
 
 /// The lint's rule: a pair of dimensions with t-value `t` at 2^m points is a poor 2D net when
 /// t ≥ m/2, where its finest elementary intervals hold 2^t ≥ √N of the N = 2^m points each.
-[[nodiscard]] constexpr bool poor_pair(int t, int m) noexcept { return 2 * t >= m; }
+[[nodiscard]] constexpr bool poor_pair(int t, int m) noexcept {
+    return 2 * t >= m;
+}
 
 /// The m at which the lint judges a pair of dimensions: log2 of the spec's spp, and at least 8,
 /// since a renderer also meets the first 256 samples of a pixel at low spp (and SZ's cross-band
