@@ -101,7 +101,7 @@ concept pair_element = requires(const E& e, std::uint32_t v0, std::uint32_t v1, 
 ///    providers and elements; default-constructed, it is the spec's element with no parameters
 ///    and no providers given (sampler/element_factory.hpp builds every element by this rule).
 
-/// What can act as a provider (any catalogue element but o2 and sobol2, or a provider chosen at
+/// What can act as a provider (any catalogue element but o2, sobol2, disc and triangle, or a provider chosen at
 /// run time): `digits(V, context)` is its map from V's digit string to
 /// the digit string of its output slices (interleaved for 2D, digits.hpp), a bijective tree map:
 /// its first ℓ output digits depend only on the first ℓ input digits, bijectively at each level.

@@ -72,7 +72,8 @@ public:
 
     constexpr explicit whitenet(std::uint32_t points = 0, std::uint64_t seed = 0, Jitter jitter = {})
         : points_{points}, seed_{seed}, jitter_{jitter} {
-        if (points != 0 && (!is_power_of_two(points) || log2_floor(points) % 2 != 0 || points > (1u << 16)))
+        if (points != 0 &&
+            (!is_power_of_two(points) || log2_floor(points) % 2 != 0 || points > detail::whitenet_points.max))
             throw std::invalid_argument("nile: whitenet points must be a power of 4 up to 65536");
     }
 

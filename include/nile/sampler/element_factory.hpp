@@ -64,13 +64,13 @@ template <class E, bool Choice>
 inline constexpr auto parameters_of = [] {
     constexpr std::size_t count = [] {
         std::size_t n = 0;
-        for (std::size_t i = 0; i < E::spec_entry.param_count; ++i)
+        for (std::size_t i = 0; i != E::spec_entry.param_count; ++i) // != : nvcc warns of i < 0
             n += (E::spec_entry.params[i].type == spec::value_type::choice) == Choice;
         return n;
     }();
     std::array<std::size_t, count> indices{};
     std::size_t k = 0;
-    for (std::size_t i = 0; i < E::spec_entry.param_count; ++i)
+    for (std::size_t i = 0; i != E::spec_entry.param_count; ++i)
         if ((E::spec_entry.params[i].type == spec::value_type::choice) == Choice) indices[k++] = i;
     return indices;
 }();

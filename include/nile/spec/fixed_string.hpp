@@ -1,5 +1,5 @@
 // fixed_string: a string literal as a C++20 class-type template argument, so a spec written in C++
-// (`nile::spec::parse<"sampler s { ... }">()`) is parsed while the program compiles.
+// (`nile::spec::parse<"sampler s { ... }", rules>()`) is parsed while the program compiles.
 #pragma once
 
 #include <cstddef>

@@ -27,6 +27,7 @@ constexpr bool checker_table_is_the_list(nile::element_list<Elements...>) {
     std::size_t i = 0;
     return ((catalogue_rules::find_element(Elements::spec_entry.name) == &catalogue_rules::elements[i++]) && ...);
 }
+// The table is built from the list, so this holds exactly when no two elements share a name.
 static_assert(checker_table_is_the_list(catalogue{}), "each name is found, as its own entry: no two share a name");
 
 // A spec naming an element alone builds the catalogue's default instance in the typed factory,
@@ -55,6 +56,13 @@ static_assert(nile::detail::make_element<ast_of<"sampler s { dim 0 = bn(resoluti
 static_assert(
     nile::detail::make_element<ast_of<"sampler s { dim 0 = whitenet(points = 256, seed = 9); }">, 0>().seed() == 9);
 static_assert(nile::detail::make_element<ast_of<"sampler s { dims 0, 1 = o2(seed = 5); }">, 0>().seed == 5);
+static_assert(
+    nile::detail::make_element<ast_of<"sampler s { dim 0 = whitenet(points = 256, seed = 9); }">, 0>().points() == 256);
+// The largest net the checks admit is one the element accepts.
+static_assert(nile::detail::make_element<ast_of<"sampler s { spp 1; dim 0 = whitenet(points = 65536); }">, 0>()
+                  .points() == 65536);
+static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = triangle(base = cmj); }">>,
+                             nile::element::triangle<nile::element::cmj<>>>);
 
 /// The type the dynamic factory builds for the spec's first binding.
 std::string dynamic_type(const std::string& spec) {
@@ -63,7 +71,9 @@ std::string dynamic_type(const std::string& spec) {
     return nile::visit_dynamic_element(ast, 0, [](const auto& e) -> std::string { return typeid(e).name(); });
 }
 
-TEST(Catalogue, TheDynamicFactoryBuildsTheTypedFactorysTypes) {
+// The dynamic factory builds the list's own types (plain providers where the typed factory holds
+// them const), and the spec's parameters and providers.
+TEST(Catalogue, TheDynamicFactoryBuildsTheCataloguesTypes) {
     for (std::size_t i = 0; i < catalogue_rules::elements.size(); ++i) {
         const std::string_view name = catalogue_rules::elements[i].name;
         if (name == "sobol2") continue; // rejected by the checks: no spec builds it
@@ -80,6 +90,10 @@ TEST(Catalogue, TheDynamicFactoryBuildsTheTypedFactorysTypes) {
     }
     EXPECT_EQ(dynamic_type("sampler s { dim 0 = disc(base = start); }"),
               typeid(nile::element::disc<nile::element::start>).name());
+    EXPECT_EQ(dynamic_type("sampler s { dim 0 = triangle(base = cmj); }"),
+              typeid(nile::element::triangle<nile::element::cmj<>>).name());
+    EXPECT_EQ(dynamic_type("sampler s { spp 1; dim 0 = whitenet(points = 65536); }"),
+              typeid(nile::element::whitenet<>).name());
     // Providers other than StART go through dynamic_provider.
     EXPECT_EQ(dynamic_type("sampler s { dim 0 = jg { jitter = bn; }; }"),
               (typeid(nile::element::jg<nile::dynamic_provider, nile::dynamic_provider>).name()));

@@ -25,6 +25,12 @@ TEST(Registry, HoldsTheDesignCatalogue) {
 
 TEST(Registry, BindingKindsAndBases) {
     EXPECT_EQ(get("o2").binding, binds::both);
+    // From the types: o2 reads base-4 digits (16 of V's), and the 1D elements sample no square.
+    EXPECT_EQ(get("o2").base, 4);
+    EXPECT_EQ(get("o2").digits, 16);
+    EXPECT_FALSE(get("raw").square);
+    EXPECT_FALSE(get("start1").square);
+    EXPECT_TRUE(get("o2").square);
     for (std::string_view n : {"raw", "start1"}) {
         EXPECT_EQ(get(n).base, 2) << n;
         EXPECT_EQ(get(n).digits, 32) << n;
