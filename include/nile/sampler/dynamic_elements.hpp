@@ -119,6 +119,7 @@ template <class F>
 auto visit_dynamic_element(const spec::spec_ast& ast, std::uint16_t node, F&& f)
     -> std::invoke_result_t<F, detail::default_provider> {
     using R = std::invoke_result_t<F, detail::default_provider>;
+    static_assert(!std::is_reference_v<R>, "nile: the visitor must return a value: the element it sees is a temporary");
     const detail::dynamic_node reader{ast, node};
     auto build = [&](auto type) -> R { return detail::build_element<decltype(type)>(reader, f); };
     return detail::call_with_named<R>(ast.elements[node].kind.view(), build, catalogue{});

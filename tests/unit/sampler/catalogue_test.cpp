@@ -27,6 +27,18 @@ constexpr bool checker_table_is_the_list(nile::element_list<Elements...>) {
     std::size_t i = 0;
     return ((catalogue_rules::find_element(Elements::spec_entry.name) == &catalogue_rules::elements[i++]) && ...);
 }
+// Every choice of an element's choice parameter names a catalogue element: the factories build it
+// (a name outside the list would be an obscure error deep in the typed factory).
+constexpr bool choices_name_elements() {
+    for (const auto& e : catalogue_rules::elements)
+        for (std::size_t i = 0; i != e.param_count; ++i)
+            if (e.params[i].type == nile::spec::value_type::choice)
+                for (const std::string_view c : e.params[i].choices)
+                    if (!c.empty() && catalogue_rules::find_element(c) == nullptr) return false;
+    return true;
+}
+static_assert(choices_name_elements());
+
 // The table is built from the list, so this holds exactly when no two elements share a name.
 static_assert(checker_table_is_the_list(catalogue{}), "each name is found, as its own entry: no two share a name");
 
