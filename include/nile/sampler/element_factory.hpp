@@ -50,11 +50,10 @@ constexpr std::uint16_t provider_node(const spec::spec_ast& ast, std::uint16_t p
 /// The roles element E accepts, in role order: the order of its providers as template arguments.
 template <class E>
 inline constexpr auto roles_of = [] {
-    constexpr unsigned mask = E::spec_entry.role_mask;
-    std::array<spec::role, static_cast<std::size_t>(std::popcount(mask))> roles{};
+    std::array<spec::role, static_cast<std::size_t>(std::popcount(unsigned{E::spec_entry.role_mask}))> roles{};
     std::size_t k = 0;
     for (unsigned r = 0; r < std::size(spec::role_names); ++r)
-        if ((mask >> r) & 1u) roles[k++] = static_cast<spec::role>(r);
+        if (E::spec_entry.accepts(static_cast<spec::role>(r))) roles[k++] = static_cast<spec::role>(r);
     return roles;
 }();
 
