@@ -37,7 +37,7 @@ void typed_element(benchmark::State& state) {
 
 void dynamic_element(benchmark::State& state, const char* spec) {
     const nile::dynamic_sampler s{nile::load_text(spec), nile::image{side, side}, 1};
-    const auto entry = nile::list_subspaces(s.ast()).front();
+    const auto entry = nile::list_subspaces(s.plan()).front();
     per_sample(state, s, [&](const auto& smp) { benchmark::DoNotOptimize(smp.get(entry)); });
 }
 
@@ -120,7 +120,7 @@ BENCHMARK(typed_fig1)->Name("typed/fig1_composite")->Args({side, side})->Args({1
 
 void dynamic_fig1(benchmark::State& state) {
     const nile::dynamic_sampler s{nile::load_text(nile::bench::fig1_spec), nile::image{state.range(0), state.range(1)}};
-    const auto entries = nile::list_subspaces(s.ast());
+    const auto entries = nile::list_subspaces(s.plan());
     per_sample(state, s, [&](const auto& smp) {
         benchmark::DoNotOptimize(smp.film());
         for (const auto& e : entries) benchmark::DoNotOptimize(smp.get(e));

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
     try {
         const nile::dynamic_sampler sampler{nile::load(argv[1]), nile::image{32, 32}, /*seed*/ 1};
         const auto sample = sampler.pixel(4, 5).sample(0);
-        for (const nile::subspace_entry& entry : nile::list_subspaces(sampler.ast())) {
+        for (const nile::subspace_entry& entry : nile::list_subspaces(sampler.plan())) {
             std::printf("%-16s", entry.label.c_str());
             std::visit(print_value{}, sample.get(entry));
             std::printf("\n");

@@ -7,7 +7,7 @@
 
 #include "nile/runtime/printable.hpp"
 #include "nile/runtime/spec_file.hpp"
-#include "nile/sampler/layout.hpp"
+#include "nile/sampler/compile.hpp"
 
 #include <filesystem>
 #include <iostream>

@@ -242,7 +242,7 @@ private:
         const double setup_start = thread_cpu_seconds();
         if (spec_) {
             const dynamic_sampler sampler{*spec_, img_, seed, samples_per_pixel{spp_}};
-            const auto entries = eval::entries_for(*sc_, spec_->ast());
+            const auto entries = eval::entries_for(*sc_, sampler.plan());
             const double setup = thread_cpu_seconds() - setup_start;
             return setup + cpu_timed_loop(n, parallel, [&](std::int64_t i) {
                        const auto x = static_cast<std::uint32_t>(i % w), y = static_cast<std::uint32_t>(i / w);

@@ -110,12 +110,12 @@ std::vector<view> views_of(const source& src, const region& r, std::uint64_t spp
 
 /// Every subspace of the spec in binding order, arrays element by element.
 std::vector<source> spec_sources(const dynamic_sampler& sampler) {
-    const spec::spec_ast& ast = sampler.ast();
+    const sampler_plan& plan = sampler.plan();
     const auto first = sampler.pixel(0, 0).sample(0);
     std::vector<source> all;
-    for (const subspace_entry& entry : list_subspaces(ast)) {
+    for (const subspace_entry& entry : list_subspaces(plan)) {
         const std::size_t arity = first.get(entry).index() + 1;
-        const std::string kind{ast.elements[ast.bindings[entry.binding].root].kind.view()};
+        const std::string kind{plan.nodes[plan.bindings[entry.binding].root].kind.view()};
         all.push_back({entry.label, kind, arity, [&sampler, entry](std::uint32_t x, std::uint32_t y, std::uint64_t s) {
                            std::array<float, 3> out{};
                            std::visit([&](const auto& v) { std::copy_n(&v.x, sizeof v / sizeof(float), out.begin()); },

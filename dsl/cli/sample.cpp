@@ -79,7 +79,7 @@ int sample_spec(const options& opt) {
     const dynamic_sampler sampler =
         spec_sampler(spec, opt.file, img, given(opt.spp_given, opt.spp), given(opt.seed_given, opt.seed));
     const std::uint64_t samples = checked_samples(sampler.spp(), opt.passes);
-    const auto subspaces = list_subspaces(spec.ast());
+    const auto subspaces = list_subspaces(spec.plan());
 
     // The last sample's values also tell each subspace's arity for the header.
     const auto last = before_any_row(opt.passes, [&] { return sampler.pixel(r.x0, r.y0).sample(samples - 1); });

@@ -82,9 +82,9 @@ inline std::uint64_t checked_samples(std::uint64_t spp, std::uint64_t passes) {
 inline dynamic_sampler spec_sampler(const dynamic_spec& spec, const std::string& file, const image& img,
                                     std::optional<std::uint64_t> spp, std::optional<std::uint64_t> seed,
                                     const value_names& names = {}) {
-    const sampler_settings defaults = settings_of(spec.ast());
+    const sampler_settings defaults = spec.plan().settings;
     const std::uint64_t n = spp.value_or(defaults.spp);
-    if (const spec::error e = spp_override_error(spec.ast(), n))
+    if (const spec::error e = spp_override_error(spec.plan(), n))
         throw std::invalid_argument(std::string{names.spp} + " " + std::to_string(n) + " does not fit " + file + ":" +
                                     std::to_string(e.at.line) + ":" + std::to_string(e.at.column) + ": " +
                                     std::string{e.message()});

@@ -186,8 +186,8 @@ struct baseline_source {
 };
 
 /// The entries of a dynamic sampler for a scene's elements: entries[subspace][k].
-inline std::vector<std::vector<subspace_entry>> entries_for(const scene& sc, const spec::spec_ast& ast) {
-    const std::vector<subspace_entry> all = list_subspaces(ast);
+inline std::vector<std::vector<subspace_entry>> entries_for(const scene& sc, const sampler_plan& plan) {
+    const std::vector<subspace_entry> all = list_subspaces(plan);
     std::vector<std::vector<subspace_entry>> out(sc.subspaces.size());
     for (std::size_t i = 0; i < sc.subspaces.size(); ++i)
         for (int k = 0; k < sc.subspaces[i].count; ++k) {

@@ -75,14 +75,14 @@ class spec_sampler {
 public:
     spec_sampler(dynamic_spec spec, std::string file) : spec_{std::move(spec)}, file_{std::move(file)} {}
 
-    std::string name() const { return std::string{spec_.ast().sampler.view()}; }
-    std::uint64_t spp() const { return settings_of(spec_.ast()).spp; }
-    std::uint64_t seed() const { return settings_of(spec_.ast()).seed; }
+    std::string name() const { return std::string{spec_.plan().sampler.view()}; }
+    std::uint64_t spp() const { return spec_.plan().settings.spp; }
+    std::uint64_t seed() const { return spec_.plan().settings.seed; }
 
     /// The subspaces' labels, in binding order, arrays element by element; "film" is not one.
     std::vector<std::string> subspaces() const {
         std::vector<std::string> labels;
-        for (const subspace_entry& entry : list_subspaces(spec_.ast())) labels.push_back(entry.label);
+        for (const subspace_entry& entry : list_subspaces(spec_.plan())) labels.push_back(entry.label);
         return labels;
     }
 
@@ -102,7 +102,7 @@ public:
                                     out[0] = film.x;
                                     out[1] = film.y;
                                 });
-        const auto entries = list_subspaces(spec_.ast());
+        const auto entries = list_subspaces(spec_.plan());
         const auto entry =
             std::find_if(entries.begin(), entries.end(), [&](const subspace_entry& e) { return e.label == name; });
         if (entry == entries.end()) {

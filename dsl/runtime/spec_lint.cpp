@@ -2,9 +2,10 @@
 #include "nile/runtime/spec_lint.hpp"
 
 #include "nile/core/gf2_pair_t_value.hpp"
+#include "nile/element/catalogue.hpp"
 #include "nile/runtime/spec_file.hpp"
-#include "nile/sampler/dynamic_sampler.hpp"
-#include "nile/sampler/layout.hpp"
+#include "nile/sampler/compile.hpp"
+#include "nile/sampler/subspace_list.hpp"
 #include "nile/sequence/sobol.hpp"
 #include "nile/sequence/sz.hpp"
 
@@ -25,11 +26,11 @@ struct placed_subspace {
     std::vector<std::uint64_t> dims; // one, or two for a pair element
 };
 
-std::vector<placed_subspace> placed_subspaces(const spec::spec_ast& ast) {
+std::vector<placed_subspace> placed_subspaces(const sampler_plan& plan) {
     std::vector<placed_subspace> out;
-    for (const subspace_entry& s : list_subspaces(ast)) {
-        const spec::binding& b = ast.bindings[static_cast<std::size_t>(s.binding)];
-        const std::uint64_t first = element_dimension(b, s.index);
+    for (const subspace_entry& s : list_subspaces(plan)) {
+        const plan_binding& b = plan.bindings[static_cast<std::size_t>(s.binding)];
+        const std::uint64_t first = b.facts.dimension(s.index);
         std::vector<std::uint64_t> dims{first};
         if (s.pair) dims.push_back(first + 1);
         out.push_back({s.label, b.at, std::move(dims)});
@@ -52,7 +53,7 @@ std::vector<lint_warning> lint_spec(const spec::spec_ast& ast) {
         return "'" + s.label + "' (" + (sobol ? "Sobol'" : "SZ") + " dimension " + std::to_string(d) + ")";
     };
     const int m = lint_m(ast);
-    const std::vector<placed_subspace> subspaces = placed_subspaces(ast);
+    const std::vector<placed_subspace> subspaces = placed_subspaces(compile<catalogue_rules>(ast));
     std::vector<lint_warning> out;
     for (std::size_t i = 0; i < subspaces.size(); ++i)
         for (std::size_t j = i + 1; j < subspaces.size(); ++j) {

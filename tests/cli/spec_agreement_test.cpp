@@ -68,7 +68,7 @@ std::string arguments(const char* path, const request& q) {
 /// dynamic sampler returns the same floats for every value.
 template <class Typed>
 std::string expected_csv(const Typed& typed, const nile::dynamic_sampler& dynamic, const request& q) {
-    const auto subspaces = nile::list_subspaces(Typed::ast);
+    const auto subspaces = nile::list_subspaces(Typed::plan);
     const std::uint64_t samples = typed.spp() * q.passes;
     std::string csv = "px,py,s,film.x,film.y";
     const auto first = typed.pixel(q.x0, q.y0).sample(0);

@@ -22,13 +22,13 @@ struct subspace_name_text {
     std::size_t size = 0;
 };
 
-constexpr subspace_name_text subspace_name_of(const spec::binding& b, std::size_t element) noexcept {
+constexpr subspace_name_text subspace_name_of(const plan_binding& b, std::size_t element) noexcept {
     subspace_name_text out;
     if (b.named) {
         for (const char c : b.subspace.view()) out.text[out.size++] = c;
         return out;
     }
-    std::uint64_t d = element_dimension(b, element);
+    std::uint64_t d = b.facts.dimension(element);
     std::array<char, 20> digits{};
     std::size_t n = 0;
     do digits[n++] = static_cast<char>('0' + d % 10);
@@ -39,7 +39,7 @@ constexpr subspace_name_text subspace_name_of(const spec::binding& b, std::size_
 }
 
 template <class Sampler, std::size_t Binding, std::size_t Element>
-constexpr subspace_name_text name_text = subspace_name_of(Sampler::ast.bindings[Binding], Element);
+constexpr subspace_name_text name_text = subspace_name_of(Sampler::plan.bindings[Binding], Element);
 
 /// get<>'s template argument for that name.
 template <class Sampler, std::size_t Binding, std::size_t Element>
@@ -50,18 +50,18 @@ constexpr auto subspace_name() {
     return fixed_string<n.size + 1>{text};
 }
 
-// Read in constexpr calls, so that device code reads the spec (host data) only while compiling.
+// Read in constexpr calls, so that device code reads the plan (host data) only while compiling.
 template <class Sampler, std::size_t Binding>
 constexpr bool binding_is_array() {
-    return is_array(Sampler::ast.bindings[Binding]);
+    return Sampler::plan.bindings[Binding].array;
 }
 template <class Sampler, std::size_t Binding>
 constexpr std::size_t binding_elements() {
-    return element_count(Sampler::ast.bindings[Binding]);
+    return Sampler::plan.bindings[Binding].facts.count;
 }
 template <class Sampler>
 constexpr std::size_t binding_count() {
-    return Sampler::ast.binding_count;
+    return Sampler::plan.binding_count;
 }
 
 template <class F>

@@ -103,7 +103,7 @@ std::uint64_t default_spp(const std::vector<std::string>& words) {
         std::error_code ec;
         if (!std::filesystem::is_regular_file(w, ec)) continue;
         try {
-            spp = std::max(spp, nile::settings_of(nile::load(w).ast()).spp);
+            spp = std::max(spp, nile::load(w).plan().settings.spp);
         } catch (const nile::spec_error&) {
         }
     }

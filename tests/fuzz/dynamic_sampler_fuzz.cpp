@@ -53,8 +53,8 @@ void check_domain(std::string_view kind, const nile::any_value& value, const std
 /// Film and every subspace of a few pixels (corners, so that padding and the last pixel are hit)
 /// and samples (the first, the last of the design spp, the first of the next pass).
 void sample_everything(const nile::dynamic_sampler& s) {
-    const nile::spec::spec_ast& ast = s.ast();
-    const auto entries = nile::list_subspaces(ast);
+    const nile::sampler_plan& plan = s.plan();
+    const auto entries = nile::list_subspaces(plan);
     const std::uint32_t w = s.frame().width, h = s.frame().height;
     for (const auto& [x, y] : {std::pair{0u, 0u}, std::pair{w - 1, h - 1}, std::pair{w / 2, 0u}})
         for (const std::uint64_t i : {std::uint64_t{0}, std::uint64_t{s.spp()} - 1, std::uint64_t{s.spp()}}) {
@@ -63,7 +63,7 @@ void sample_everything(const nile::dynamic_sampler& s) {
             if (!(film.x >= 0.0f && film.x < 1.0f && film.y >= 0.0f && film.y < 1.0f)) finding("film outside [0, 1)");
             for (const auto& entry : entries) {
                 const nile::any_value v = smp.get(entry);
-                check_domain(ast.elements[ast.bindings[entry.binding].root].kind.view(), v, entry.label);
+                check_domain(plan.nodes[plan.bindings[entry.binding].root].kind.view(), v, entry.label);
                 // The same subspace by name, as a user asks for it.
                 const auto bracket = entry.label.find('[');
                 const nile::any_value by_name =
@@ -113,7 +113,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const auto px = s->pixel(65535, 65535);
         const int index_bits = 32 + static_cast<int>(std::countr_zero(spp));
         const std::uint64_t last_pass = (~std::uint64_t{0}) >> index_bits;
-        for (const auto& entry : nile::list_subspaces(s->ast())) (void)px.sample(last_pass * spp).get(entry);
+        for (const auto& entry : nile::list_subspaces(s->plan())) (void)px.sample(last_pass * spp).get(entry);
         try {
             (void)px.sample((last_pass + 1) * spp);
             finding("a sample past the 64-bit Z-index was accepted");

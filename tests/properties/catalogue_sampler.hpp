@@ -81,7 +81,7 @@ inline const sample_table& catalogue_samples(front f, std::uint64_t spp, std::ui
     const auto key = std::make_tuple(f, spp, width, height, first);
     if (const auto it = cache.find(key); it != cache.end()) return it->second;
     const nile::image img{width, height};
-    const auto subspaces = nile::list_subspaces(catalogue_sampler::ast);
+    const auto subspaces = nile::list_subspaces(catalogue_sampler::plan);
     sample_table t = f == front::typed
                          ? collect_samples(catalogue_sampler{img, 5, nile::samples_per_pixel{spp}}, subspaces, first)
                          : collect_samples(nile::dynamic_sampler{nile::load_text(catalogue_spec), img, 5,

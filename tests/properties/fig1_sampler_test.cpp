@@ -40,7 +40,7 @@ constexpr std::array<fig1_element, 8> elements{{{"a", domain::square},
 
 std::array<sample_table, 2> fig1_samples() {
     const nile::image img{4, 4};
-    const auto subspaces = nile::list_subspaces(fig1::ast);
+    const auto subspaces = nile::list_subspaces(fig1::plan);
     return {nile::test::collect_samples(fig1{img}, subspaces),
             nile::test::collect_samples(nile::dynamic_sampler{nile::load_text(nile::test::examples::fig1), img},
                                         subspaces)};
@@ -55,9 +55,9 @@ std::vector<std::size_t> all_rows(const sample_table& t) {
 TEST(Fig1Sampler, HasTheFiguresSppAndItsEightElementsInDimensions0To7) {
     EXPECT_EQ((fig1{nile::image{4, 4}}.spp()), 16u);
     for (std::size_t d = 0; d < elements.size(); ++d) {
-        const nile::subspace_location at = nile::find_subspace(fig1::ast, elements[d].label);
+        const nile::subspace_location at = nile::find_subspace(fig1::plan, elements[d].label);
         ASSERT_TRUE(at.found()) << elements[d].label;
-        EXPECT_EQ(nile::element_dimension(fig1::ast.bindings[static_cast<std::size_t>(at.binding)], at.first), d)
+        EXPECT_EQ(fig1::plan.bindings[static_cast<std::size_t>(at.binding)].facts.dimension(at.first), d)
             << elements[d].label;
     }
 }

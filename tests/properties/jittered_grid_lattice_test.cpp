@@ -58,7 +58,7 @@ TEST(JitteredGridLattice, TheFig1SamplersJgIsALatticeAtOddLog2Spp) {
     using fig1 = nile::sampler<nile::test::examples::fig1>;
     for (std::uint64_t spp : {8u, 16u, 32u}) {
         const fig1 s{nile::image{8, 8}, 7, nile::samples_per_pixel{spp}};
-        const sample_table t = nile::test::collect_samples(s, nile::list_subspaces(fig1::ast));
+        const sample_table t = nile::test::collect_samples(s, nile::list_subspaces(fig1::plan));
         EXPECT_EQ(first_pixel_not_a_lattice(t, t.column("b")), "") << "spp " << spp;
     }
 }

@@ -44,7 +44,7 @@ TEST(OneThreeNet, TheFig1SamplersPairsAreOneThreeNetsOnEveryAlignedBlock) {
     using fig1 = nile::sampler<nile::test::examples::fig1>;
     for (std::uint64_t spp : {16u, 64u}) {
         const fig1 s{nile::image{16, 16}, 7, nile::samples_per_pixel{spp}};
-        const sample_table t = nile::test::collect_samples(s, nile::list_subspaces(fig1::ast));
+        const sample_table t = nile::test::collect_samples(s, nile::list_subspaces(fig1::plan));
         for (const char* label : {"bsdf", "glossy[0]", "glossy[1]", "glossy[2]", "glossy[3]"})
             EXPECT_EQ(first_block_not_a_one_three_net(t, t.column(label)), "") << label << ", spp " << spp;
     }

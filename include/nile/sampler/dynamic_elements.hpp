@@ -1,13 +1,13 @@
-// The dynamic sampler's element bank: from an AST element node chosen at run time to the concrete
+// The dynamic sampler's element bank: from a plan's element node chosen at run time to the concrete
 // element object, built by the same rule as the typed sampler's (element_factory.hpp's
-// build_element) through a node that reads the spec at run time, with run-time providers
+// build_element) through a node that reads the plan at run time, with run-time providers
 // (dynamic_provider) where the typed sampler has provider types.
 #pragma once
 
 #include "nile/element/catalogue.hpp"
 #include "nile/sampler/dynamic_provider.hpp"
 #include "nile/sampler/element_factory.hpp"
-#include "nile/spec/ast.hpp"
+#include "nile/sampler/plan.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -20,7 +20,7 @@
 namespace nile {
 
 template <class F>
-auto visit_dynamic_element(const spec::spec_ast& ast, std::uint16_t node, F&& f)
+auto visit_dynamic_element(const sampler_plan& plan, std::uint16_t node, F&& f)
     -> std::invoke_result_t<F, detail::default_provider>;
 
 namespace detail {
@@ -42,15 +42,19 @@ constexpr auto choices_of(element_list<Elements...>) noexcept {
             std::conditional_t<is_choice(Elements::spec_entry.name), element_list<Elements>, element_list<>>{});
 }
 
-/// k(E{}) for the element E of the list called `name`.
+/// E's index in the catalogue, a constant.
+template <class E>
+inline constexpr std::size_t listed_index = catalogue_rules::index(E::spec_entry.name);
+
+/// k(E{}) for the element E of the list that is catalogue element `index`.
 template <class R, class K>
-R call_with_named(std::string_view name, K&, element_list<>) {
+R call_with_listed(std::size_t, std::string_view name, K&, element_list<>) {
     throw std::invalid_argument("nile: element '" + std::string{name} + "' has no implementation in this build");
 }
 template <class R, class K, class First, class... Rest>
-R call_with_named(std::string_view name, K& k, element_list<First, Rest...>) {
-    if (name == First::spec_entry.name) return k(First{});
-    return call_with_named<R>(name, k, element_list<Rest...>{});
+R call_with_listed(std::size_t index, std::string_view name, K& k, element_list<First, Rest...>) {
+    if (index == listed_index<First>) return k(First{});
+    return call_with_listed<R>(index, name, k, element_list<Rest...>{});
 }
 
 template <class First, class...>
@@ -58,9 +62,9 @@ struct first_of {
     using type = First;
 };
 
-/// A spec node read at run time.
+/// A plan node read at run time.
 struct dynamic_node {
-    const spec::spec_ast& ast;
+    const sampler_plan& plan;
     std::uint16_t node;
 
     template <class P>
@@ -68,7 +72,7 @@ struct dynamic_node {
 
     template <class E, std::size_t I>
     std::uint64_t integer() const noexcept {
-        return spec::detail::integer_parameter(ast, node, E::spec_entry.params[I]);
+        return plan.nodes[node].params[I];
     }
 
     /// Where every provider is StART (named or by default), the element gets the concrete type the
@@ -89,21 +93,26 @@ struct dynamic_node {
         using choices = decltype(choices_of<E, I>(catalogue{}));
         return [&]<class... Choices>(element_list<Choices...>) -> decltype(auto) {
             using R = std::invoke_result_t<K&, typename first_of<Choices...>::type>;
-            return call_with_named<R>(spec::detail::choice_parameter(ast, node, E::spec_entry.params[I]), k, choices{});
+            const auto chosen = static_cast<std::size_t>(plan.nodes[node].params[I]);
+            return call_with_listed<R>(chosen, catalogue_rules::elements[chosen].name, k, choices{});
         }(choices{});
     }
 
 private:
+    std::uint16_t provider_node(spec::role r) const noexcept {
+        return plan.nodes[node].providers[static_cast<std::size_t>(r)];
+    }
+
     bool is_default(spec::role r) const noexcept {
-        const std::uint16_t p = provider_node(ast, node, r);
-        return p == ast.element_count || ast.elements[p].kind.view() == default_provider::spec_entry.name;
+        const std::uint16_t p = provider_node(r);
+        return p == plan_node::none || plan.nodes[p].catalogue_index == listed_index<default_provider>;
     }
 
     /// The provider the spec nests for role r, or the default.
     dynamic_provider dynamic_provider_of(spec::role r) const {
-        const std::uint16_t p = provider_node(ast, node, r);
-        if (p == ast.element_count) return dynamic_provider::of(default_provider{});
-        return visit_dynamic_element(ast, p, [](const auto& provider) -> dynamic_provider {
+        const std::uint16_t p = provider_node(r);
+        if (p == plan_node::none) return dynamic_provider::of(default_provider{});
+        return visit_dynamic_element(plan, p, [](const auto& provider) -> dynamic_provider {
             if constexpr (square_provider<std::decay_t<decltype(provider)>>)
                 return dynamic_provider::of(provider);
             else
@@ -114,15 +123,16 @@ private:
 
 } // namespace detail
 
-/// Calls f with the element object of node `node`.
+/// Calls f with the element object of plan node `node`.
 template <class F>
-auto visit_dynamic_element(const spec::spec_ast& ast, std::uint16_t node, F&& f)
+auto visit_dynamic_element(const sampler_plan& plan, std::uint16_t node, F&& f)
     -> std::invoke_result_t<F, detail::default_provider> {
     using R = std::invoke_result_t<F, detail::default_provider>;
     static_assert(!std::is_reference_v<R>, "nile: the visitor must return a value: the element it sees is a temporary");
-    const detail::dynamic_node reader{ast, node};
+    const detail::dynamic_node reader{plan, node};
     auto build = [&](auto type) -> R { return detail::build_element<decltype(type)>(reader, f); };
-    return detail::call_with_named<R>(ast.elements[node].kind.view(), build, catalogue{});
+    return detail::call_with_listed<R>(plan.nodes[node].catalogue_index, plan.nodes[node].kind.view(), build,
+                                       catalogue{});
 }
 
 } // namespace nile

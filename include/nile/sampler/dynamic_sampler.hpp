@@ -1,13 +1,14 @@
-// nile::dynamic_sampler: a sampler built at run time from a spec's AST (a spec file read by
-// nile::load, in nile::runtime), with the typed sampler's front (front.hpp) but subspaces named
-// only at run time. It evaluates through the same sampler_core and the same element types, so its
+// nile::dynamic_sampler: a sampler built at run time from a spec's plan (a spec file read by
+// nile::load, in nile::runtime, and compiled once), with the typed sampler's front (front.hpp) but
+// subspaces named only at run time. It evaluates through the same sampler_core and the same element types, so its
 // values equal the typed sampler's bit for bit for the same spec, image and seed.
 #pragma once
 
 #include "nile/element/catalogue.hpp"
+#include "nile/sampler/compile.hpp"
 #include "nile/sampler/dynamic_elements.hpp"
 #include "nile/sampler/front.hpp"
-#include "nile/sampler/layout.hpp"
+#include "nile/sampler/plan.hpp"
 #include "nile/sampler/sampler_core.hpp"
 #include "nile/sampler/subspace.hpp"
 #include "nile/sampler/subspace_list.hpp"
@@ -25,7 +26,7 @@
 
 namespace nile {
 
-/// A checked spec held for dynamic samplers (cheap to copy).
+/// A checked spec and its plan, held for dynamic samplers (cheap to copy).
 class dynamic_spec {
 public:
     /// Throws std::invalid_argument when the AST carries an error or fails the spec checks with
@@ -37,11 +38,16 @@ public:
             throw std::invalid_argument("nile: a dynamic sampler needs a valid spec: " + std::string{e.message()} +
                                         " (line " + std::to_string(e.at.line) + ", column " +
                                         std::to_string(e.at.column) + ")");
+        plan_ = std::make_shared<const sampler_plan>(compile<catalogue_rules>(ast));
     }
+    /// The spec, for tools that report on its text (the lint).
     const spec::spec_ast& ast() const noexcept { return *ast_; }
+    const sampler_plan& plan() const noexcept { return *plan_; }
 
 private:
+    friend class dynamic_sampler;
     std::shared_ptr<const spec::spec_ast> ast_;
+    std::shared_ptr<const sampler_plan> plan_;
 };
 
 class dynamic_sampler : public sampler_front<dynamic_sampler> {
@@ -55,38 +61,41 @@ public:
     /// A sample of a named pixel handle (front.hpp: lifetimes).
     using sample_handle = nile::sample_handle<dynamic_sampler, const pixel_handle*>;
 
-    dynamic_sampler(dynamic_spec spec, image img) : dynamic_sampler(spec, img, settings_of(spec.ast()).seed) {}
-    dynamic_sampler(dynamic_spec spec, image img, std::uint64_t seed)
-        : dynamic_sampler(spec, img, seed, samples_per_pixel{settings_of(spec.ast()).spp}) {}
-    dynamic_sampler(dynamic_spec spec, image img, std::uint64_t seed, samples_per_pixel spp)
-        : sampler_front<dynamic_sampler>{sampler_core{spec.ast(), sequence_for(spec.ast()), img, seed, spp.value}},
-          spec_{std::move(spec)},
-          bank_{make_bank(spec_.ast(), core())},
-          slots_{bank_->slots.data()},
-          facts_{bank_->facts.data()},
-          cached_{cached_dimensions_of(spec_.ast())} {}
+    dynamic_sampler(const dynamic_spec& spec, image img) : dynamic_sampler(spec, img, spec.plan().settings.seed) {}
+    dynamic_sampler(const dynamic_spec& spec, image img, std::uint64_t seed)
+        : dynamic_sampler(spec, img, seed, samples_per_pixel{spec.plan().settings.spp}) {}
+    dynamic_sampler(const dynamic_spec& spec, image img, std::uint64_t seed, samples_per_pixel spp)
+        : dynamic_sampler(spec.plan_, img, seed, spp) {}
 
-    const spec::spec_ast& ast() const noexcept { return spec_.ast(); }
+    /// The plan the sampler serves.
+    const sampler_plan& plan() const noexcept { return *plan_; }
 
 private:
     friend sampler_front<dynamic_sampler>;
     using values = pixel_values<cached_dimensions>;
 
-    const spec::spec_ast& spec_ast() const noexcept { return spec_.ast(); }
+    dynamic_sampler(std::shared_ptr<const sampler_plan> plan, image img, std::uint64_t seed, samples_per_pixel spp)
+        : sampler_front<dynamic_sampler>{sampler_core{*plan, sequence_for(*plan), img, seed, spp.value}},
+          plan_{std::move(plan)},
+          bank_{make_bank(*plan_, core())},
+          slots_{bank_->data()},
+          cached_{cached_dimensions_of(*plan_)} {}
 
-    static sequence_tables sequence_for(const spec::spec_ast& ast) noexcept {
-        return settings_of(ast).sequence == sequence_kind::sz ? sequence_of<sequence_kind::sz>::tables()
-                                                              : sequence_of<sequence_kind::sobol>::tables();
+    const sampler_plan& compiled_plan() const noexcept { return *plan_; }
+
+    static sequence_tables sequence_for(const sampler_plan& plan) noexcept {
+        return plan.settings.sequence == sequence_kind::sz ? sequence_of<sequence_kind::sz>::tables()
+                                                           : sequence_of<sequence_kind::sobol>::tables();
     }
-    const binding_facts* binding_table() const noexcept { return facts_; }
-    dynamic_sampler with_seed(std::uint64_t s) const { return {spec_, frame(), s, samples_per_pixel{spp()}}; }
+    dynamic_sampler with_seed(std::uint64_t s) const { return {plan_, frame(), s, samples_per_pixel{spp()}}; }
 
     /// A pixel's sequence values and the shared parts of its elements in the cached dimensions.
     values values_of(const zindex::pixel_key& key) const {
         values v = core().pixel<cached_dimensions>(key, cached_);
-        for (std::size_t b = 0; b < ast().binding_count; ++b) {
+        for (std::size_t b = 0; b < plan_->binding_count; ++b) {
             const binding_slot& slot = slots_[b];
-            if (slot.share != nullptr) slot.share(slot.element.get(), core(), facts_[b], slot.seeds.data(), cached_, v);
+            if (slot.share != nullptr)
+                slot.share(slot.element.get(), core(), slot.facts, slot.seeds.data(), cached_, v);
         }
         return v;
     }
@@ -94,9 +103,8 @@ private:
     any_value evaluate(int binding, std::size_t i, const values& v, const sample_position& at) const {
         const auto b = static_cast<std::size_t>(binding);
         const binding_slot& slot = slots_[b];
-        const binding_facts& facts = facts_[b];
         any_value out;
-        slot.evaluate(slot.element.get(), core(), facts.dimension(i), slot.seeds[i], v, at, out);
+        slot.evaluate(slot.element.get(), core(), slot.facts.dimension(i), slot.seeds[i], v, at, out);
         return out;
     }
 
@@ -104,11 +112,11 @@ private:
     // (type-erased), the function that evaluates it through the same sampler_core::evaluate as in
     // the typed sampler, the one that keeps its shared part in a pixel's values (null for elements
     // that are not pixel_sharing), and the seeds of each of its elements, as the typed sampler
-    // keeps them. Plain function pointers: a get makes one indirect call. The evaluator
-    // writes its value into the caller's any_value rather than returning it: a std::variant
-    // returned in registers is built with narrow stores and reloaded whole, a store-forwarding
-    // stall that cost the dynamic `raw` get about 8 ns (docs/BENCHMARKS.md). The facts are a
-    // table of their own, which check_entry reads.
+    // keeps them, beside the binding's facts from the plan. Plain function pointers: a get makes
+    // one indirect call. The evaluator writes its value into the caller's any_value rather than
+    // returning it: a std::variant returned in registers is built with narrow stores and reloaded
+    // whole, a store-forwarding stall that cost the dynamic `raw` get about 8 ns
+    // (docs/BENCHMARKS.md).
     using evaluator = void (*)(const void*, const sampler_core&, std::uint64_t, const element_seeds&, const values&,
                                const sample_position&, any_value&);
     using sharer = void (*)(const void*, const sampler_core&, const binding_facts&, const element_seeds*, std::size_t,
@@ -117,12 +125,10 @@ private:
         std::shared_ptr<const void> element;
         evaluator evaluate;
         sharer share;
+        binding_facts facts;
         std::vector<element_seeds> seeds; // of each of the binding's elements
     };
-    struct binding_bank {
-        std::vector<binding_slot> slots;
-        std::vector<binding_facts> facts;
-    };
+    using binding_bank = std::vector<binding_slot>;
 
     template <class Element, bool Pair>
     static void evaluate_as(const void* element, const sampler_core& core, std::uint64_t d, const element_seeds& seeds,
@@ -136,14 +142,13 @@ private:
         core.share(*static_cast<const Element*>(element), facts, seeds, count, v);
     }
 
-    static std::shared_ptr<const binding_bank> make_bank(const spec::spec_ast& ast, const sampler_core& seeds_of) {
+    static std::shared_ptr<const binding_bank> make_bank(const sampler_plan& plan, const sampler_core& seeds_of) {
         auto bank = std::make_shared<binding_bank>();
-        for (std::size_t i = 0; i < ast.binding_count; ++i) {
-            const binding_facts facts = facts_of(ast, ast.bindings[i]);
-            bank->facts.push_back(facts);
-            bank->slots.push_back(visit_dynamic_element(ast, ast.bindings[i].root, [&](const auto& element) {
+        for (std::size_t i = 0; i < plan.binding_count; ++i) {
+            const binding_facts& facts = plan.bindings[i].facts;
+            bank->push_back(visit_dynamic_element(plan, plan.bindings[i].root, [&](const auto& element) {
                 using element_type = std::decay_t<decltype(element)>;
-                binding_slot slot{std::make_shared<const element_type>(element), nullptr, nullptr, {}};
+                binding_slot slot{std::make_shared<const element_type>(element), nullptr, nullptr, facts, {}};
                 for (std::size_t k = 0; k < facts.count; ++k) slot.seeds.push_back(seeds_of.seeds(facts.dimension(k)));
                 if constexpr (pair_element<element_type>)
                     if (facts.pair) slot.evaluate = &evaluate_as<element_type, true>;
@@ -159,12 +164,11 @@ private:
         return bank;
     }
 
-    dynamic_spec spec_;
+    std::shared_ptr<const sampler_plan> plan_; // copies of the sampler share it
     std::shared_ptr<const binding_bank> bank_;
-    // The bank's tables, which bank_ keeps alive (copies of the sampler share it): a get reads them
-    // directly rather than through bank_, one dependent load fewer before its call.
+    // The bank's slots, which bank_ keeps alive: a get reads them directly rather than through
+    // bank_, one dependent load fewer before its call.
     const binding_slot* slots_;
-    const binding_facts* facts_;
     std::size_t cached_; // the dimensions a pixel handle keeps
 };
 

@@ -1,20 +1,18 @@
-// From a spec's element node to the element object, for every catalogue element alike: the name
-// picks the type in the catalogue (element/catalogue.hpp), nested providers become its template
+// From a plan's element node (plan.hpp) to the element object, for every catalogue element alike:
+// the node's catalogue index picks the type (element/catalogue.hpp), nested providers become its template
 // arguments (StART where the spec names none), an element-valued parameter (disc's and triangle's
 // `base`) another one, the integer parameters its constructor arguments. build_element is that
-// rule, once; a node says how it reads the spec: at compile time for the typed sampler (here) or
+// rule, once; a node says how it reads the plan: at compile time for the typed sampler (here) or
 // at run time for the dynamic one (dynamic_elements.hpp).
 //
-// The typed node runs in constant evaluation: the checked spec is a constexpr value, so each
+// The typed node runs in constant evaluation: the typed sampler's plan is a constexpr value, so each
 // binding's element type and value fall out of it, and a `get` builds its element in place
-// (elements are empty or a few words); no tuple of elements is ever formed. A catalogue element
-// is found by its index in the list (catalogue_rules::index), a user's element among the sampler's bind
-// types by a Boost.Hana search. The Fig. 1 sampler's compile time is in docs/BENCHMARKS.md.
+// (elements are empty or a few words); no tuple of elements is ever formed. A user's element is
+// found among the sampler's bind types by its name, in a Boost.Hana search. The Fig. 1 sampler's compile time is in docs/BENCHMARKS.md.
 #pragma once
 
 #include "nile/element/catalogue.hpp"
-#include "nile/spec/ast.hpp"
-#include "nile/spec/check.hpp"
+#include "nile/sampler/plan.hpp"
 #include "nile/spec/registry.hpp"
 
 #include <boost/hana/find_if.hpp>
@@ -38,14 +36,6 @@ inline constexpr bool unsupported_element = false;
 
 /// The provider of every role a spec leaves open (DESIGN §4's table): StART.
 using default_provider = element::start;
-
-/// The provider of `parent` for `role`, or ast.element_count when the spec names none.
-constexpr std::uint16_t provider_node(const spec::spec_ast& ast, std::uint16_t parent, spec::role role) noexcept {
-    const std::string_view name = spec::role_names[static_cast<int>(role)];
-    for (std::uint16_t i = static_cast<std::uint16_t>(parent + 1); i < ast.element_count; ++i)
-        if (ast.elements[i].parent == parent && ast.elements[i].role.view() == name) return i;
-    return ast.element_count;
-}
 
 /// The roles element E accepts, in role order: the order of its providers as template arguments.
 template <class E>
@@ -127,11 +117,11 @@ constexpr decltype(auto) build_element(const Node& node, F&& f) {
     });
 }
 
-template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
+template <const sampler_plan& Plan, std::uint16_t Node, class... Binds>
 constexpr auto make_element();
 
-/// A spec node read at compile time: everything it yields is a constant.
-template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
+/// A plan node read at compile time: everything it yields is a constant.
+template <const sampler_plan& Plan, std::uint16_t Node, class... Binds>
 struct typed_node {
     /// Providers are const members: the same values, and g++ 12 compiles the Fig. 1 composite to
     /// 24 fewer instructions per sample with them (2,078 against 2,102, docs/BENCHMARKS.md).
@@ -140,7 +130,7 @@ struct typed_node {
 
     template <class E, std::size_t I>
     static constexpr std::uint64_t integer() noexcept {
-        return spec::detail::integer_parameter(Ast, Node, E::spec_entry.params[I]);
+        return Plan.nodes[Node].params[I];
     }
 
     template <class E, class K>
@@ -153,43 +143,41 @@ struct typed_node {
 
     template <class E, std::size_t I, class K>
     static constexpr decltype(auto) element(K&& k) {
-        constexpr std::size_t chosen =
-            catalogue_rules::index(spec::detail::choice_parameter(Ast, Node, E::spec_entry.params[I]));
-        return k(typename element_at<chosen, catalogue>::type{});
+        return k(typename element_at<Plan.nodes[Node].params[I], catalogue>::type{});
     }
 
 private:
     template <spec::role Role>
     static constexpr auto provider() {
-        constexpr std::uint16_t child = provider_node(Ast, Node, Role);
-        if constexpr (child == Ast.element_count)
+        constexpr std::uint16_t child = Plan.nodes[Node].providers[static_cast<std::size_t>(Role)];
+        if constexpr (child == plan_node::none)
             return default_provider{};
         else
-            return make_element<Ast, child, Binds...>();
+            return make_element<Plan, child, Binds...>();
     }
 };
 
-/// The bind named like element `Node`: hana::just(hana::type_c<bind>), or hana::nothing when the
+/// The bind named like node `Node`: hana::just(hana::type_c<bind>), or hana::nothing when the
 /// node names a catalogue element.
-template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
+template <const sampler_plan& Plan, std::uint16_t Node, class... Binds>
 constexpr auto find_bind() {
     return boost::hana::find_if(boost::hana::tuple_t<Binds...>, [](auto bind) {
-        return boost::hana::bool_c<decltype(bind)::type::info.name == Ast.elements[Node].kind.view()>;
+        return boost::hana::bool_c<decltype(bind)::type::info.name == Plan.nodes[Node].kind.view()>;
     });
 }
 
-/// The element of node `Node`: a user's bound element, or the catalogue's, built in constant
-/// evaluation so that a get reads no parameter by name at run time (that once cost the Fig. 1
-/// composite about 20 %).
-template <const spec::spec_ast& Ast, std::uint16_t Node, class... Binds>
+/// The element of plan node `Node`: a user's bound element, or the catalogue's, built in constant
+/// evaluation so that a get reads no parameter at run time (reading them by name once cost the
+/// Fig. 1 composite about 20 %).
+template <const sampler_plan& Plan, std::uint16_t Node, class... Binds>
 constexpr auto make_element() {
-    constexpr auto bound = find_bind<Ast, Node, Binds...>();
-    constexpr std::size_t listed = catalogue_rules::index(Ast.elements[Node].kind.view());
+    constexpr auto bound = find_bind<Plan, Node, Binds...>();
+    constexpr std::size_t listed = Plan.nodes[Node].catalogue_index;
     if constexpr (boost::hana::is_just(bound)) {
         return typename std::remove_reference_t<decltype(bound.value())>::type::element_type{};
     } else if constexpr (listed < catalogue::size) {
         using E = typename element_at<listed, catalogue>::type;
-        constexpr auto element = build_element<E>(typed_node<Ast, Node, Binds...>{}, [](auto e) { return e; });
+        constexpr auto element = build_element<E>(typed_node<Plan, Node, Binds...>{}, [](auto e) { return e; });
         return element;
     } else {
         static_assert(unsupported_element<std::integral_constant<std::uint16_t, Node>>,

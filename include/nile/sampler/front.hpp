@@ -6,8 +6,7 @@
 //
 //   static constexpr bool typed;                      // whether get<"name">() is offered
 //   static constexpr std::size_t cached_dimensions;   // the SZ dimensions a pixel handle keeps
-//   const spec::spec_ast& spec_ast() const;           // its checked spec
-//   const binding_facts* binding_table() const;       // facts of each binding, in binding order
+//   const sampler_plan& compiled_plan() const;        // its spec's plan (plan.hpp)
 //   pixel_values<cached_dimensions> values_of(const zindex::pixel_key&) const;
 //   any_value evaluate(int binding, std::size_t element, const pixel_values<…>&, const sample_position&) const;
 //   template <int Binding> auto evaluate(std::size_t element, …) const; // typed samplers only
@@ -24,9 +23,9 @@
 #include "nile/element/value.hpp"
 #include "nile/pixel/image.hpp"
 #include "nile/pixel/zindex.hpp"
-#include "nile/sampler/layout.hpp"
 #include "nile/sampler/name_diagnostic.hpp"
 #include "nile/sampler/padded.hpp"
+#include "nile/sampler/plan.hpp"
 #include "nile/sampler/sampler_core.hpp"
 #include "nile/sampler/subspace.hpp"
 #include "nile/spec/fixed_string.hpp"
@@ -71,12 +70,12 @@ struct fill_output {
     static constexpr bool checked = true;
 };
 
-/// Whether the typed sampler's binding `binding` is an array subspace: read from its spec in a
-/// constexpr call, which device code may make, where reading the spec (host data) in its own body
+/// Whether the typed sampler's binding `binding` is an array subspace: read from its plan in a
+/// constexpr call, which device code may make, where reading the plan (host data) in its own body
 /// draws nvcc's warning.
 template <class Sampler>
 constexpr bool is_array_binding(int binding) noexcept {
-    return is_array(Sampler::ast.bindings[binding]);
+    return Sampler::plan.bindings[binding].array;
 }
 
 [[noreturn]] inline void throw_index_past_array(std::string_view name, std::size_t index, std::size_t count) {
@@ -118,8 +117,7 @@ private:
     // What the handles ask of the sampler (the members listed above), through its front, which the
     // sampler lets in (templates, as the front is instantiated before the sampler is complete).
     NILE_HOST_DEVICE const Impl& impl() const noexcept { return static_cast<const Impl&>(*this); }
-    const spec::spec_ast& ast() const noexcept { return impl().spec_ast(); }
-    const binding_facts* facts() const noexcept { return impl().binding_table(); }
+    const sampler_plan& plan() const noexcept { return impl().compiled_plan(); }
     template <class Key>
     NILE_HOST_DEVICE auto values_of(const Key& key) const {
         return impl().values_of(key);
@@ -140,9 +138,9 @@ private:
     /// The subspace called `name`, checked to be an array (`indexed`) or not; the messages of a
     /// get by a name chosen at run time.
     subspace_location locate(std::string_view name, bool indexed) const {
-        const subspace_location at = find_subspace(ast(), name);
+        const subspace_location at = find_subspace(plan(), name);
         if (!at.found()) throw std::invalid_argument("nile: the spec defines no subspace '" + std::string{name} + "'");
-        const bool array = is_array(ast().bindings[at.binding]);
+        const bool array = plan().bindings[at.binding].array;
         if (array && !indexed)
             throw std::invalid_argument("nile: subspace '" + std::string{name} + "' is an array: pass an index");
         if (!array && indexed)
@@ -288,7 +286,7 @@ public:
 
     /// The subspace a list_subspaces entry names; std::invalid_argument for another spec's entry.
     any_value get(const subspace_entry& entry) const {
-        check_entry(front().facts(), front().ast().binding_count, entry);
+        check_entry(front().plan(), entry);
         return front().evaluate(entry.binding, entry.index, pixel().values_, at_);
     }
 
@@ -325,9 +323,9 @@ private:
             static_assert(detail::names_known_only_at_run_time<Sampler>::reported);
             return {};
         } else {
-            constexpr subspace_location at = find_subspace(Sampler::ast, Name.view());
+            constexpr subspace_location at = find_subspace(Sampler::plan, Name.view());
             if constexpr (!at.found())
-                detail::no_subspace_named<detail::name_of<Name>, detail::subspaces_of<Sampler::ast>>();
+                detail::no_subspace_named<detail::name_of<Name>, detail::subspaces_of<Sampler::plan>>();
             return at;
         }
     }

@@ -4,7 +4,7 @@
 // fixed_string argument as character codes.
 #pragma once
 
-#include "nile/sampler/layout.hpp"
+#include "nile/sampler/plan.hpp"
 #include "nile/spec/ast.hpp"
 #include "nile/spec/fixed_string.hpp"
 
@@ -28,19 +28,19 @@ struct subspace_name {
     std::size_t size = 0;
 };
 
-constexpr std::size_t subspace_name_count(const spec::spec_ast& ast) noexcept {
+constexpr std::size_t subspace_name_count(const sampler_plan& plan) noexcept {
     std::size_t count = 0;
-    for (std::size_t i = 0; i < ast.binding_count; ++i)
-        count += ast.bindings[i].named ? 1 : element_count(ast.bindings[i]);
+    for (std::size_t i = 0; i < plan.binding_count; ++i)
+        count += plan.bindings[i].named ? 1 : plan.bindings[i].facts.count;
     return count;
 }
 
 /// Name n of the spec, in binding order.
-constexpr subspace_name nth_subspace_name(const spec::spec_ast& ast, std::size_t n) noexcept {
+constexpr subspace_name nth_subspace_name(const sampler_plan& plan, std::size_t n) noexcept {
     subspace_name out;
-    for (std::size_t i = 0; i < ast.binding_count; ++i) {
-        const spec::binding& b = ast.bindings[i];
-        const std::size_t here = b.named ? 1 : element_count(b);
+    for (std::size_t i = 0; i < plan.binding_count; ++i) {
+        const plan_binding& b = plan.bindings[i];
+        const std::size_t here = b.named ? 1 : b.facts.count;
         if (n >= here) {
             n -= here;
             continue;
@@ -51,7 +51,7 @@ constexpr subspace_name nth_subspace_name(const spec::spec_ast& ast, std::size_t
         }
         char digits[20]{};
         std::size_t count = 0;
-        for (std::uint64_t d = element_dimension(b, n); count == 0 || d != 0; d /= 10)
+        for (std::uint64_t d = b.facts.dimension(n); count == 0 || d != 0; d /= 10)
             digits[count++] = static_cast<char>('0' + d % 10);
         out.text[out.size++] = 'd';
         while (count > 0) out.text[out.size++] = digits[--count];
@@ -60,19 +60,19 @@ constexpr subspace_name nth_subspace_name(const spec::spec_ast& ast, std::size_t
     return out;
 }
 
-template <const spec::spec_ast& Ast, std::size_t N, std::size_t... I>
-auto nth_name_type(std::index_sequence<I...>) -> name<nth_subspace_name(Ast, N).text[I]...>;
+template <const sampler_plan& Plan, std::size_t N, std::size_t... I>
+auto nth_name_type(std::index_sequence<I...>) -> name<nth_subspace_name(Plan, N).text[I]...>;
 
-template <const spec::spec_ast& Ast, std::size_t... N>
+template <const sampler_plan& Plan, std::size_t... N>
 auto names_type(std::index_sequence<N...>)
-    -> subspaces<decltype(nth_name_type<Ast, N>(std::make_index_sequence<nth_subspace_name(Ast, N).size>{}))...>;
+    -> subspaces<decltype(nth_name_type<Plan, N>(std::make_index_sequence<nth_subspace_name(Plan, N).size>{}))...>;
 
 template <spec::fixed_string Name, std::size_t... I>
 auto asked_type(std::index_sequence<I...>) -> name<Name.data[I]...>;
 
-/// The names of the spec whose AST is Ast.
-template <const spec::spec_ast& Ast>
-using subspaces_of = decltype(names_type<Ast>(std::make_index_sequence<subspace_name_count(Ast)>{}));
+/// The names of the spec whose plan is Plan.
+template <const sampler_plan& Plan>
+using subspaces_of = decltype(names_type<Plan>(std::make_index_sequence<subspace_name_count(Plan)>{}));
 
 /// Name as a type.
 template <spec::fixed_string Name>

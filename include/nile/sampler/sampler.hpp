@@ -1,6 +1,6 @@
 // nile::sampler<spec>: a spec written in C++ compiled into a specialised sampler type (DESIGN §7).
-// The spec is parsed and checked while the program compiles, each subspace's element is a type,
-// and get<"name">() computes that subspace only: one Z-index, one SZ dimension (two for a pair),
+// The spec is parsed, checked and compiled into its plan (compile.hpp) while the program
+// compiles, each subspace's element is a type built from the plan, and get<"name">() computes that subspace only: one Z-index, one SZ dimension (two for a pair),
 // one element. The handles are the front both samplers share (front.hpp); nothing allocates. The
 // sampler keeps every element's seeds and the pixel handle its pixel's sequence values
 // (sampler_core.hpp), which get would otherwise derive on every call.
@@ -8,9 +8,10 @@
 
 #include "nile/element/static_order.hpp"
 #include "nile/sampler/bind.hpp"
+#include "nile/sampler/compile.hpp"
 #include "nile/sampler/element_factory.hpp"
 #include "nile/sampler/front.hpp"
-#include "nile/sampler/layout.hpp"
+#include "nile/sampler/plan.hpp"
 #include "nile/sampler/sampler_core.hpp"
 #include "nile/sampler/subspace.hpp"
 #include "nile/sequence/sz.hpp"
@@ -36,6 +37,14 @@ struct spec_text {
 };
 
 namespace detail {
+/// The plan of the checked spec Text under the sampler's rules, compiled while the program
+/// compiles; empty for a bad spec, whose one error checked_spec reports.
+template <class Text, class... Binds>
+inline constexpr sampler_plan typed_plan = [] {
+    constexpr const spec::spec_ast& ast = spec::checked_ast<Text::value, sampler_rules<Binds...>>;
+    return ast.ok() ? compile<sampler_rules<Binds...>>(ast) : sampler_plan{};
+}();
+
 /// Spec's spec_text: a member type, which nvcc's host pass spells as the type it names.
 template <fixed_string Spec>
 struct spec_text_of {
@@ -54,51 +63,55 @@ class typed_sampler : public sampler_front<typed_sampler<Text, Binds...>> {
 public:
     static constexpr bool typed = true;
     // auto&: nvcc's front end takes a `const spec::spec_ast&` member here for initialised twice.
+    /// The checked spec the sampler was compiled from.
     static constexpr auto& ast = spec::checked_ast<Text::value, detail::sampler_rules<Binds...>>;
-    static constexpr sampler_settings defaults = settings_of(ast);
-    static constexpr std::array<binding_facts, ast.binding_count> facts = [] {
-        std::array<binding_facts, ast.binding_count> out{};
-        for (std::size_t i = 0; i < ast.binding_count; ++i) out[i] = facts_of(ast, ast.bindings[i]);
-        return out;
-    }();
+    /// Its plan, all that the sampler reads of it.
+    static constexpr auto& plan = detail::typed_plan<Text, Binds...>;
+    static constexpr sampler_settings defaults = plan.settings;
+    /// How many bindings the spec has (a constant that device code may read, unlike the plan).
+    static constexpr std::size_t binding_count = plan.binding_count;
 
     /// The SZ dimensions [0, cached_dimensions) whose sequence values a pixel handle keeps.
-    static constexpr std::size_t cached_dimensions = cached_dimensions_of(ast);
+    static constexpr std::size_t cached_dimensions = cached_dimensions_of(plan);
 
     using pixel_handle = nile::pixel_handle<typed_sampler>;
     /// A sample of a named pixel handle (front.hpp: lifetimes).
     using sample_handle = nile::sample_handle<typed_sampler, const pixel_handle*>;
 
     /// Where each binding's elements' seeds start in the sampler's table of them.
-    static constexpr std::array<std::size_t, ast.binding_count + 1> seed_offsets = [] {
-        std::array<std::size_t, ast.binding_count + 1> out{};
-        for (std::size_t i = 0; i < ast.binding_count; ++i) out[i + 1] = out[i] + facts[i].count;
+    static constexpr std::array<std::size_t, plan.binding_count + 1> seed_offsets = [] {
+        std::array<std::size_t, plan.binding_count + 1> out{};
+        for (std::size_t i = 0; i < plan.binding_count; ++i) out[i + 1] = out[i] + plan.bindings[i].facts.count;
         return out;
     }();
 
     explicit typed_sampler(image img) : typed_sampler(img, defaults.seed) {}
     typed_sampler(image img, std::uint64_t seed) : typed_sampler(img, seed, samples_per_pixel{defaults.spp}) {}
     typed_sampler(image img, std::uint64_t seed, samples_per_pixel spp)
-        : sampler_front<typed_sampler>{sampler_core{ast, sequence_of<defaults.sequence>::tables(), img, seed, spp.value,
-                                                    detail::sampler_rules<Binds...>{}}} {
-        for (std::size_t b = 0; b < ast.binding_count; ++b)
-            for (std::size_t i = 0; i < facts[b].count; ++i)
-                seeds_[seed_offsets[b] + i] = this->core().seeds(facts[b].dimension(i));
+        : sampler_front<typed_sampler>{
+              sampler_core{plan, sequence_of<defaults.sequence>::tables(), img, seed, spp.value}} {
+        for (std::size_t b = 0; b < plan.binding_count; ++b)
+            for (std::size_t i = 0; i < plan.bindings[b].facts.count; ++i)
+                seeds_[seed_offsets[b] + i] = this->core().seeds(plan.bindings[b].facts.dimension(i));
     }
 
 private:
     friend sampler_front<typed_sampler>;
     using values = pixel_values<cached_dimensions>;
 
-    const spec::spec_ast& spec_ast() const noexcept { return ast; }
-    const binding_facts* binding_table() const noexcept { return facts.data(); }
+    const sampler_plan& compiled_plan() const noexcept { return plan; }
     typed_sampler with_seed(std::uint64_t s) const { return {this->frame(), s, samples_per_pixel{this->spp()}}; }
 
     /// Binding `Binding`'s element. Made in a function of the class rather than in the gets, so
-    /// that device code reads the spec, host data, only through constexpr calls (docs/GPU.md).
+    /// that device code reads the plan, host data, only through constexpr calls (docs/GPU.md).
     template <int Binding>
     static constexpr auto element_of() {
-        return detail::make_element<ast, ast.bindings[Binding].root, Binds...>();
+        return detail::make_element<plan, plan.bindings[Binding].root, Binds...>();
+    }
+    /// Binding `Binding`'s facts, read from the plan in a constexpr call for the same reason.
+    template <int Binding>
+    static constexpr binding_facts facts_of() {
+        return plan.bindings[Binding].facts;
     }
 
     /// A pixel's sequence values and the shared parts of its elements in the cached dimensions.
@@ -112,28 +125,28 @@ private:
         [&]<std::size_t... Binding>(std::index_sequence<Binding...>) {
             (share<static_cast<int>(Binding)>(v), ...);
         }
-        (std::make_index_sequence<facts.size()>{});
+        (std::make_index_sequence<binding_count>{});
         return v;
     }
 
     template <int Binding>
     NILE_HOST_DEVICE void share(values& v) const {
         // Constants copied out of the class's tables, which are host data to device code.
-        constexpr binding_facts f = facts[Binding];
+        constexpr binding_facts f = facts_of<Binding>();
         constexpr std::size_t seeds = seed_offsets[Binding];
         this->core().share(element_of<Binding>(), f, &seeds_[seeds], cached_dimensions, v);
     }
 
     template <int Binding>
     NILE_HOST_DEVICE auto evaluate(std::size_t i, const values& v, const sample_position& at) const {
-        constexpr binding_facts f = facts[Binding];
+        constexpr binding_facts f = facts_of<Binding>();
         constexpr std::size_t seeds = seed_offsets[Binding];
         return this->core().template evaluate<f.pair>(element_of<Binding>(), f.dimension(i), seeds_[seeds + i], v, at);
     }
 
     template <int Binding, class Value>
     void fill(std::size_t i, const values& v, std::span<const sample_position> at, Value* out) const {
-        constexpr binding_facts f = facts[Binding];
+        constexpr binding_facts f = facts_of<Binding>();
         this->core().template fill<f.pair>(element_of<Binding>(), f.dimension(i), seeds_[seed_offsets[Binding] + i], v,
                                            at, out);
     }
@@ -146,7 +159,7 @@ private:
                     (out = evaluate<static_cast<int>(Binding)>(i, v, at), true)) ||
                    ...);
         }
-        (std::make_index_sequence<ast.binding_count>{});
+        (std::make_index_sequence<binding_count>{});
         return out;
     }
 
@@ -159,13 +172,15 @@ namespace detail {
 /// violation is a compile error naming the type, the dimension and the level. A spec with an error
 /// has been reported already (checked_spec): its element types are not built, which would only
 /// bury that one message under errors about elements that do not exist.
-template <const spec::spec_ast& Ast, class... Binds, std::size_t... Binding>
+template <fixed_string Spec, class... Binds, std::size_t... Binding>
 consteval bool elements_have_static_order(std::index_sequence<Binding...>) {
-    if constexpr (!Ast.ok()) {
+    if constexpr (!spec::checked_spec<Spec, sampler_rules<Binds...>>::ast.ok()) {
         return true;
     } else {
-        return (require_static_order<decltype(make_element<Ast, Ast.bindings[Binding].root, Binds...>()),
-                                     static_cast<int>(Ast.bindings[Binding].first.value)> &&
+        using text = typename spec_text_of<Spec>::type;
+        constexpr const sampler_plan& plan = typed_plan<text, Binds...>;
+        return (require_static_order<decltype(make_element<plan, plan.bindings[Binding].root, Binds...>()),
+                                     static_cast<int>(plan.bindings[Binding].facts.first)> &&
                 ...);
     }
 }
@@ -174,7 +189,7 @@ consteval bool elements_have_static_order(std::index_sequence<Binding...>) {
 // the alias below is named, before any member of the sampler is; then the element types' order.
 template <fixed_string Spec, class... Binds>
 struct checked_sampler : spec::checked_spec<Spec, sampler_rules<Binds...>> {
-    static_assert(elements_have_static_order<spec::checked_spec<Spec, sampler_rules<Binds...>>::ast, Binds...>(
+    static_assert(elements_have_static_order<Spec, Binds...>(
         std::make_index_sequence<spec::checked_spec<Spec, sampler_rules<Binds...>>::ast.binding_count>{}));
     static_assert(
         requires { sequence_of<settings_of(checked_sampler::ast).sequence>::tables(); },

@@ -6,15 +6,13 @@
 #include "nile/core/device.hpp"
 #include "nile/core/hash.hpp"
 #include "nile/core/wide_loop.hpp"
-#include "nile/element/catalogue.hpp"
 #include "nile/element/element.hpp"
 #include "nile/pixel/film.hpp"
 #include "nile/pixel/zindex.hpp"
-#include "nile/sampler/layout.hpp"
+#include "nile/sampler/compile.hpp"
+#include "nile/sampler/plan.hpp"
 #include "nile/sampler/subspace.hpp"
 #include "nile/sequence/sequence.hpp"
-#include "nile/spec/ast.hpp"
-#include "nile/spec/check.hpp"
 #if defined(__CUDACC__) // the device's SZ, 220 KB of source that host-only compilers need not read
 #include "nile/sequence/device_sequence.hpp"
 #endif
@@ -36,14 +34,6 @@ struct samples_per_pixel {
     std::uint64_t value;
 };
 
-/// The error that spp, replacing the spec's own, causes under `Rules` (the bit budget re-checked),
-/// or none when spp is the spec's. What a sampler constructed with spp reports, for callers (the
-/// nile tool) that want to report it first, with the spec's file.
-template <class Rules = catalogue_rules>
-constexpr spec::error spp_override_error(const spec::spec_ast& ast, std::uint64_t spp) noexcept {
-    return spp == settings_of(ast).spp ? spec::error{} : spec::check<Rules>(ast, spp);
-}
-
 /// The seeds of the element bound to one SZ dimension and of its providers: constant for a
 /// sampler, so the samplers derive them once for every element of every binding (seeds()).
 struct element_seeds {
@@ -56,10 +46,10 @@ struct element_seeds {
 /// 12 bytes per dimension.
 inline constexpr std::size_t max_cached_dimensions = 16;
 
-/// The SZ dimensions [0, n) whose values a spec's pixel handles keep: up to the highest one the
+/// The SZ dimensions [0, n) whose values a plan's pixel handles keep: up to the highest one its
 /// spec reads, at most max_cached_dimensions (the others are evaluated whole).
-constexpr std::size_t cached_dimensions_of(const spec::spec_ast& ast) noexcept {
-    const std::uint64_t read = dimensions_read(ast);
+constexpr std::size_t cached_dimensions_of(const sampler_plan& plan) noexcept {
+    const std::uint64_t read = plan.dimensions_read;
     return read < max_cached_dimensions ? static_cast<std::size_t>(read) : max_cached_dimensions;
 }
 
@@ -133,12 +123,11 @@ struct sample_position {
 class sampler_core {
 public:
     /// Throws std::invalid_argument when spp is not a valid design spp or, differing from the
-    /// spec's own, breaks the spec's bit budget under `Rules` (the typed sampler's rules know its
-    /// bound user elements). `sequence` is the tables of the spec's sequence (sequence_of).
-    template <class Rules = catalogue_rules>
-    sampler_core(const spec::spec_ast& ast, const sequence_tables& sequence, image img, std::uint64_t seed,
-                 std::uint64_t spp, Rules = {})
-        : zindex_{img, rechecked_spp<Rules>(ast, spp), seed, settings_of(ast).pixels},
+    /// plan's own, breaks its spec's bit budget (spp_override_error). `sequence` is the tables of
+    /// the spec's sequence (sequence_of).
+    sampler_core(const sampler_plan& plan, const sequence_tables& sequence, image img, std::uint64_t seed,
+                 std::uint64_t spp)
+        : zindex_{img, rechecked_spp(plan, spp), seed, plan.settings.pixels},
           seed_key_{seed_key(seed)},
           film_seed_{film_seed(seed)},
           sequence_{sequence} {}
@@ -295,10 +284,9 @@ private:
         return {zindex_.log2_spp(), seeds.element, &seeds.providers};
     }
 
-    template <class Rules>
-    static std::uint64_t rechecked_spp(const spec::spec_ast& ast, std::uint64_t spp) {
+    static std::uint64_t rechecked_spp(const sampler_plan& plan, std::uint64_t spp) {
         (void)checked_log2_spp(spp);
-        if (const spec::error e = spp_override_error<Rules>(ast, spp))
+        if (const spec::error e = spp_override_error(plan, spp))
             throw std::invalid_argument("nile: spp " + std::to_string(spp) +
                                         " does not fit this spec: " + std::string{e.message()} + " (line " +
                                         std::to_string(e.at.line) + ", column " + std::to_string(e.at.column) + ")");

@@ -34,9 +34,9 @@ template <class Sampler>
 class sequential {
 public:
     explicit sequential(const Sampler& sampler) : sampler_{&sampler} {
-        const spec::spec_ast& ast = ast_of(sampler);
-        for (subspace_entry& e : list_subspaces(ast)) {
-            domains_.push_back(domain_of(ast, e));
+        const sampler_plan& plan = plan_of(sampler);
+        for (subspace_entry& e : list_subspaces(plan)) {
+            domains_.push_back(domain_of(plan, e));
             entries_.push_back(std::move(e));
         }
     }
@@ -71,19 +71,20 @@ public:
 private:
     enum class domain : std::uint8_t { one_d, two_d, other };
 
-    static const spec::spec_ast& ast_of(const Sampler& sampler) noexcept {
+    static const sampler_plan& plan_of(const Sampler& sampler) noexcept {
         if constexpr (Sampler::typed)
-            return Sampler::ast;
+            return Sampler::plan;
         else
-            return sampler.ast();
+            return sampler.plan();
     }
 
     /// [0,1) for 1D catalogue elements, [0,1)² for square 2D ones; anything else (a pair, disc,
     /// triangle, a user element the catalogue does not describe) only by name.
-    static domain domain_of(const spec::spec_ast& ast, const subspace_entry& e) {
-        const spec::element_info* info =
-            catalogue_rules::find_element(ast.elements[ast.bindings[e.binding].root].kind.view());
-        if (e.pair || info == nullptr || info->binding != spec::binds::dim) return domain::other;
+    static domain domain_of(const sampler_plan& plan, const subspace_entry& e) {
+        const std::size_t listed = plan.nodes[plan.bindings[e.binding].root].catalogue_index;
+        if (e.pair || listed >= catalogue_rules::elements.size()) return domain::other;
+        const spec::element_info* info = &catalogue_rules::elements[listed];
+        if (info->binding != spec::binds::dim) return domain::other;
         if (info->base == 2) return domain::one_d;
         return info->square ? domain::two_d : domain::other;
     }

@@ -1,13 +1,9 @@
 // A subspace named at run time, as tools list and read them (`nile sample`, the evaluation, the
-// tests): its entry, its label, its value of any arity, and the facts by which a sampler locates a
-// binding's elements and tells an entry of another spec at a glance. Both samplers use these.
+// tests): its entry, its label and its value of any arity. Both samplers use these.
 #pragma once
 
-#include "nile/core/hash.hpp"
 #include "nile/element/value.hpp"
-#include "nile/sampler/layout.hpp"
-#include "nile/spec/ast.hpp"
-#include "nile/spec/check.hpp"
+#include "nile/sampler/plan.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -44,7 +40,7 @@ T value_as(const any_value& v, std::string_view label, std::size_t index = ~std:
 }
 
 /// One subspace as a tool lists it: `light`, `d5`, `bounce[3]`. `digest` is its binding's
-/// binding_digest, by which a sampler tells an entry of another spec at a glance.
+/// digest (compile.hpp's binding_digest), by which a sampler tells an entry of another spec at a glance.
 struct subspace_entry {
     std::string label;
     int binding;
@@ -53,22 +49,12 @@ struct subspace_entry {
     std::uint64_t digest;
 };
 
-/// A digest of everything a binding's labels and values depend on: its target (kind and
-/// dimensions), its name and its element's kind. Constexpr, so a typed sampler holds its
-/// bindings' digests as constants.
-constexpr std::uint64_t binding_digest(const spec::spec_ast& ast, const spec::binding& b) noexcept {
-    std::uint64_t h = hash_words({static_cast<std::uint64_t>(b.target), b.first.value, b.second.value, b.named});
-    for (const char c : b.subspace.view()) h = hash_combine(h, static_cast<unsigned char>(c));
-    for (const char c : ast.elements[b.root].kind.view()) h = hash_combine(h, static_cast<unsigned char>(c));
-    return h;
-}
-
 /// The label of element k of binding b: its name, `d<dim>` without one, `[k]` for arrays.
-inline std::string subspace_label(const spec::binding& b, std::size_t k) {
+inline std::string subspace_label(const plan_binding& b, std::size_t k) {
     // Appended piece by piece: g++ 12 warns spuriously (-Wrestrict) on "literal" + string.
     std::string label{b.named ? b.subspace.view() : std::string_view{"d"}};
-    if (!b.named) label += std::to_string(element_dimension(b, k));
-    if (is_array(b)) {
+    if (!b.named) label += std::to_string(b.facts.dimension(k));
+    if (b.array) {
         label += '[';
         label += std::to_string(k);
         label += ']';
@@ -76,34 +62,16 @@ inline std::string subspace_label(const spec::binding& b, std::size_t k) {
     return label;
 }
 
-/// What a sampler reads off a binding on every get, computed once: its digest, where its
-/// elements' SZ dimensions start and step, how many elements it has and whether it binds pairs.
-struct binding_facts {
-    std::uint64_t digest;
-    std::uint64_t first;
-    std::uint64_t step;
-    std::size_t count;
-    bool pair;
-
-    /// The first SZ dimension of element i.
-    constexpr std::uint64_t dimension(std::size_t i) const noexcept { return first + step * i; }
-    /// Whether the binding makes one subspace, whose seeds the samplers keep.
-    constexpr bool scalar() const noexcept { return count == 1; }
-};
-
-constexpr binding_facts facts_of(const spec::spec_ast& ast, const spec::binding& b) noexcept {
-    return {binding_digest(ast, b), element_dimension(b, 0), dimension_step(b), element_count(b),
-            spec::detail::is_pair_target(b.target)};
-}
-
-/// Throws std::invalid_argument unless `entry` is one list_subspaces gives for the spec whose
-/// `bindings` facts these are: an entry of another spec must not index this one's bindings. The
-/// check compares numbers (the digests), not labels.
-inline void check_entry(const binding_facts* facts, std::size_t bindings, const subspace_entry& entry) {
-    const bool fits = entry.binding >= 0 && static_cast<std::size_t>(entry.binding) < bindings &&
-                      entry.digest == facts[entry.binding].digest && entry.index < facts[entry.binding].count &&
-                      entry.pair == facts[entry.binding].pair;
-    if (!fits) throw std::invalid_argument("nile: subspace entry '" + entry.label + "' is not one of this spec's");
+/// Throws std::invalid_argument unless `entry` is one list_subspaces gives for this plan's spec:
+/// an entry of another spec must not index this one's bindings. The check compares numbers (the
+/// digests), not labels.
+inline void check_entry(const sampler_plan& plan, const subspace_entry& entry) {
+    const auto fits = [&] {
+        if (entry.binding < 0 || static_cast<std::size_t>(entry.binding) >= plan.binding_count) return false;
+        const binding_facts& f = plan.bindings[entry.binding].facts;
+        return entry.digest == f.digest && entry.index < f.count && entry.pair == f.pair;
+    };
+    if (!fits()) throw std::invalid_argument("nile: subspace entry '" + entry.label + "' is not one of this spec's");
 }
 
 } // namespace nile

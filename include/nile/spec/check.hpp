@@ -14,6 +14,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 
 namespace nile::spec {
@@ -193,13 +194,21 @@ template <class Rules>
     return false;
 }
 
+/// The dimension that default subspace name `n` (`d<dim>`, no leading zero) stands for, or none
+/// for a name of another form.
+[[nodiscard]] constexpr std::optional<std::uint64_t> default_name_dimension(std::string_view n) noexcept {
+    if (n.size() < 2 || n[0] != 'd' || (n[1] == '0' && n.size() > 2)) return std::nullopt;
+    for (char c : n.substr(1))
+        if (!is_digit(c)) return std::nullopt;
+    const integer_value d = to_integer(n.substr(1));
+    if (d.overflow) return std::nullopt;
+    return d.value;
+}
+
 /// Whether `name` is a default subspace name that unnamed binding b also produces.
 [[nodiscard]] constexpr bool is_default_name_of(std::string_view n, const binding& b) noexcept {
-    if (n.size() < 2 || n[0] != 'd' || (n[1] == '0' && n.size() > 2)) return false;
-    for (char c : n.substr(1))
-        if (!is_digit(c)) return false;
-    const integer_value d = to_integer(n.substr(1));
-    return !d.overflow && names_dimension(b, d.value);
+    const std::optional<std::uint64_t> d = default_name_dimension(n);
+    return d.has_value() && names_dimension(b, *d);
 }
 
 [[nodiscard]] constexpr bool same_subspace_name(const binding& a, const binding& b) noexcept {

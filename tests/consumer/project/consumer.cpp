@@ -37,7 +37,7 @@ int main() {
                 const auto a = typed.pixel(x, y).sample(s);
                 const auto b = from_file.pixel(x, y).sample(s);
                 const auto c = loaded.pixel(x, y).sample(s);
-                for (const auto& entry : nile::list_subspaces(loaded.ast())) {
+                for (const auto& entry : nile::list_subspaces(loaded.plan())) {
                     if (a.get(entry) != b.get(entry) || a.get(entry) != c.get(entry)) {
                         std::cout << "disagree: pixel " << x << ',' << y << " sample " << s << ' ' << entry.label
                                   << '\n';

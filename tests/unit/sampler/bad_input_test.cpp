@@ -103,9 +103,9 @@ TEST(SamplerBadInput, PixelCoordinatesAreRangeCheckedNotWrapped) {
 TEST(SamplerBadInput, ForeignSubspaceEntriesAreRejected) {
     const demo typed{nile::image{2, 2}};
     const nile::dynamic_sampler dynamic{nile::load_text(demo_text), nile::image{2, 2}};
-    const auto own = nile::list_subspaces(dynamic.ast());
+    const auto own = nile::list_subspaces(dynamic.plan());
     const auto other =
-        nile::list_subspaces(nile::load_text("sampler other { dim 0 = start as lens; dims 2, 3 = o2; }").ast());
+        nile::list_subspaces(nile::load_text("sampler other { dim 0 = start as lens; dims 2, 3 = o2; }").plan());
     const auto typed_sample = typed.pixel(1, 1).sample(3);
     const auto dynamic_sample = dynamic.pixel(1, 1).sample(3);
     for (const auto& entry : own) {
@@ -135,7 +135,7 @@ TEST(SamplerBadInput, GetAsTheWrongValueTypeNamesBothTypes) {
     EXPECT_EQ(typed_sample.get_as<nile::value2>("area"), typed_sample.get<"area">());
     EXPECT_EQ(dynamic_sample.get_as<nile::value2>("bounce", 2),
               std::get<nile::value2>(dynamic_sample.get("bounce", 2)));
-    const auto entries = nile::list_subspaces(dynamic.ast());
+    const auto entries = nile::list_subspaces(dynamic.plan());
     EXPECT_EQ(dynamic_sample.get_as<nile::value2>(entries[1]), std::get<nile::value2>(dynamic_sample.get(entries[1])));
     const auto names_both_types = [&](const auto& smp) {
         EXPECT_EQ(message_of<std::invalid_argument>([&] { (void)smp.template get_as<nile::value1>("area"); }),

@@ -102,9 +102,9 @@ TEST(Batch, FillEqualsEachSamplesGetForEverySubspace) {
 template <int Binding>
 void expect_every_version_agrees() {
     using namespace nile;
-    constexpr const spec::spec_ast& ast = batch_sampler::ast;
-    constexpr binding_facts f = batch_sampler::facts[Binding];
-    const auto element = detail::make_element<ast, ast.bindings[Binding].root>();
+    constexpr const sampler_plan& plan = batch_sampler::plan;
+    constexpr binding_facts f = plan.bindings[Binding].facts;
+    const auto element = detail::make_element<plan, plan.bindings[Binding].root>();
     const std::uint64_t seed = derive_seed(41, f.first);
     const provider_seeds providers = provider_seeds_of(seed);
     const element_context c{4, seed, &providers};
@@ -138,7 +138,7 @@ TEST(Batch, EveryWideLoopVersionTheCpuRunsGivesTheBaselinesValues) {
     [&]<std::size_t... Binding>(std::index_sequence<Binding...>) {
         (expect_every_version_agrees<static_cast<int>(Binding)>(), ...);
     }
-    (std::make_index_sequence<batch_sampler::ast.binding_count>{});
+    (std::make_index_sequence<batch_sampler::plan.binding_count>{});
 }
 
 // A batch's fills (positions found once, shared by its subspaces) against the gets, at 256 spp

@@ -4,6 +4,7 @@
 // evaluation's configurations: eval/configurations_test.cpp; docs/REFERENCE.md: reference_test.cpp.
 #include "nile/element/catalogue.hpp"
 #include "nile/runtime/spec_parser.hpp"
+#include "nile/sampler/compile.hpp"
 #include "nile/sampler/dynamic_elements.hpp"
 #include "nile/sampler/element_factory.hpp"
 #include "nile/spec/diagnose.hpp"
@@ -45,42 +46,45 @@ static_assert(checker_table_is_the_list(catalogue{}), "each name is found, as it
 // A spec naming an element alone builds the catalogue's default instance in the typed factory,
 // with its providers held const (element_factory.hpp's typed_node).
 template <nile::spec::fixed_string Text>
-inline constexpr const nile::spec::spec_ast& ast_of = nile::spec::checked_ast<Text, catalogue_rules>;
-template <const nile::spec::spec_ast& Ast>
-using built = decltype(nile::detail::make_element<Ast, 0>());
-static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = raw; }">>, nile::element::raw>);
-static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = start1; }">>, nile::element::start1>);
-static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = start; }">>, nile::element::start>);
-static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = jg; }">>, nile::element::jg<const start, const start>>);
-static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = cmj; }">>,
+inline constexpr nile::sampler_plan
+    plan_of = nile::compile<catalogue_rules>(nile::spec::checked_ast<Text, catalogue_rules>);
+template <const nile::sampler_plan& Plan>
+using built = decltype(nile::detail::make_element<Plan, 0>());
+static_assert(std::is_same_v<built<plan_of<"sampler s { dim 0 = raw; }">>, nile::element::raw>);
+static_assert(std::is_same_v<built<plan_of<"sampler s { dim 0 = start1; }">>, nile::element::start1>);
+static_assert(std::is_same_v<built<plan_of<"sampler s { dim 0 = start; }">>, nile::element::start>);
+static_assert(std::is_same_v<built<plan_of<"sampler s { dim 0 = jg; }">>, nile::element::jg<const start, const start>>);
+static_assert(std::is_same_v<built<plan_of<"sampler s { dim 0 = cmj; }">>,
                              nile::element::cmj<const start, const start, const start>>);
-static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = bn; }">>, nile::element::bn<const start>>);
-static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = whitenet; }">>, nile::element::whitenet<const start>>);
-static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = triangle; }">>, nile::element::triangle<>>);
-static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = disc; }">>, nile::element::disc<>>);
-static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = o2; }">>, nile::element::o2>);
+static_assert(std::is_same_v<built<plan_of<"sampler s { dim 0 = bn; }">>, nile::element::bn<const start>>);
+static_assert(std::is_same_v<built<plan_of<"sampler s { dim 0 = whitenet; }">>, nile::element::whitenet<const start>>);
+static_assert(std::is_same_v<built<plan_of<"sampler s { dim 0 = triangle; }">>, nile::element::triangle<>>);
+static_assert(std::is_same_v<built<plan_of<"sampler s { dim 0 = disc; }">>, nile::element::disc<>>);
+static_assert(std::is_same_v<built<plan_of<"sampler s { dim 0 = o2; }">>, nile::element::o2>);
 // Its parameters and providers as the spec gives them.
-static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = disc(base = start); }">>,
+static_assert(std::is_same_v<built<plan_of<"sampler s { dim 0 = disc(base = start); }">>,
                              nile::element::disc<nile::element::start>>);
-static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = jg { jitter = bn(resolution = 64); }; }">>,
+static_assert(std::is_same_v<built<plan_of<"sampler s { dim 0 = jg { jitter = bn(resolution = 64); }; }">>,
                              nile::element::jg<const start, const nile::element::bn<const start>>>);
-static_assert(nile::detail::make_element<ast_of<"sampler s { dim 0 = bn(resolution = 64); }">, 0>().resolution() == 64);
+static_assert(nile::detail::make_element<plan_of<"sampler s { dim 0 = bn(resolution = 64); }">, 0>().resolution() ==
+              64);
 static_assert(
-    nile::detail::make_element<ast_of<"sampler s { dim 0 = whitenet(points = 256, seed = 9); }">, 0>().seed() == 9);
-static_assert(nile::detail::make_element<ast_of<"sampler s { dims 0, 1 = o2(seed = 5); }">, 0>().seed == 5);
-static_assert(
-    nile::detail::make_element<ast_of<"sampler s { dim 0 = whitenet(points = 256, seed = 9); }">, 0>().points() == 256);
+    nile::detail::make_element<plan_of<"sampler s { dim 0 = whitenet(points = 256, seed = 9); }">, 0>().seed() == 9);
+static_assert(nile::detail::make_element<plan_of<"sampler s { dims 0, 1 = o2(seed = 5); }">, 0>().seed == 5);
+static_assert(nile::detail::make_element<plan_of<"sampler s { dim 0 = whitenet(points = 256, seed = 9); }">, 0>()
+                  .points() == 256);
 // The largest net the checks admit is one the element accepts.
-static_assert(nile::detail::make_element<ast_of<"sampler s { spp 1; dim 0 = whitenet(points = 65536); }">, 0>()
+static_assert(nile::detail::make_element<plan_of<"sampler s { spp 1; dim 0 = whitenet(points = 65536); }">, 0>()
                   .points() == 65536);
-static_assert(std::is_same_v<built<ast_of<"sampler s { dim 0 = triangle(base = cmj); }">>,
+static_assert(std::is_same_v<built<plan_of<"sampler s { dim 0 = triangle(base = cmj); }">>,
                              nile::element::triangle<nile::element::cmj<>>>);
 
 /// The type the dynamic factory builds for the spec's first binding.
 std::string dynamic_type(const std::string& spec) {
     const nile::spec::spec_ast ast = nile::runtime::parse_spec(spec);
     EXPECT_TRUE(ast.ok()) << spec;
-    return nile::visit_dynamic_element(ast, 0, [](const auto& e) -> std::string { return typeid(e).name(); });
+    const nile::sampler_plan plan = nile::compile<catalogue_rules>(ast);
+    return nile::visit_dynamic_element(plan, 0, [](const auto& e) -> std::string { return typeid(e).name(); });
 }
 
 // The dynamic factory builds the list's own types (plain providers where the typed factory holds

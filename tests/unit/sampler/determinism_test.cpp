@@ -144,7 +144,7 @@ TEST(SamplerDeterminism, TypedAndDynamicSamplersAreBitIdenticalAcrossThreadsAndT
     const nile::image img{width, height};
     const fig1 typed{img, seed};
     const nile::dynamic_sampler dynamic{nile::load(examples::fig1_path), img, seed};
-    const auto entries = nile::list_subspaces(dynamic.ast());
+    const auto entries = nile::list_subspaces(dynamic.plan());
     ASSERT_EQ(entries.size(), 29u); // a .. h, time, bsdf, bounce[0..15], glossy[0..3]
     const layout l{passes * typed.spp(), words_per_sample(entries, dynamic)};
 

@@ -18,7 +18,7 @@ void expect_typed_equals_dynamic(const char* path) {
     const nile::image img{7, 5};
     const nile::sampler<Text> typed{img, 13};
     const nile::dynamic_sampler dynamic{nile::load(path), img, 13};
-    const auto subspaces = nile::list_subspaces(dynamic.ast());
+    const auto subspaces = nile::list_subspaces(dynamic.plan());
     ASSERT_FALSE(subspaces.empty());
     for (std::uint32_t y = 0; y < 5; y += 2)
         for (std::uint32_t x = 0; x < 7; x += 3)

@@ -36,7 +36,7 @@ void expect_in_unit_square(nile::value2 v) {
 template <class Typed>
 void expect_typed_equals_dynamic(const Typed& typed, const nile::dynamic_sampler& dynamic, std::uint32_t x,
                                  std::uint32_t y, std::uint64_t first, std::uint64_t count) {
-    const auto entries = nile::list_subspaces(dynamic.ast());
+    const auto entries = nile::list_subspaces(dynamic.plan());
     const auto tp = typed.pixel(x, y);
     const auto dp = dynamic.pixel(x, y);
     for (std::uint64_t s = first; s < first + count; ++s) {

@@ -149,12 +149,12 @@ std::map<std::string, bits> dynamic_named(const Sample& smp, const std::vector<n
     return out;
 }
 
-const nile::spec::spec_ast& ast_of(const nile::dynamic_sampler& s) {
-    return s.ast();
+const nile::sampler_plan& plan_of(const nile::dynamic_sampler& s) {
+    return s.plan();
 }
 template <class Typed>
-const nile::spec::spec_ast& ast_of(const Typed&) {
-    return Typed::ast;
+const nile::sampler_plan& plan_of(const Typed&) {
+    return Typed::plan;
 }
 
 // Every subspace of every sample of the first two passes of every pixel, by list_subspaces
@@ -163,7 +163,7 @@ const nile::spec::spec_ast& ast_of(const Typed&) {
 template <class Sampler, class Named>
 void expect_reference(const Sampler& s, const reference& r, Named named) {
     const expected want = reference_values(r);
-    const auto entries = nile::list_subspaces(ast_of(s));
+    const auto entries = nile::list_subspaces(plan_of(s));
     ASSERT_EQ(entries.size(), want.size());
     std::size_t compared = 0;
     for (std::uint32_t y = 0; y < s.frame().height; ++y)
