@@ -53,7 +53,7 @@ inline constexpr spec::parameter_info bn_resolution{
 
 /// `resolution` (a power of 4, default 16) is the spec parameter: the slices designed below each
 /// order cell. The element's seed picks the root tile.
-template <digit_map Jitter = start>
+template <digit_map Jitter = default_provider>
 class bn {
 public:
     static constexpr int digit_base = 4;

@@ -24,7 +24,8 @@ namespace nile::element {
 /// `jitter` after them (prefix scope; it must sample the unit square, fixed2). At odd m the digit
 /// that holds the last order bit and the first code bit is shifted by a digit keyed by seed and
 /// level only, so that neither provider reads across the border between its digits and the next.
-template <digit_map Order = start, digit_map Sequence = start, digit_map Jitter = start>
+template <digit_map Order = default_provider, digit_map Sequence = default_provider,
+          digit_map Jitter = default_provider>
 struct cmj {
     static constexpr int digit_base = 4;
     static constexpr order_proof order = order_proof::by_construction;

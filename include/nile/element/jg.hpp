@@ -18,7 +18,7 @@ namespace nile::element {
 /// Needs log2_spp <= 30. Providers: `order` scrambles the whole base-4 order digits (range scope),
 /// `jitter` supplies the offset from the digits after the strata (range scope) and must sample
 /// the unit square (fixed2).
-template <digit_map Order = start, digit_map Jitter = start>
+template <digit_map Order = default_provider, digit_map Jitter = default_provider>
 struct jg {
     static constexpr int digit_base = 4;
     static constexpr order_proof order = order_proof::by_construction;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "nile/element/element.hpp"
+#include "nile/element/start.hpp"
 
 #include <cstdint>
 
@@ -30,7 +31,7 @@ inline constexpr spec::element_declaration mapped_entry{};
 /// The `base` parameter of a mapped element: which square element it maps, with that element's
 /// default providers; `fallback` is the index of the default among the choices.
 constexpr spec::parameter_info base_parameter(std::uint64_t fallback) noexcept {
-    return {"base", spec::value_type::choice, 0, 0, fallback, false, {"start", "cmj"}};
+    return {"base", spec::value_type::choice, 0, 0, fallback, false, {default_provider::spec_entry.name, "cmj"}};
 }
 
 template <class Base, auto Map>

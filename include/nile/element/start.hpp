@@ -36,4 +36,8 @@ struct start {
     }
 };
 
+/// The provider a host takes for every role the spec leaves open (DESIGN §4's table), and the
+/// first base of disc and triangle: StART. The hosts and the factories name it by this alias.
+using default_provider = start;
+
 } // namespace nile::element

@@ -46,7 +46,7 @@ constexpr value2 basu_owen_point(fixed2 p) noexcept {
 
 /// A square sample from its base (DESIGN §4's `base`: StART or CMJ; 16 scrambled digits, then the
 /// hashed jitter bits as 6 more digits), read as a Basu–Owen path.
-template <class Base = start>
+template <class Base = default_provider>
 using triangle = square_map<Base, basu_owen_point>;
 
 // The default base is the one measured better (docs/RESULTS.md): StART (the triangle light 1–3 %

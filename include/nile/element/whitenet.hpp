@@ -57,7 +57,7 @@ inline constexpr spec::parameter_info whitenet_points{
 /// `points` (a power of 4 up to 4^8, the largest net whose order and design digits fit V's 32
 /// bits; 0 = the design spp, rounded up to a power of 4 and capped there) and `seed` (which, with
 /// the element's own seed, keys the flags) are the spec parameters.
-template <digit_map Jitter = start>
+template <digit_map Jitter = default_provider>
 class whitenet {
 public:
     static constexpr int digit_base = 4;

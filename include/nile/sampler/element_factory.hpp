@@ -35,7 +35,7 @@ template <class>
 inline constexpr bool unsupported_element = false;
 
 /// The provider of every role a spec leaves open (DESIGN §4's table): StART.
-using default_provider = element::start;
+using element::default_provider;
 
 /// The roles element E accepts, in role order: the order of its providers as template arguments.
 template <class E>
