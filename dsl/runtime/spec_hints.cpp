@@ -152,16 +152,10 @@ std::string hint(const spec::spec_ast& ast) {
         return names_hint(given, "parameters of " + kind, parameter_names(*info));
     }
     case spec::errc::bad_value: {
-        for (std::size_t i = 0; i < ast.setting_count; ++i)
-            if (ast.settings[i].val.at == at)
-                if (const auto* p = spec::find_by_name(spec::settings, ast.settings[i].key.view()))
-                    return ": " + std::string{p->name} + " is " + allowed(*p);
-        const parameter_site site = parameter_where(ast, [&](const spec::param& p) { return p.val.at == at; });
-        const spec::element_info* info = site.info();
-        if (info == nullptr) return "";
-        if (const auto* p = spec::detail::find_param(*info, site.param->key.view()))
-            return ": " + std::string{p->name} + " of " + std::string{site.owner->kind.view()} + " is " + allowed(*p);
-        return "";
+        const spec::detail::value_site site = spec::detail::value_site_at<catalogue_rules>(ast, at);
+        if (site.param == nullptr) return "";
+        const std::string of = site.element.empty() ? "" : " of " + std::string{site.element};
+        return ": " + std::string{site.param->name} + of + " is " + allowed(*site.param);
     }
     case spec::errc::syntax_error: return syntax_hint(ast);
     default: return "";

@@ -1,5 +1,5 @@
-// NILE_EXPECT: nile::spec::value_must_be_a_power_of_two_at<2, 7>.*NILE spec: bad value: it must be a power of two|NILE spec: bad value: it must be a power of two.*nile::spec::value_must_be_a_power_of_two_at<2, 7>
-// A spec with an spp that is not a power of two must not compile; the static assertion, in a type named after the rule, states the rule and its position.
+// NILE_EXPECT: nile::spec::value_must_be_a_power_of_two_in<1, 1048576>::at<2, 7>.*NILE spec: bad value: it must be a power of two in|NILE spec: bad value: it must be a power of two in.*nile::spec::value_must_be_a_power_of_two_in<1, 1048576>::at<2, 7>
+// A spec with an spp that is not a power of two must not compile; the static assertion, in a type named after the rule and the setting's range, states the rule, the range and the position.
 #include "nile/element/catalogue.hpp"
 #include "nile/spec/diagnose.hpp"
 

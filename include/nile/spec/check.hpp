@@ -116,6 +116,29 @@ template <class Rules>
     return Rules::find_element(name);
 }
 
+/// The setting or element parameter whose value the spec writes at `at`: its declaration and, for
+/// a parameter, its element's name. No declaration for a value that is neither (a dimension
+/// number) or a parameter the rules do not know.
+struct value_site {
+    const parameter_info* param = nullptr;
+    std::string_view element{}; // empty for a setting
+};
+
+template <class Rules>
+[[nodiscard]] constexpr value_site value_site_at(const spec_ast& ast, location at) noexcept {
+    for (std::size_t i = 0; i < ast.setting_count; ++i)
+        if (ast.settings[i].val.at == at) return {find_by_name(settings, ast.settings[i].key.view()), {}};
+    for (std::size_t i = 0; i < ast.element_count; ++i) {
+        const element& e = ast.elements[i];
+        for (std::size_t k = e.first_param; k < e.first_param + e.param_count; ++k) {
+            if (ast.params[k].val.at != at) continue;
+            const element_info* info = find_element<Rules>(e.kind.view());
+            return {info != nullptr ? find_param(*info, ast.params[k].key.view()) : nullptr, e.kind.view()};
+        }
+    }
+    return {};
+}
+
 template <class Rules>
 [[nodiscard]] constexpr unsigned design_digits(const spec_ast& ast, std::size_t index, const element_info& e,
                                                const check_context& ctx) noexcept {

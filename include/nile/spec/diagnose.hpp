@@ -12,7 +12,10 @@
 #include "nile/spec/fixed_string.hpp"
 #include "nile/spec/parse.hpp"
 
+#include <cstddef>
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 
 namespace nile::spec {
 
@@ -66,13 +69,106 @@ struct rule_type : code_type<Code, Line, Column> {};
 NILE_SPEC_RULES(NILE_SPEC_RULE_TYPE_OF)
 #undef NILE_SPEC_RULE_TYPE_OF
 
+/// A word (a choice's name) as a type whose template arguments are its characters, which both
+/// compilers print as text.
+template <char... C>
+struct word {};
+
+// A bad value of a setting or parameter says what the value may be: its range as the type's first
+// two template arguments, `value_must_be_a_power_of_two_in<1, 1048576>::at<2, 7>`, or its choices
+// as words, `value_must_be_one_of<word<'s', 'z'>, word<'s', 'o', 'b', 'o', 'l'>>::at<2, 12>`.
+#define NILE_SPEC_RANGE_TYPE(name, kind)                                                                               \
+    template <std::uint64_t Min, std::uint64_t Max>                                                                    \
+    struct name {                                                                                                      \
+        template <std::uint32_t Line, std::uint32_t Column>                                                            \
+        struct at {                                                                                                    \
+            static_assert(at_line_and_column<Line, Column>, "NILE spec: bad value: it must be " kind                   \
+                                                            " in [Min, Max], the first two template arguments");       \
+            static constexpr bool reported = true;                                                                     \
+        };                                                                                                             \
+    };
+NILE_SPEC_RANGE_TYPE(value_must_be_a_power_of_two_in, "a power of two")
+NILE_SPEC_RANGE_TYPE(value_must_be_a_power_of_four_in, "a power of four")
+NILE_SPEC_RANGE_TYPE(value_must_be_an_integer_in, "an integer")
+#undef NILE_SPEC_RANGE_TYPE
+
+template <class... Choices>
+struct value_must_be_one_of {
+    template <std::uint32_t Line, std::uint32_t Column>
+    struct at {
+        static_assert(at_line_and_column<Line, Column>,
+                      "NILE spec: bad value: it must be one of the words the first template arguments spell");
+        static constexpr bool reported = true;
+    };
+};
+
+/// What the bad value of the spec's error may be, copied from its setting's or parameter's
+/// declaration into a structural value (template arguments); not `known` for another error or a
+/// bad value that is neither's (a dimension number).
+struct allowed_values {
+    bool known = false;
+    value_type type = value_type::integer;
+    std::uint64_t min = 0;
+    std::uint64_t max = 0;
+    name choices[2]{};
+};
+
+template <class Rules>
+constexpr allowed_values allowed_at(const spec_ast& ast) noexcept {
+    if (ast.err.code != errc::bad_value) return {};
+    const parameter_info* p = detail::value_site_at<Rules>(ast, ast.err.at).param;
+    if (p == nullptr) return {};
+    allowed_values a{true, p->type, p->min, p->max, {}};
+    for (std::size_t i = 0; i < std::size(p->choices); ++i) {
+        for (const char c : p->choices[i]) a.choices[i].text[a.choices[i].size++] = c;
+    }
+    return a;
+}
+
+template <name Word, std::size_t... I>
+auto word_type(std::index_sequence<I...>) -> word<Word.text[I]...>;
+
+template <name Word>
+using word_of = decltype(word_type<Word>(std::make_index_sequence<Word.size>{}));
+
+/// The type that reports a bad value and what it may be.
+template <allowed_values Allowed, std::uint32_t Line, std::uint32_t Column>
+constexpr auto allowed_type() {
+    if constexpr (Allowed.type == value_type::power_of_two)
+        return std::type_identity<
+            typename value_must_be_a_power_of_two_in<Allowed.min, Allowed.max>::template at<Line, Column>>{};
+    else if constexpr (Allowed.type == value_type::power_of_four)
+        return std::type_identity<
+            typename value_must_be_a_power_of_four_in<Allowed.min, Allowed.max>::template at<Line, Column>>{};
+    else if constexpr (Allowed.type == value_type::integer)
+        return std::type_identity<
+            typename value_must_be_an_integer_in<Allowed.min, Allowed.max>::template at<Line, Column>>{};
+    else if constexpr (Allowed.choices[1].size == 0)
+        return std::type_identity<
+            typename value_must_be_one_of<word_of<Allowed.choices[0]>>::template at<Line, Column>>{};
+    else
+        return std::type_identity<typename value_must_be_one_of<
+            word_of<Allowed.choices[0]>, word_of<Allowed.choices[1]>>::template at<Line, Column>>{};
+}
+
+/// The type that reports the spec's error: what a bad value may be where that is known, else the
+/// rule it breaks.
+template <error Error, allowed_values Allowed>
+struct report {
+    using type = typename rule_type<Error.broken, Error.code, Error.at.line, Error.at.column>::type;
+};
+template <error Error, allowed_values Allowed>
+requires(Allowed.known) struct report<Error, Allowed> {
+    using type = typename decltype(allowed_type<Allowed, Error.at.line, Error.at.column>())::type;
+};
+
 /// A spec that must be valid: `checked_spec<"...">::ast` is its AST, and naming it with a bad
 /// spec is a compile error at the user's line. The typed sampler builds on this; Rules name the
 /// elements and check their static interval order (check.hpp).
 template <fixed_string Text, class Rules>
 struct checked_spec {
     static constexpr spec_ast ast = parse<Rules>(Text.view());
-    static_assert(rule_type<ast.err.broken, ast.err.code, ast.err.at.line, ast.err.at.column>::type::reported);
+    static_assert(report<ast.err, allowed_at<Rules>(ast)>::type::reported);
 };
 
 /// The AST of a valid spec (a compile error otherwise).
