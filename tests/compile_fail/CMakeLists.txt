@@ -1,5 +1,6 @@
 # Programs that must not compile, each with the diagnostic it must produce (notes/dsl.md §5.3).
-# Every <case>.fail.cpp starts with `// NILE_EXPECT: <regex>` and gives two tests:
+# Every <case>.fail.cpp starts with `// NILE_EXPECT: <regex>` (and may go on with
+# `// NILE_EXPECT_NOT: <regex>`, output the diagnostic must not hold) and gives two tests:
 #   compile_fail.<case>.fail     building it prints the regex (the exit code is ignored: a build
 #                                that succeeds prints nothing that matches, so it fails);
 #   compile_fail.<case>.control  built with NILE_COMPILE_FAIL_CONTROL (the nearest valid spec) it
@@ -25,6 +26,11 @@ function(nile_add_compile_fail_test source)
       RESOURCE_LOCK nile_build_tree LABELS compile_fail)
   endforeach()
   set_tests_properties(compile_fail.${name}.fail PROPERTIES PASS_REGULAR_EXPRESSION "${expect}")
+  file(STRINGS ${source} reject LIMIT_COUNT 1 REGEX "^// NILE_EXPECT_NOT: ")
+  if(reject)
+    string(REGEX REPLACE "^// NILE_EXPECT_NOT: " "" reject "${reject}")
+    set_tests_properties(compile_fail.${name}.fail PROPERTIES FAIL_REGULAR_EXPRESSION "${reject}")
+  endif()
 endfunction()
 
 file(GLOB compile_fail_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.fail.cpp)

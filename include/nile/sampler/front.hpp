@@ -254,6 +254,8 @@ public:
             static_assert(!detail::is_array_binding<Sampler>(at.binding),
                           "nile: this subspace is an array: use get<\"name\">(index)");
             return front().template evaluate<at.binding>(at.first, pixel().values_, at_);
+        } else {
+            return detail::unknown_subspace{};
         }
     }
 
@@ -268,6 +270,8 @@ public:
             NILE_CHECK_RANGE(index < at.count, "nile: get<\"name\">(index) past the array's end",
                              detail::throw_index_past_array(Name.view(), index, at.count));
             return front().template evaluate<at.binding>(index, pixel().values_, at_);
+        } else {
+            return detail::unknown_subspace{};
         }
     }
 
@@ -322,6 +326,8 @@ private:
         if constexpr (!Sampler::typed) {
             static_assert(detail::names_known_only_at_run_time<Sampler>::reported);
             return {};
+        } else if constexpr (!Sampler::valid_spec) {
+            return {}; // the spec's error is reported (checked_spec), not a second one about its names
         } else {
             constexpr subspace_location at = find_subspace(Sampler::plan, Name.view());
             if constexpr (!at.found())

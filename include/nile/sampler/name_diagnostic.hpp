@@ -81,6 +81,18 @@ using name_of = decltype(asked_type<Name>(std::make_index_sequence<Name.size()>{
 template <class Asked, class Defined>
 inline constexpr bool spec_defines = false;
 
+/// What get<"name">() gives for a name the spec does not define, after the assertion that says so:
+/// the members code reads of a 2D value (`.x`, `.y`, `auto [u, v]`) and a conversion to any value
+/// type, so that using the get adds no second error (about `void`) to the one that names the
+/// mistake.
+struct unknown_subspace {
+    float x = 0, y = 0;
+    template <class Value>
+    constexpr operator Value() const noexcept {
+        return Value{};
+    }
+};
+
 /// Called for a name the spec does not define: either compiler's first line shows both types.
 template <class Asked, class Defined>
 consteval void no_subspace_named() {

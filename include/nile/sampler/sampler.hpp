@@ -65,8 +65,9 @@ public:
     // auto&: nvcc's front end takes a `const spec::spec_ast&` member here for initialised twice.
     /// The checked spec the sampler was compiled from.
     static constexpr auto& ast = spec::checked_ast<Text::value, detail::sampler_rules<Binds...>>;
-    /// Its plan, all that the sampler reads of it.
+    /// Its plan, all that the sampler reads of it (empty for a bad spec, whose error is reported).
     static constexpr auto& plan = detail::typed_plan<Text, Binds...>;
+    static constexpr bool valid_spec = ast.ok();
     static constexpr sampler_settings defaults = plan.settings;
     /// How many bindings the spec has (a constant that device code may read, unlike the plan).
     static constexpr std::size_t binding_count = plan.binding_count;
