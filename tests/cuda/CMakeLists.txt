@@ -2,6 +2,7 @@
 #   build of gpu_values.cu    the compile-only test: every example spec's sampler in device code,
 #                             with exactly the flags a user needs (cmake/cuda.cmake)
 #   cuda.device_code          its PTX (kept by nvcc) holds each kernel's stores and no trap
+#   build of bind_on_device.cu  compile-only: a sampler with a user's element (nile::bind) in a kernel
 #   cuda.sobol_on_device.fail a `sequence sobol` sampler in device code fails with its message
 #   gpu.values                on a GPU, every value equals the CPU's; skipped (exit 77) without one
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/../generated)
@@ -23,6 +24,10 @@ else()
   message(STATUS "nile: no libcudart_static beside ${NILE_NVCC}: gpu.values is left out (NILE_CUDART_STATIC)")
   add_custom_target(nile_gpu_values_object ALL DEPENDS ${object}) # still the compile-only test
 endif()
+
+set(bind_object ${CMAKE_CURRENT_BINARY_DIR}/bind_on_device.o)
+nile_nvcc(${bind_object} SOURCE bind_on_device.cu OBJECT FLAGS ${nile_cuda_arch})
+add_custom_target(nile_cuda_bind_on_device ALL DEPENDS ${bind_object})
 
 add_test(NAME cuda.device_code COMMAND ${CMAKE_COMMAND} -DKEEP=${keep} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_ptx.cmake)
 

@@ -17,8 +17,15 @@
 
 namespace nile {
 
+namespace detail {
+/// What every bind derives from, by which the sampler tells a bind from another type: nvcc's front
+/// end does not match bind<Name, Element> in a partial specialisation (its Name, a class-type
+/// template argument, defeats it), so a bound sampler in device code failed to compile.
+struct bind_base {};
+} // namespace detail
+
 template <spec::fixed_string Name, class Element>
-struct bind {
+struct bind : detail::bind_base {
     static_assert(spec::is_identifier(Name.view()),
                   "nile::bind: the name must be an identifier (letters, digits, _; not starting with a "
                   "digit), as a spec writes element names");
@@ -56,9 +63,7 @@ struct bind {
 namespace detail {
 
 template <class T>
-inline constexpr bool is_bind = false;
-template <spec::fixed_string Name, class Element>
-inline constexpr bool is_bind<bind<Name, Element>> = true;
+inline constexpr bool is_bind = std::is_base_of_v<bind_base, T>;
 
 /// Whether no two of the binds share a name (the first entry only keeps the array non-empty).
 template <class... Binds>
