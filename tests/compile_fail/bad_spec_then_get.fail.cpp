@@ -1,18 +1,19 @@
-// NILE_EXPECT: value_must_be_a_power_of_two_in<1, 1048576>::at<2, 7>
-// NILE_EXPECT_NOT: defines no subspace|incomplete type|non-class type [^ ]*void|invalid use of [^ ]*void
+// NILE_EXPECT: unknown_element_at<3, 11>
+// NILE_EXPECT_NOT: defines no subspace|no C\+\+ implementation|incomplete type|non-class type [^ ]*void|invalid use of [^ ]*void
 // A typed sampler of a bad spec reports the spec's one error; the gets of the code that uses it
-// add no second one (the spec's names are not checked against a spec that has none).
+// add no second one: no name is checked against a spec in error, nor an element built for it.
+// (An unknown element leaves its binding without an element, which drew three more errors.)
 #include "nile/sampler/sampler.hpp"
 
 #ifdef NILE_COMPILE_FAIL_CONTROL
 using camera = nile::sampler<R"nile(sampler camera {
-  spp 32;
+  spp 16;
   dim 0 = start as lens;
 })nile">;
 #else
 using camera = nile::sampler<R"nile(sampler camera {
-  spp 24;
-  dim 0 = start as lens;
+  spp 16;
+  dim 0 = strat as lens;
 })nile">;
 #endif
 

@@ -1,8 +1,9 @@
 // From a checked spec to its plan (plan.hpp), the one step between the spec layer and the engine:
 // the settings decoded into enums, each binding's facts, name and bit budget, each element node's
 // catalogue index, resolved parameters and providers. Constexpr, so the typed sampler compiles
-// its plan while the program compiles; the dynamic sampler compiles it once at run time. Also
-// here: the re-check of a plan at another spp, which reads the budgets the plan records.
+// its plan while the program compiles; the dynamic sampler compiles it once at run time. Each
+// binding's bit budget is worked out here for every spp, so that a sampler built with another
+// spp re-checks it from the plan alone (plan.hpp's spp_override_error).
 #pragma once
 
 #include "nile/core/hash.hpp"
@@ -107,6 +108,19 @@ constexpr bool holds_budget(const spec::spec_ast& ast, std::size_t index, unsign
     return used <= info.digits;
 }
 
+/// The largest log2 spp at which binding `index` holds its budget, given that it holds at `own`
+/// (the spec's spp): the budget only grows with spp, so a bisection, five evaluations at most
+/// (each walks the binding's providers; one per spp would multiply the constant evaluation).
+template <class Rules>
+constexpr unsigned largest_log2_spp(const spec::spec_ast& ast, std::size_t index, unsigned own) noexcept {
+    unsigned holds = own, breaks = static_cast<unsigned>(std::countr_zero(spec::max_spp)) + 1;
+    while (breaks - holds > 1) {
+        const unsigned m = (holds + breaks) / 2;
+        (holds_budget<Rules>(ast, index, m) ? holds : breaks) = m;
+    }
+    return holds;
+}
+
 /// Element node `index` of a checked spec, its parameters resolved and its providers linked.
 template <class Rules>
 constexpr plan_node compile_node(const spec::spec_ast& ast, std::uint16_t index) noexcept {
@@ -136,7 +150,6 @@ constexpr sampler_plan compile(const spec::spec_ast& ast) noexcept {
     sampler_plan plan;
     plan.sampler = ast.sampler;
     plan.settings = settings_of(ast);
-    const unsigned most = static_cast<unsigned>(std::countr_zero(spec::max_spp));
     for (std::size_t i = 0; i < ast.binding_count; ++i) {
         const spec::binding& b = ast.bindings[i];
         plan_binding& out = plan.bindings[i];
@@ -148,9 +161,8 @@ constexpr sampler_plan compile(const spec::spec_ast& ast) noexcept {
         out.subspace = b.subspace;
         out.root = b.root;
         out.at = b.at;
-        // The budget only grows with m, and the spec's own spp holds it: the largest m that does.
-        out.max_log2_spp = static_cast<unsigned>(std::countr_zero(plan.settings.spp));
-        while (out.max_log2_spp < most && detail::holds_budget<Rules>(ast, i, out.max_log2_spp + 1)) ++out.max_log2_spp;
+        out.max_log2_spp =
+            detail::largest_log2_spp<Rules>(ast, i, static_cast<unsigned>(std::countr_zero(plan.settings.spp)));
         const std::uint64_t last = out.facts.dimension(out.facts.count - 1) + (pair ? 1 : 0);
         plan.dimensions_read = last + 1 > plan.dimensions_read ? last + 1 : plan.dimensions_read;
     }
@@ -158,19 +170,6 @@ constexpr sampler_plan compile(const spec::spec_ast& ast) noexcept {
     plan.binding_count = ast.binding_count;
     plan.node_count = ast.element_count;
     return plan;
-}
-
-/// The error that spp, replacing the plan's own, causes, or none: errc::bad_value at {0, 0} for
-/// an spp the `spp` setting does not allow, else the first binding whose bit budget it breaks
-/// (errc::bit_budget_exceeded at the binding), what spec::check with that spp reports. A sampler
-/// constructed with spp throws it; a tool (the nile command) may report it first, with the spec's file.
-constexpr spec::error spp_override_error(const sampler_plan& plan, std::uint64_t spp) noexcept {
-    if (spp == plan.settings.spp) return {};
-    if (!std::has_single_bit(spp) || spp > spec::max_spp) return {spec::errc::bad_value, {}};
-    const auto m = static_cast<unsigned>(std::countr_zero(spp));
-    for (std::size_t i = 0; i < plan.binding_count; ++i)
-        if (m > plan.bindings[i].max_log2_spp) return {spec::errc::bit_budget_exceeded, plan.bindings[i].at};
-    return {};
 }
 
 } // namespace nile

@@ -94,7 +94,9 @@ struct dynamic_node {
         return [&]<class... Choices>(element_list<Choices...>) -> decltype(auto) {
             using R = std::invoke_result_t<K&, typename first_of<Choices...>::type>;
             const auto chosen = static_cast<std::size_t>(plan.nodes[node].params[I]);
-            return call_with_listed<R>(chosen, catalogue_rules::elements[chosen].name, k, choices{});
+            const std::string_view name =
+                chosen < catalogue_rules::elements.size() ? catalogue_rules::elements[chosen].name : "?";
+            return call_with_listed<R>(chosen, name, k, choices{});
         }(choices{});
     }
 

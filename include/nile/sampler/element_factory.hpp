@@ -5,10 +5,11 @@
 // rule, once; a node says how it reads the plan: at compile time for the typed sampler (here) or
 // at run time for the dynamic one (dynamic_elements.hpp).
 //
-// The typed node runs in constant evaluation: the typed sampler's plan is a constexpr value, so each
-// binding's element type and value fall out of it, and a `get` builds its element in place
+// The typed node runs in constant evaluation: the typed sampler's plan is a constexpr value, so
+// each binding's element type and value fall out of it, and a `get` builds its element in place
 // (elements are empty or a few words); no tuple of elements is ever formed. A user's element is
-// found among the sampler's bind types by its name, in a Boost.Hana search. The Fig. 1 sampler's compile time is in docs/BENCHMARKS.md.
+// found among the sampler's bind types by its name, in a Boost.Hana search. The Fig. 1 sampler's
+// compile time is in docs/BENCHMARKS.md.
 #pragma once
 
 #include "nile/element/catalogue.hpp"

@@ -12,6 +12,9 @@
 //   template <int Binding> auto evaluate(std::size_t element, …) const; // typed samplers only
 //   Impl with_seed(std::uint64_t seed) const;          // the same sampler under another seed
 //
+// and a typed sampler also `static constexpr const sampler_plan& plan` and `static constexpr bool
+// valid_spec` (false where its spec's error has been reported: no name is checked against it).
+//
 // Lifetimes, the same for both samplers: a pixel handle refers to its sampler, which must outlive
 // it. A sample taken from a named pixel handle (`auto px = smp.pixel(x, y); auto s = px.sample(i);`)
 // refers to that pixel handle, which must outlive the sample: so it stays small (40 bytes), the

@@ -84,7 +84,7 @@ inline constexpr bool spec_defines = false;
 /// What get<"name">() gives for a name the spec does not define, after the assertion that says so:
 /// the members code reads of a 2D value (`.x`, `.y`, `auto [u, v]`) and a conversion to any value
 /// type, so that using the get adds no second error (about `void`) to the one that names the
-/// mistake.
+/// mistake. Code that reads a 3D value's `.z` or binds three names still draws one.
 struct unknown_subspace {
     float x = 0, y = 0;
     template <class Value>

@@ -2,8 +2,9 @@
 // (sampler/compile.hpp; in constant evaluation for the typed sampler, at run time for the dynamic
 // one). Settings are enums and numbers, each binding's facts and name are worked out, and the
 // elements are a tree of catalogue indices, resolved parameters and provider links, so nothing
-// downstream reads the AST, a setting by its name or a parameter's default again. A structural
-// type: the typed sampler's plan is a template argument of its element factory.
+// downstream reads the AST, a setting by its name or a parameter's default again. A literal type:
+// the typed sampler's plan is a constexpr value, which its element factory takes as a reference
+// template argument.
 #pragma once
 
 #include "nile/pixel/zindex.hpp"
@@ -12,6 +13,7 @@
 #include "nile/spec/check.hpp"
 #include "nile/spec/registry.hpp"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -58,10 +60,13 @@ struct plan_node {
     /// default), a choice's the catalogue index of the element it names.
     std::uint64_t params[std::extent_v<decltype(spec::element_declaration::params)>]{};
     /// The node providing role r, or none where the spec leaves it to the default.
-    std::uint16_t providers[role_count]{none, none, none};
-
-    friend constexpr bool operator==(const plan_node&, const plan_node&) = default;
+    std::array<std::uint16_t, role_count> providers = [] {
+        std::array<std::uint16_t, role_count> every{};
+        every.fill(none);
+        return every;
+    }();
 };
+static_assert(spec::capacity::elements < plan_node::none, "a node index must never read as none");
 
 /// A binding as the samplers serve it.
 struct plan_binding {
@@ -106,6 +111,23 @@ constexpr subspace_location find_subspace(const sampler_plan& plan, std::string_
             return {static_cast<int>(i), static_cast<std::size_t>((*dimension - b.facts.first) / b.facts.step), 1};
         }
     }
+    return {};
+}
+
+/// The error that spp, replacing the plan's own, causes, or none, as spec::check with that spp
+/// reports it: none for the plan's own spp (0 stands for it, as in spec::check), errc::bad_value
+/// at {0, 0} for an spp the `spp` setting does not allow, else errc::bit_budget_exceeded at the
+/// first binding whose budget it breaks (the largest spp each holds is worked out by compile). A
+/// sampler constructed with spp throws it; a tool (the nile command) may report it first, with
+/// the spec's file.
+constexpr spec::error spp_override_error(const sampler_plan& plan, std::uint64_t spp) noexcept {
+    if (spp == 0 || spp == plan.settings.spp) return {};
+    const spec::value given{spec::value_kind::integer, {spp, false, {}}, {}, {}};
+    if (!spec::detail::value_fits(*spec::find_by_name(spec::settings, "spp"), given))
+        return {spec::errc::bad_value, {}};
+    const auto m = static_cast<unsigned>(std::countr_zero(spp));
+    for (std::size_t i = 0; i < plan.binding_count; ++i)
+        if (m > plan.bindings[i].max_log2_spp) return {spec::errc::bit_budget_exceeded, plan.bindings[i].at};
     return {};
 }
 

@@ -1,9 +1,10 @@
 // nile::sampler<spec>: a spec written in C++ compiled into a specialised sampler type (DESIGN §7).
 // The spec is parsed, checked and compiled into its plan (compile.hpp) while the program
-// compiles, each subspace's element is a type built from the plan, and get<"name">() computes that subspace only: one Z-index, one SZ dimension (two for a pair),
-// one element. The handles are the front both samplers share (front.hpp); nothing allocates. The
-// sampler keeps every element's seeds and the pixel handle its pixel's sequence values
-// (sampler_core.hpp), which get would otherwise derive on every call.
+// compiles, each subspace's element is a type built from the plan, and get<"name">() computes
+// that subspace only: one Z-index, one SZ dimension (two for a pair), one element. The handles
+// are the front both samplers share (front.hpp); nothing allocates. The sampler keeps every
+// element's seeds and the pixel handle its pixel's sequence values (sampler_core.hpp), which get
+// would otherwise derive on every call.
 #pragma once
 
 #include "nile/element/static_order.hpp"
@@ -193,7 +194,7 @@ struct checked_sampler : spec::checked_spec<Spec, sampler_rules<Binds...>> {
     static_assert(elements_have_static_order<Spec, Binds...>(
         std::make_index_sequence<spec::checked_spec<Spec, sampler_rules<Binds...>>::ast.binding_count>{}));
     static_assert(
-        requires { sequence_of<settings_of(checked_sampler::ast).sequence>::tables(); },
+        requires { sequence_of<typed_plan<typename spec_text_of<Spec>::type, Binds...>.settings.sequence>::tables(); },
         "nile: a spec with `sequence sobol` needs #include <nile/sequence/sobol.hpp>: the Sobol' "
         "table is left out of <nile/nile.hpp> for the specs that do not use it");
     using type = typed_sampler<typename spec_text_of<Spec>::type, Binds...>;

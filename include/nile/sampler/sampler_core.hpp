@@ -9,7 +9,6 @@
 #include "nile/element/element.hpp"
 #include "nile/pixel/film.hpp"
 #include "nile/pixel/zindex.hpp"
-#include "nile/sampler/compile.hpp"
 #include "nile/sampler/plan.hpp"
 #include "nile/sampler/subspace.hpp"
 #include "nile/sequence/sequence.hpp"

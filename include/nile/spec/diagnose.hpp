@@ -1,6 +1,7 @@
 // Compile-time diagnostics: a bad C++ spec fails with one static assertion in a type named after
 // the rule it breaks, whose arguments are the line and column: `unknown_element_at<3, 12>`,
-// `expected_semicolon_after_binding_at<3, 12>`, `value_must_be_a_power_of_two_at<2, 7>`. So the
+// `expected_semicolon_after_binding_at<3, 12>`; a bad value of a setting or parameter also names
+// what it may be, `value_must_be_a_power_of_two_in<1, 1048576>::at<2, 7>`. So the
 // first lines of g++'s diagnostic (the instantiation, then the assertion's message) and clang's
 // (the message, then the instantiation) state the rule in words (notes/dsl.md §1.4: separate
 // template arguments print readably on both).
@@ -110,7 +111,8 @@ struct allowed_values {
     value_type type = value_type::integer;
     std::uint64_t min = 0;
     std::uint64_t max = 0;
-    name choices[2]{};
+    name choices[std::extent_v<decltype(parameter_info::choices)>]{};
+    std::size_t choice_count = 0;
 };
 
 template <class Rules>
@@ -118,10 +120,11 @@ constexpr allowed_values allowed_at(const spec_ast& ast) noexcept {
     if (ast.err.code != errc::bad_value) return {};
     const parameter_info* p = detail::value_site_at<Rules>(ast, ast.err.at).param;
     if (p == nullptr) return {};
-    allowed_values a{true, p->type, p->min, p->max, {}};
-    for (std::size_t i = 0; i < std::size(p->choices); ++i) {
+    allowed_values a{true, p->type, p->min, p->max, {}, 0};
+    // Indices, not a range-for over the choices: g++ 12 rejects copying them out of the registry
+    // ("modification of 'settings' is not a constant expression").
+    for (std::size_t i = 0; i < std::size(p->choices) && !p->choices[i].empty(); ++i, ++a.choice_count)
         for (const char c : p->choices[i]) a.choices[i].text[a.choices[i].size++] = c;
-    }
     return a;
 }
 
@@ -130,6 +133,9 @@ auto word_type(std::index_sequence<I...>) -> word<Word.text[I]...>;
 
 template <name Word>
 using word_of = decltype(word_type<Word>(std::make_index_sequence<Word.size>{}));
+
+template <allowed_values Allowed, std::size_t... I>
+auto one_of_type(std::index_sequence<I...>) -> value_must_be_one_of<word_of<Allowed.choices[I]>...>;
 
 /// The type that reports a bad value and what it may be.
 template <allowed_values Allowed, std::uint32_t Line, std::uint32_t Column>
@@ -143,12 +149,9 @@ constexpr auto allowed_type() {
     else if constexpr (Allowed.type == value_type::integer)
         return std::type_identity<
             typename value_must_be_an_integer_in<Allowed.min, Allowed.max>::template at<Line, Column>>{};
-    else if constexpr (Allowed.choices[1].size == 0)
-        return std::type_identity<
-            typename value_must_be_one_of<word_of<Allowed.choices[0]>>::template at<Line, Column>>{};
     else
-        return std::type_identity<typename value_must_be_one_of<
-            word_of<Allowed.choices[0]>, word_of<Allowed.choices[1]>>::template at<Line, Column>>{};
+        return std::type_identity<typename decltype(one_of_type<Allowed>(
+            std::make_index_sequence<Allowed.choice_count>{}))::template at<Line, Column>>{};
 }
 
 /// The type that reports the spec's error: what a bad value may be where that is known, else the

@@ -86,7 +86,7 @@ static_assert(nile::find_subspace(unnamed_pairs, "d4").first == 2);
 static_assert(!nile::find_subspace(unnamed_pairs, "d3").found()); // the second dimension of a pair
 
 // The re-check at another spp, against the full check with that spp, at every spp from 1 to the
-// largest the setting allows and one past it, and at a few that are not powers of two.
+// largest the setting allows and one past it, at 0 and at a few that are not powers of two.
 void expect_recheck_agrees(const std::string& text, const std::string& where) {
     SCOPED_TRACE(where);
     const nile::spec::spec_ast ast = nile::runtime::parse_spec(text);
@@ -101,8 +101,17 @@ void expect_recheck_agrees(const std::string& text, const std::string& where) {
         EXPECT_EQ(rechecked.at, full.at) << "spp " << spp;
         EXPECT_EQ(rechecked.broken, full.broken) << "spp " << spp;
     }
+    // 0 stands for the spec's own spp in both; the rest are no design spp.
+    EXPECT_EQ(nile::spp_override_error(plan, 0), nile::spec::check<catalogue_rules>(ast, 0));
     for (const std::uint64_t spp : {3u, 24u, 1000u})
         EXPECT_EQ(nile::spp_override_error(plan, spp).code, nile::spec::errc::bad_value) << "spp " << spp;
+    // Default names: the plan's rule (binding_facts) and the checks' (spec::detail::names_dimension)
+    // give every unnamed binding the same dimensions.
+    for (std::size_t b = 0; b < ast.binding_count; ++b)
+        for (std::uint64_t d = 0; d < 300; ++d)
+            EXPECT_EQ(plan.bindings[b].facts.starts_element_at(d),
+                      nile::spec::detail::names_dimension(ast.bindings[b], d))
+                << "binding " << b << ", dimension " << d;
 }
 
 TEST(Plan, TheSppRecheckIsTheFullCheckAtEverySpp) {
@@ -113,7 +122,7 @@ TEST(Plan, TheSppRecheckIsTheFullCheckAtEverySpp) {
     expect_recheck_agrees("sampler s { dim 0 = whitenet; dim 1 = whitenet(points = 256); }", "whitenet");
     expect_recheck_agrees("sampler s { dim 0 = cmj { order = cmj; jitter = bn(resolution = 256); }; }", "nested");
     expect_recheck_agrees("sampler s { dim 0 = triangle(base = cmj); dim 1 = disc; }", "bases");
-    expect_recheck_agrees("sampler s { dims 0, 1 = o2; dims 2..5 = start1; }", "o2");
+    expect_recheck_agrees("sampler s { dims 0, 1 = o2; dims 2..5 = start1; pairs 6..11 = o2; }", "o2");
 #define NILE_EXAMPLE(stem) expect_recheck_agrees(nile::test::examples::stem, #stem);
     NILE_EXAMPLE_SPECS(NILE_EXAMPLE)
 #undef NILE_EXAMPLE
