@@ -101,11 +101,7 @@ constexpr bool holds_budget(const spec::spec_ast& ast, std::size_t index, unsign
     ctx.spp = std::uint64_t{1} << m;
     ctx.m = m;
     const std::uint16_t root = ast.bindings[index].root;
-    const spec::element_info& info = *Rules::find_element(ast.elements[root].kind.view());
-    const unsigned used = spec::detail::order_digits(info, ctx) +
-                          spec::detail::design_digits<Rules>(ast, root, info, ctx) +
-                          spec::detail::provider_design_digits<Rules>(ast, root, ctx);
-    return used <= info.digits;
+    return spec::detail::holds_bit_budget<Rules>(ast, root, *Rules::find_element(ast.elements[root].kind.view()), ctx);
 }
 
 /// The largest log2 spp at which binding `index` holds its budget, given that it holds at `own`

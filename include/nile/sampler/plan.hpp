@@ -122,9 +122,7 @@ constexpr subspace_location find_subspace(const sampler_plan& plan, std::string_
 /// the spec's file.
 constexpr spec::error spp_override_error(const sampler_plan& plan, std::uint64_t spp) noexcept {
     if (spp == 0 || spp == plan.settings.spp) return {};
-    const spec::value given{spec::value_kind::integer, {spp, false, {}}, {}, {}};
-    if (!spec::detail::value_fits(*spec::find_by_name(spec::settings, "spp"), given))
-        return {spec::errc::bad_value, {}};
+    if (!spec::detail::allowed_spp(spp)) return {spec::errc::bad_value, {}};
     const auto m = static_cast<unsigned>(std::countr_zero(spp));
     for (std::size_t i = 0; i < plan.binding_count; ++i)
         if (m > plan.bindings[i].max_log2_spp) return {spec::errc::bit_budget_exceeded, plan.bindings[i].at};

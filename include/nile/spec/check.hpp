@@ -170,6 +170,23 @@ template <class Rules>
     return sum;
 }
 
+/// Whether the element of node `root` (`info`) and its providers fit their digits at ctx's spp:
+/// its order digits and every design digit below it within the element's own digits. The bit
+/// budget of a binding, which compile (sampler/compile.hpp) also works out for every spp.
+template <class Rules>
+[[nodiscard]] constexpr bool holds_bit_budget(const spec_ast& ast, std::size_t root, const element_info& info,
+                                              const check_context& ctx) noexcept {
+    return order_digits(info, ctx) + design_digits<Rules>(ast, root, info, ctx) +
+               provider_design_digits<Rules>(ast, root, ctx) <=
+           info.digits;
+}
+
+/// Whether spp is one the `spp` setting allows (a power of two in its range), as a replacement
+/// of a spec's own spp must be.
+[[nodiscard]] constexpr bool allowed_spp(std::uint64_t spp) noexcept {
+    return value_fits(*find_by_name(settings, "spp"), value{value_kind::integer, {spp, false, {}}, {}, {}});
+}
+
 /// Checks element `index` and its providers: names, parameters, roles. `host` is the element it
 /// provides for, or null for a binding's own element.
 template <class Rules>
@@ -276,9 +293,7 @@ template <class Rules>
     if (b.named && b.subspace.view() == "film") return {errc::reserved_subspace, b.subspace_at};
     for (std::size_t k = 0; k < index; ++k)
         if (same_subspace_name(ast.bindings[k], b)) return {errc::duplicate_subspace, b.named ? b.subspace_at : b.at};
-    const unsigned used = order_digits(info, ctx) + design_digits<Rules>(ast, b.root, info, ctx) +
-                          provider_design_digits<Rules>(ast, b.root, ctx);
-    if (used > info.digits) return {errc::bit_budget_exceeded, b.at};
+    if (!holds_bit_budget<Rules>(ast, b.root, info, ctx)) return {errc::bit_budget_exceeded, b.at};
     return Rules::check(ast, index, ctx);
 }
 
@@ -303,8 +318,7 @@ template <class Rules>
     if (const value* v = detail::setting_value(ast, "sequence")) ctx.sequence = find_by_name(sequences, v->word.view());
     if (const value* v = detail::setting_value(ast, "spp")) ctx.spp = v->integer.value;
     if (spp != 0) {
-        if (!detail::value_fits(*find_by_name(settings, "spp"), value{value_kind::integer, {spp, false, {}}, {}, {}}))
-            return {errc::bad_value, {}};
+        if (!detail::allowed_spp(spp)) return {errc::bad_value, {}};
         ctx.spp = spp;
     }
     ctx.m = static_cast<unsigned>(std::countr_zero(ctx.spp));
