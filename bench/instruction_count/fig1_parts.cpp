@@ -1,7 +1,7 @@
 // The Fig. 1 composite of bench/sampler_bench.cpp as a plain program, for counting instructions
 // (scripts/count-instructions): `fig1_parts PART PIXELS` renders PIXELS pixels of 16 samples of a
 // 64 x 64 image and takes, per sample, only PART: `handle` (the sample handle alone), `film` (with
-// the index), one subspace name, `index` (the composite index alone), `all` (the film and all
+// the index), one subspace name, `padded` (two padded dimensions past the spec), `index` (the composite index alone), `all` (the film and all
 // eight subspaces, as the benchmark does) or `all_but_film` (the eight subspaces: `all` minus it
 // is what the film adds to a composite sample). Counting two pixel counts and subtracting cancels
 // the start-up (spec tables, sequence tables). fig1_batch.cpp counts the batch path.
@@ -41,7 +41,7 @@ void subspace(const fig1::sample_handle& smp) {
 
 int main(int argc, char** argv) {
     if (argc != 3) {
-        std::fprintf(stderr, "usage: fig1_parts handle|index|film|a|b|c|d|e|time|g|h|all|all_but_film PIXELS\n");
+        std::fprintf(stderr, "usage: fig1_parts handle|index|film|a|b|c|d|e|time|g|h|padded|all|all_but_film PIXELS\n");
         return 2;
     }
     const std::string_view part = argv[1];
@@ -72,6 +72,8 @@ int main(int argc, char** argv) {
         render(s, pixels, [](const auto& smp) { subspace<"g">(smp); });
     else if (part == "h")
         render(s, pixels, [](const auto& smp) { subspace<"h">(smp); });
+    else if (part == "padded")
+        render(s, pixels, [](const auto& smp) { keep(smp.template padded<2>(0x9e3779b9)); });
     else if (part == "all")
         render(s, pixels, [](const auto& smp) {
             keep(smp.film());

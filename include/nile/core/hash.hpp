@@ -67,10 +67,13 @@ constexpr std::uint64_t derive_seed(std::uint64_t global_seed, std::uint64_t dim
     return dimension_seed(seed_key(global_seed), dimension);
 }
 
-/// The seed of the padded request `request` (any 64-bit key, sampler/padded.hpp) of the pixel with
-/// Morton code `pixel`, from seed_key(global seed): two mixes per request.
-constexpr std::uint64_t padding_seed(std::uint64_t key, std::uint64_t pixel, std::uint64_t request) noexcept {
-    return hash_combine(hash_combine(key, pixel), request);
+/// The word of padded request `request` (any 64-bit key, sampler/padded.hpp) of the pixel with
+/// Morton code `pixel`, from seed_key(global seed). Not yet mixed: padded_value mixes it into the
+/// request's seed and meanwhile starts its shuffle on it. Odd multipliers spread the pixel and the
+/// request over the whole word, so neighbouring pixels and small requests (0, 1, 2, ...) differ
+/// in many bits; for a fixed pixel (or request) it is a bijection.
+constexpr std::uint64_t padding_word(std::uint64_t key, std::uint64_t pixel, std::uint64_t request) noexcept {
+    return key ^ (pixel * 0x9e3779b97f4a7c15ull) ^ (request * 0xd1b54a32d192ed03ull);
 }
 
 /// The seed of frame `frame` of an animation rendered under `global_seed` (sampler::with_frame):

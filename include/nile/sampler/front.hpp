@@ -318,7 +318,7 @@ public:
     template <int Dims>
     NILE_HOST_DEVICE auto padded(std::uint64_t key) const noexcept {
         const sampler_core& core = front().core_;
-        return padded_value<Dims>(core.padding_seed(pixel().key_.morton, key), core.indexer().log2_spp(), at_.s);
+        return padded_value<Dims>(core.padding_word(pixel().key_.morton, key), core.indexer().log2_spp(), at_.s);
     }
 
 private:

@@ -153,9 +153,9 @@ public:
         return {seed, provider_seeds_of(seed)};
     }
 
-    /// The seed of padded request `request` of the pixel with this Morton code (padded.hpp).
-    NILE_HOST_DEVICE std::uint64_t padding_seed(std::uint64_t pixel, std::uint64_t request) const noexcept {
-        return nile::padding_seed(seed_key_, pixel, request);
+    /// The word of padded request `request` of the pixel with this Morton code (padded.hpp).
+    NILE_HOST_DEVICE std::uint64_t padding_word(std::uint64_t pixel, std::uint64_t request) const noexcept {
+        return nile::padding_word(seed_key_, pixel, request);
     }
 
     /// The values of the pixel with this key for SZ dimensions [0, count), count <= Capacity:

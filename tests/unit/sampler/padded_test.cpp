@@ -1,8 +1,13 @@
 // Padded dimensions past the spec (padded.hpp, DESIGN §7): per pixel and key a net in s for every
 // pass, keys paired like random permutations, the same values from both samplers, a pure function
 // of (pixel, s, seed, key).
+#include "nile/core/hash.hpp"
 #include "nile/load.hpp"
+#include "nile/sampler/padded.hpp"
 #include "nile/sampler/sampler.hpp"
+#include "nile/scramble/bit_permutation.hpp"
+#include "nile/scramble/fast_owen.hpp"
+#include "nile/sequence/sz.hpp"
 #include "support/nets.hpp"
 
 #include <gtest/gtest.h>
@@ -48,7 +53,7 @@ TEST(Padded, EveryPassOfEveryPixelIsANetForEveryKey) {
 
 // Two keys' strata pair like a random permutation. Over 4096 pixels of 16 samples, the joint
 // level-2 strata (4 × 4) of two keys are uniform: χ² with 9 degrees of freedom below 27.88
-// (p = 0.001; measured 15.2, 17.4, 2.8 for seeds 3, 4, 5). Within a pixel the table has fixed
+// (p = 0.001; measured 11.8, 14.4, 4.3 for seeds 3, 4, 5). Within a pixel the table has fixed
 // margins (4 per stratum), and under a uniformly random pairing its χ² has mean
 // (r − 1)(c − 1) · N / (N − 1) = 9.6; one shuffle for every key gives 48 and a jointly stratified
 // (Latin) pairing 0. The hashed shuffle (permute_bits, the paddedsobol baseline's) measures
@@ -76,6 +81,34 @@ TEST(Padded, TwoKeysPairTheirStrataLikeARandomPermutation) {
     const double mean = per_pixel / (64 * 64);
     EXPECT_GT(mean, 8.0) << "mean per-pixel chi-square " << mean;
     EXPECT_LT(mean, 12.0) << "mean per-pixel chi-square " << mean;
+}
+
+// padded_value as DESIGN §7 defines it, read the slow way: SZ dimensions 0 and 1 from their tables
+// (all 64 index columns) at the shuffled index, each scrambled by a fast Owen scramble with its own
+// reversals, against the fast path, which reads the pair bit-reversed without tables and adds
+// the high columns' part only past 2^32 (sequence/reversed_sobol_pair.hpp).
+nile::value2 padded_the_slow_way(std::uint64_t request, int m, std::uint64_t s) {
+    const std::uint64_t pass = s >> m, seed_of_request = nile::mix64(request);
+    const std::uint64_t second_key = pass == 0 ? seed_of_request : nile::mix64(seed_of_request ^ pass);
+    const std::uint64_t index = (pass << m) | nile::permute_bits_by_rounds(s, m, request ^ pass, second_key);
+    const auto axis = [&](int d) {
+        const std::uint32_t seed = static_cast<std::uint32_t>(seed_of_request >> (32 * d));
+        return nile::fast_owen_scrambler{seed}(nile::sz_sample(index, d));
+    };
+    return nile::to_value(nile::fixed2{axis(0), axis(1)});
+}
+
+TEST(Padded, TheFastPathEqualsTheSequenceReadByItsTablesAtEveryIndex) {
+    for (const int m : {0, 1, 4, 9})
+        for (const std::uint64_t request : {0x0123456789abcdefull, 0xfedcba9876543210ull})
+            for (const std::uint64_t first : {0ull, 1000ull << m, (1ull << 32) - 3, (1ull << 40) + 77, ~0ull - 40})
+                for (std::uint64_t s = first; s - first < 40; ++s) {
+                    const nile::value2 fast = nile::padded_value<2>(request, m, s);
+                    const nile::value2 slow = padded_the_slow_way(request, m, s);
+                    ASSERT_EQ(fast.x, slow.x) << "m " << m << ", s " << s;
+                    ASSERT_EQ(fast.y, slow.y) << "m " << m << ", s " << s;
+                    ASSERT_EQ(nile::padded_value<1>(request, m, s).x, slow.x) << "m " << m << ", s " << s;
+                }
 }
 
 TEST(Padded, KeysSeedsAndPixelsGiveOtherValuesAndCallsRepeat) {
