@@ -20,17 +20,33 @@ inline constexpr std::array<std::array<std::uint32_t, 2>, 6> gl2_basis_images{{
     {0b01, 0b11}, // order-3 element
     {0b11, 0b10}, // its square
 }};
-NILE_DEVICE_TABLE(gl2_basis_images)
 
-/// Applies the affine digit map number `choice` in [0, 24): matrix choice / 4, translation choice % 4.
-constexpr std::uint32_t agl2_apply(std::uint32_t choice, std::uint32_t digit) noexcept {
-    const auto& a = NILE_TABLE(gl2_basis_images)[choice >> 2];
-    const std::uint32_t hi = 0u - ((digit >> 1) & 1u);
-    const std::uint32_t lo = 0u - (digit & 1u);
-    return ((a[0] & hi) ^ (a[1] & lo) ^ choice) & 3u;
+/// The images of the four digits under the affine digit map number `choice` in [0, 24) (matrix
+/// choice / 4, translation choice % 4), digit d's image in nibble d: A·d is the XOR of the images
+/// of d's set bits, then the translation.
+inline constexpr std::array<std::uint16_t, 24> agl2_images = [] {
+    std::array<std::uint16_t, 24> images{};
+    for (std::uint32_t choice = 0; choice < 24; ++choice)
+        for (std::uint32_t d = 0; d < 4; ++d) {
+            const auto& a = gl2_basis_images[choice >> 2];
+            const std::uint32_t image = ((d & 2u ? a[0] : 0u) ^ (d & 1u ? a[1] : 0u) ^ choice) & 3u;
+            images[choice] = static_cast<std::uint16_t>(images[choice] | image << (4 * d));
+        }
+    return images;
+}();
+NILE_DEVICE_TABLE(agl2_images)
+
+/// The four images of map `choice` at once, digit d's in nibble d: how a table of every prefix's
+/// scrambled digits takes a node's four children in one step (zindex_scramble's prefix table).
+constexpr std::uint32_t agl2_images_of(std::uint32_t choice) noexcept {
+    return NILE_TABLE(agl2_images)[choice];
 }
 
-/// Picks one of the 24 maps from 32 hash bits. The modulo bias is below 2^-27 per map.
+/// Applies the affine digit map number `choice` in [0, 24) to one digit: one table load.
+constexpr std::uint32_t agl2_apply(std::uint32_t choice, std::uint32_t digit) noexcept {
+    return (agl2_images_of(choice) >> (4 * digit)) & 3u;
+}
+
 constexpr std::uint32_t agl2_choice(std::uint32_t hash) noexcept {
     return hash % 24u;
 }

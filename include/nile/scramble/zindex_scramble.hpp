@@ -58,8 +58,10 @@ public:
             std::uint64_t next = 0;
             for (std::uint64_t p = 0; p < (std::uint64_t{1} << done); ++p) {
                 const std::uint32_t map = digit_map((morton << m) | (p << (shift + 2)), shift, key);
+                // Child d of prefix p is nibble 4p + d: the prefix's scrambled bits above, the
+                // digit's image below, all four children from one table entry.
                 const std::uint64_t above = ((table >> (4 * p)) & 15u) << 2;
-                for (std::uint32_t d = 0; d < 4; ++d) next |= (above | agl2_apply(map, d)) << (4 * ((p << 2) | d));
+                next |= (above * 0x1111u | agl2_images_of(map)) << (16 * p);
             }
             table = next;
         }
