@@ -47,6 +47,7 @@ constexpr std::uint32_t agl2_apply(std::uint32_t choice, std::uint32_t digit) no
     return (agl2_images_of(choice) >> (4 * digit)) & 3u;
 }
 
+/// Picks one of the 24 maps from 32 hash bits. The modulo bias is below 2^-27 per map.
 constexpr std::uint32_t agl2_choice(std::uint32_t hash) noexcept {
     return hash % 24u;
 }
