@@ -7,7 +7,6 @@
 #include "nile/core/device.hpp"
 #include "nile/sampler/sampler.hpp"
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -16,35 +15,15 @@ namespace nile::test {
 
 namespace detail {
 
-/// The name of element `element` of binding b: its `as` name, or d<dimension> for an unnamed one.
-struct subspace_name_text {
-    std::array<char, 64> text{};
-    std::size_t size = 0;
-};
-
-constexpr subspace_name_text subspace_name_of(const plan_binding& b, std::size_t element) noexcept {
-    subspace_name_text out;
-    if (b.named) {
-        for (const char c : b.subspace.view()) out.text[out.size++] = c;
-        return out;
-    }
-    std::uint64_t d = b.facts.dimension(element);
-    std::array<char, 20> digits{};
-    std::size_t n = 0;
-    do digits[n++] = static_cast<char>('0' + d % 10);
-    while ((d /= 10) != 0);
-    out.text[out.size++] = 'd';
-    while (n != 0) out.text[out.size++] = digits[--n];
-    return out;
-}
-
+/// The name of element `Element` of binding `Binding` (the library's, name_diagnostic.hpp).
 template <class Sampler, std::size_t Binding, std::size_t Element>
-constexpr subspace_name_text name_text = subspace_name_of(Sampler::plan.bindings[Binding], Element);
+constexpr nile::detail::subspace_name name_text = nile::detail::subspace_name_of(Sampler::plan.bindings[Binding],
+                                                                                 Element);
 
 /// get<>'s template argument for that name.
 template <class Sampler, std::size_t Binding, std::size_t Element>
 constexpr auto subspace_name() {
-    constexpr subspace_name_text n = name_text<Sampler, Binding, Element>;
+    constexpr nile::detail::subspace_name n = name_text<Sampler, Binding, Element>;
     char text[n.size + 1]{};
     for (std::size_t i = 0; i < n.size; ++i) text[i] = n.text[i];
     return fixed_string<n.size + 1>{text};

@@ -35,29 +35,32 @@ constexpr std::size_t subspace_name_count(const sampler_plan& plan) noexcept {
     return count;
 }
 
+/// The name of element `element` of binding b: its `as` name, else `d<dimension>`. Also what the
+/// device tests (tests/cuda) call each subspace by.
+constexpr subspace_name subspace_name_of(const plan_binding& b, std::size_t element) noexcept {
+    subspace_name out;
+    if (b.named) {
+        for (const char c : b.subspace.view()) out.text[out.size++] = c;
+        return out;
+    }
+    char digits[20]{};
+    std::size_t count = 0;
+    for (std::uint64_t d = b.facts.dimension(element); count == 0 || d != 0; d /= 10)
+        digits[count++] = static_cast<char>('0' + d % 10);
+    out.text[out.size++] = 'd';
+    while (count > 0) out.text[out.size++] = digits[--count];
+    return out;
+}
+
 /// Name n of the spec, in binding order.
 constexpr subspace_name nth_subspace_name(const sampler_plan& plan, std::size_t n) noexcept {
-    subspace_name out;
     for (std::size_t i = 0; i < plan.binding_count; ++i) {
         const plan_binding& b = plan.bindings[i];
         const std::size_t here = b.named ? 1 : b.facts.count;
-        if (n >= here) {
-            n -= here;
-            continue;
-        }
-        if (b.named) {
-            for (const char c : b.subspace.view()) out.text[out.size++] = c;
-            return out;
-        }
-        char digits[20]{};
-        std::size_t count = 0;
-        for (std::uint64_t d = b.facts.dimension(n); count == 0 || d != 0; d /= 10)
-            digits[count++] = static_cast<char>('0' + d % 10);
-        out.text[out.size++] = 'd';
-        while (count > 0) out.text[out.size++] = digits[--count];
-        return out;
+        if (n < here) return subspace_name_of(b, n);
+        n -= here;
     }
-    return out;
+    return {};
 }
 
 template <const sampler_plan& Plan, std::size_t N, std::size_t... I>
