@@ -5,6 +5,10 @@ foreach(program fig1_parts fig1_batch)
   add_executable(nile_${program} instruction_count/${program}.cpp)
   target_link_libraries(nile_${program} PRIVATE nile::nile nile_warnings)
 endforeach()
+if(TARGET nile_runtime) # the dynamic sampler's program needs its loader
+  add_executable(nile_fig1_dynamic instruction_count/fig1_dynamic.cpp)
+  target_link_libraries(nile_fig1_dynamic PRIVATE nile::runtime nile_warnings)
+endif()
 
 # The GPU benchmark of docs/GPU.md (scripts/gpu-check runs it): nvcc's flags for a user, plus
 # -DNDEBUG (the device's range checks are debug builds' asserts) and NILE_CUDA_ARCH.

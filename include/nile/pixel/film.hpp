@@ -22,13 +22,27 @@
 #pragma once
 
 #include "nile/core/bits.hpp"
+#include "nile/core/device.hpp"
 #include "nile/core/hash.hpp"
-#include "nile/element/digits.hpp"
 #include "nile/scramble/fast_owen.hpp"
 
+#include <array>
 #include <cstdint>
 
 namespace nile {
+
+namespace detail {
+
+/// outer_unshuffle of every 10-bit Morton code (x | y << 16, five bits each): a cell of up to
+/// 2^20 samples in two loads of a 4 KiB table, where the shift network takes four dependent swaps.
+inline constexpr std::array<std::uint32_t, 1024> morton_chunk_axes = [] {
+    std::array<std::uint32_t, 1024> table{};
+    for (std::uint32_t code = 0; code < table.size(); ++code) table[code] = outer_unshuffle(code);
+    return table;
+}();
+NILE_DEVICE_TABLE(morton_chunk_axes)
+
+} // namespace detail
 
 /// A film position as two 32-bit fixed-point fractions of the pixel.
 struct film_fixed {
@@ -38,12 +52,14 @@ struct film_fixed {
 /// The film position of within-pixel sample `within` (= s mod spp) of a pixel with spp = 2^m
 /// (m <= 20), in the net keyed by `net_key` (film_net_key: one per pixel and pass).
 constexpr film_fixed film_position(std::uint64_t within, int log2_spp, std::uint64_t net_key) noexcept {
-    // The cell is the Morton code's two axes. Read as a digit string (x bit first, the odd one),
-    // a Morton code splits into y then x: by four byte-table loads, half the instructions of an
-    // outer unshuffle.
-    const fixed2 axes = deinterleave(static_cast<std::uint32_t>(within));
-    const std::uint32_t cx = axes.y >> 16, cy = axes.x >> 16;
-    const int x_bits = (log2_spp + 1) / 2, y_bits = log2_spp / 2;
+    // The cell is the Morton code's two axes, ten bits of the code at a time (within < 2^20).
+    const auto code = static_cast<std::uint32_t>(within);
+    const std::uint32_t axes =
+        NILE_TABLE(detail::morton_chunk_axes)[code & 0x3ffu] | NILE_TABLE(detail::morton_chunk_axes)[code >> 10] << 5;
+    const std::uint32_t cx = axes & 0xffffu, cy = axes >> 16;
+    // Unsigned: the halving needs no sign correction.
+    const auto m = static_cast<unsigned>(log2_spp);
+    const unsigned x_bits = (m + 1) / 2, y_bits = m / 2;
     // Each axis in the bit-reversed domain of the hash (first digit = bit 0): the cell's digits key
     // the digits below them, which are the other axis's cell bits from the lowest up.
     const std::uint32_t x_hash = fast_owen_reversed(cx | cy << x_bits, static_cast<std::uint32_t>(net_key));
@@ -51,7 +67,7 @@ constexpr film_fixed film_position(std::uint64_t within, int log2_spp, std::uint
     // One 64-bit reversal turns both back (it swaps the halves: x's digits come back low).
     const std::uint64_t below = reverse_bits((std::uint64_t{x_hash} << 32) | y_hash);
     // The cell on top, the scrambled digits below it; 64-bit shifts keep a zero-bit cell defined.
-    const auto place = [](std::uint32_t cell, int cell_bits, std::uint32_t digits) {
+    const auto place = [](std::uint32_t cell, unsigned cell_bits, std::uint32_t digits) {
         return static_cast<std::uint32_t>((std::uint64_t{cell} << 32 >> cell_bits) | (digits & (~0u >> cell_bits)));
     };
     return {place(cx, x_bits, static_cast<std::uint32_t>(below)),

@@ -116,7 +116,10 @@ private:
     // one indirect call. The evaluator writes its value into the caller's any_value rather than
     // returning it: a std::variant returned in registers is built with narrow stores and reloaded
     // whole, a store-forwarding stall that cost the dynamic `raw` get about 8 ns
-    // (docs/BENCHMARKS.md).
+    // (docs/BENCHMARKS.md). Each evaluator is flattened (everything it calls inlined into it), as
+    // the typed sampler's get is into its caller: g++ 12 otherwise calls out to an element's
+    // sample (StART's, for one), a second call per get, about 190 instructions per Fig. 1
+    // composite sample.
     using evaluator = void (*)(const void*, const sampler_core&, std::uint64_t, const element_seeds&, const values&,
                                const sample_position&, any_value&);
     using sharer = void (*)(const void*, const sampler_core&, const binding_facts&, const element_seeds*, std::size_t,
@@ -131,8 +134,9 @@ private:
     using binding_bank = std::vector<binding_slot>;
 
     template <class Element, bool Pair>
-    static void evaluate_as(const void* element, const sampler_core& core, std::uint64_t d, const element_seeds& seeds,
-                            const values& v, const sample_position& at, any_value& out) {
+    [[gnu::flatten]] static void evaluate_as(const void* element, const sampler_core& core, std::uint64_t d,
+                                             const element_seeds& seeds, const values& v, const sample_position& at,
+                                             any_value& out) {
         out = core.evaluate<Pair>(*static_cast<const Element*>(element), d, seeds, v, at);
     }
 

@@ -268,7 +268,8 @@ private:
 
     /// Sample s's film position in the net with this key, at spp = 2^m.
     NILE_HOST_DEVICE static value2 film_value(std::uint64_t s, int m, std::uint64_t net_key) noexcept {
-        const film_fixed f = film_position(s & low_mask(m), m, net_key);
+        // m <= 20 (checked_log2_spp): a 32-bit mask, without low_mask's case for 64 bits.
+        const film_fixed f = film_position(static_cast<std::uint32_t>(s) & ~(~0u << m), m, net_key);
         return to_value(fixed2{f.x, f.y});
     }
 
