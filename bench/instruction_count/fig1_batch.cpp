@@ -5,6 +5,7 @@
 // translation unit's growth limit) and so their counts.
 #include "../fig1_spec.hpp"
 #include "nile/sampler/sampler.hpp"
+#include "render.hpp"
 
 #include <array>
 #include <cstdio>
@@ -12,12 +13,8 @@
 
 namespace {
 
+using nile::bench::keep;
 using fig1 = nile::sampler<nile::bench::fig1_spec>;
-
-template <class T>
-void keep(const T& value) {
-    asm volatile("" : : "g"(&value) : "memory");
-}
 
 } // namespace
 

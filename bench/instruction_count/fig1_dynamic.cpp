@@ -7,29 +7,15 @@
 #include "../fig1_spec.hpp"
 #include "nile/load.hpp"
 #include "nile/sampler/dynamic_sampler.hpp"
+#include "render.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string_view>
 
-namespace {
-
-template <class T>
-void keep(const T& value) {
-    asm volatile("" : : "g"(&value) : "memory");
-}
-
-// Not inlined, so that each part's loop compiles alone (as in fig1_parts).
-template <class Take>
-[[gnu::noinline]] void render(const nile::dynamic_sampler& s, long pixels, Take take) {
-    for (long p = 0; p < pixels; ++p) {
-        const auto px = s.pixel(static_cast<std::uint32_t>(p % 64), static_cast<std::uint32_t>((p / 64) % 64));
-        for (std::uint64_t i = 0; i < 16; ++i) take(px.sample(i));
-    }
-}
-
-} // namespace
+using nile::bench::keep;
+using nile::bench::render;
 
 int main(int argc, char** argv) {
     if (argc != 3) {

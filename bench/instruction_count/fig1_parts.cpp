@@ -7,6 +7,7 @@
 // the start-up (spec tables, sequence tables). fig1_batch.cpp counts the batch path.
 #include "../fig1_spec.hpp"
 #include "nile/sampler/sampler.hpp"
+#include "render.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -14,23 +15,9 @@
 
 namespace {
 
+using nile::bench::keep;
+using nile::bench::render;
 using fig1 = nile::sampler<nile::bench::fig1_spec>;
-
-/// Keeps a value alive as benchmark::DoNotOptimize does, without the benchmark library.
-template <class T>
-void keep(const T& value) {
-    asm volatile("" : : "g"(&value) : "memory");
-}
-
-// Not inlined, so that each part's loop compiles alone: inlined into main, every part's code would
-// depend on how many others main holds.
-template <class Take>
-[[gnu::noinline]] void render(const fig1& s, long pixels, Take take) {
-    for (long p = 0; p < pixels; ++p) {
-        const auto px = s.pixel(static_cast<std::uint32_t>(p % 64), static_cast<std::uint32_t>((p / 64) % 64));
-        for (std::uint64_t i = 0; i < 16; ++i) take(px.sample(i));
-    }
-}
 
 template <nile::fixed_string Name>
 void subspace(const fig1::sample_handle& smp) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "nile/sampler/plan.hpp"
+#include "nile/sampler/subspace.hpp"
 #include "nile/spec/ast.hpp"
 #include "nile/spec/fixed_string.hpp"
 
@@ -22,34 +23,11 @@ struct name {};
 template <class... Names>
 struct subspaces {};
 
-/// A subspace's name: its `as` name (one for a named array), else `d<dim>`.
-struct subspace_name {
-    char text[spec::capacity::name_length]{}; // "d" and a 64-bit dimension take 21
-    std::size_t size = 0;
-};
-
 constexpr std::size_t subspace_name_count(const sampler_plan& plan) noexcept {
     std::size_t count = 0;
     for (std::size_t i = 0; i < plan.binding_count; ++i)
         count += plan.bindings[i].named ? 1 : plan.bindings[i].facts.count;
     return count;
-}
-
-/// The name of element `element` of binding b: its `as` name, else `d<dimension>`. Also what the
-/// device tests (tests/cuda) call each subspace by.
-constexpr subspace_name subspace_name_of(const plan_binding& b, std::size_t element) noexcept {
-    subspace_name out;
-    if (b.named) {
-        for (const char c : b.subspace.view()) out.text[out.size++] = c;
-        return out;
-    }
-    char digits[20]{};
-    std::size_t count = 0;
-    for (std::uint64_t d = b.facts.dimension(element); count == 0 || d != 0; d /= 10)
-        digits[count++] = static_cast<char>('0' + d % 10);
-    out.text[out.size++] = 'd';
-    while (count > 0) out.text[out.size++] = digits[--count];
-    return out;
 }
 
 /// Name n of the spec, in binding order.

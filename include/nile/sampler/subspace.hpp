@@ -4,6 +4,7 @@
 
 #include "nile/element/value.hpp"
 #include "nile/sampler/plan.hpp"
+#include "nile/spec/ast.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -49,11 +50,40 @@ struct subspace_entry {
     std::uint64_t digest;
 };
 
+namespace detail {
+
+/// A subspace's name: its `as` name (one for a named array), else `d<dim>`.
+struct subspace_name {
+    char text[spec::capacity::name_length]{}; // "d" and a 64-bit dimension take 21
+    std::size_t size = 0;
+
+    constexpr std::string_view view() const noexcept { return {text, size}; }
+};
+
+/// The name of element `element` of binding b: its `as` name, else `d<dimension>`. A constant
+/// expression: the names get<"name">()'s diagnostic lists (name_diagnostic.hpp) and the device
+/// tests (tests/cuda) use, and subspace_label's start.
+constexpr subspace_name subspace_name_of(const plan_binding& b, std::size_t element) noexcept {
+    subspace_name out;
+    if (b.named) {
+        for (const char c : b.subspace.view()) out.text[out.size++] = c;
+        return out;
+    }
+    char digits[20]{};
+    std::size_t count = 0;
+    for (std::uint64_t d = b.facts.dimension(element); count == 0 || d != 0; d /= 10)
+        digits[count++] = static_cast<char>('0' + d % 10);
+    out.text[out.size++] = 'd';
+    while (count > 0) out.text[out.size++] = digits[--count];
+    return out;
+}
+
+} // namespace detail
+
 /// The label of element k of binding b: its name, `d<dim>` without one, `[k]` for arrays.
 inline std::string subspace_label(const plan_binding& b, std::size_t k) {
     // Appended piece by piece: g++ 12 warns spuriously (-Wrestrict) on "literal" + string.
-    std::string label{b.named ? b.subspace.view() : std::string_view{"d"}};
-    if (!b.named) label += std::to_string(b.facts.dimension(k));
+    std::string label{detail::subspace_name_of(b, k).view()};
     if (b.array) {
         label += '[';
         label += std::to_string(k);
