@@ -56,8 +56,9 @@ inline constexpr spec::parameter_info whitenet_points{
 
 /// `points` (a power of 4 up to 4^8, the largest net whose order and design digits fit V's 32
 /// bits; 0 = the design spp, rounded up to a power of 4 and capped there) and `seed` (which, with
-/// the element's own seed, keys the flags) are the spec parameters.
-template <digit_map Jitter = default_provider>
+/// the element's own seed, keys the flags) are the spec parameters. `Log2Points`, when not −1,
+/// is log2_points as a constant of the type (with_log2_points).
+template <digit_map Jitter = default_provider, int Log2Points = -1>
 class whitenet {
 public:
     static constexpr int digit_base = 4;
@@ -68,7 +69,7 @@ public:
                                                           .param_count = 2,
                                                           .design = spec::design_rule::log4_of_param};
     template <class J>
-    using with_providers = whitenet<J>;
+    using with_providers = whitenet<J, Log2Points>;
 
     constexpr explicit whitenet(std::uint32_t points = 0, std::uint64_t seed = 0, Jitter jitter = {})
         : points_{points}, seed_{seed}, jitter_{jitter} {
@@ -82,9 +83,19 @@ public:
 
     /// log2 of the net's size under context c: m, even, in [0, 16].
     constexpr int log2_points(const element_context& c) const noexcept {
+        if constexpr (Log2Points >= 0) return Log2Points;
         if (points_ != 0) return log2_floor(points_);
         const int m = c.log2_spp + (c.log2_spp & 1);
         return m < 16 ? m : 16;
+    }
+
+    /// The same element with m = log2_points(c) a constant of its type, for the contexts c whose
+    /// log2_points is M: what a sampler built at run time evaluates (dynamic_sampler), where the
+    /// net's loops over an m known only at run time cost about 140 instructions a sample more
+    /// (docs/BENCHMARKS.md). The typed sampler's elements are constants already.
+    template <int M>
+    constexpr whitenet<Jitter, M> with_log2_points() const noexcept {
+        return whitenet<Jitter, M>{points_, seed_, jitter_};
     }
 
     constexpr std::uint32_t digits(std::uint32_t v, const element_context& c) const noexcept {

@@ -150,7 +150,7 @@ private:
         auto bank = std::make_shared<binding_bank>();
         for (std::size_t i = 0; i < plan.binding_count; ++i) {
             const binding_facts& facts = plan.bindings[i].facts;
-            bank->push_back(visit_dynamic_element(plan, plan.bindings[i].root, [&](const auto& element) {
+            const auto make_slot = [&](const auto& element) {
                 using element_type = std::decay_t<decltype(element)>;
                 binding_slot slot{std::make_shared<const element_type>(element), nullptr, nullptr, facts, {}};
                 for (std::size_t k = 0; k < facts.count; ++k) slot.seeds.push_back(seeds_of.seeds(facts.dimension(k)));
@@ -163,9 +163,30 @@ private:
                 if (slot.evaluate == nullptr)
                     throw std::logic_error("nile: element bound with the wrong arity (the spec checks prevent this)");
                 return slot;
+            };
+            bank->push_back(visit_dynamic_element(plan, plan.bindings[i].root, [&](const auto& element) {
+                return with_size_fixed(element, seeds_of.indexer().log2_spp(), make_slot);
             }));
         }
         return bank;
+    }
+
+    /// make(element), where an element whose size is a run-time parameter (whitenet's points)
+    /// becomes the element of that size as a constant of its type, for the sizes of 4 to 256
+    /// points: its loops compile for that size, as the typed sampler's do (docs/BENCHMARKS.md).
+    /// The same values: the size is the one the element would compute, from the sampler's spp.
+    template <class Element, class Make>
+    static binding_slot with_size_fixed(const Element& element, int log2_spp, const Make& make) {
+        if constexpr (requires { element.template with_log2_points<0>(); }) {
+            switch (element.log2_points(element_context{log2_spp, 0, nullptr})) {
+            case 2: return make(element.template with_log2_points<2>());
+            case 4: return make(element.template with_log2_points<4>());
+            case 6: return make(element.template with_log2_points<6>());
+            case 8: return make(element.template with_log2_points<8>());
+            default: break; // one point, or 1,024 and more: the loops over a run-time m
+            }
+        }
+        return make(element);
     }
 
     std::shared_ptr<const sampler_plan> plan_; // copies of the sampler share it

@@ -4,7 +4,8 @@
 // per-pixel sequence values (sampler_core.hpp); the reference keeps nothing, so a cache that
 // returned anything else fails here. Covered: the first pass (cached) and the second (not);
 // subspaces in the cached dimensions and past them (up to SZ's last, 255, and a Sobol' one past its
-// byte tables); scalar, unnamed-range, array and pair-array bindings, pairs, nested providers; spp
+// byte tables); scalar, unnamed-range, array and pair-array bindings, pairs, nested providers;
+// whitenet at each net size the dynamic sampler makes a constant of the type and at others; spp
 // 1 to 512 (where a sample's index bits span two bytes) against the spec's 16, a seed other than
 // the spec's; both sequences and both pixel orders; named gets and list_subspaces entries.
 #include "nile/element/bn.hpp"
@@ -43,7 +44,11 @@ using bits = std::vector<std::uint32_t>;
     "  dims 10..11 = start1 as arr;\n"                                                                                 \
     "  dims 12..13 = whitenet(points = 16) as nets;\n"                                                                 \
     "  dims 18..21 = bn(resolution = 16) as bounce;\n"                                                                 \
-    "  dim 40 = whitenet(points = 16) as far;\n"
+    "  dim 40 = whitenet(points = 16) as far;\n"                                                                       \
+    "  dim 41 = whitenet as net_spp;\n"                                                                                \
+    "  dim 42 = whitenet(points = 4) as net4;\n"                                                                       \
+    "  dim 43 = whitenet(points = 64) as net64;\n"                                                                     \
+    "  dim 44 = whitenet(points = 256) as net256;\n"
 #define NILE_REFERENCE_SZ                                                                                              \
     "  dim 0 = cmj as c;\n"                                                                                            \
     "  pairs 4..7 = o2 as pp;\n"                                                                                       \
@@ -96,6 +101,24 @@ expected reference_values(const reference& r) {
         {"near_pair", [=](std::uint64_t n) { return r.pair_at(el::o2{0}, n, r.sobol ? 0 : 14); }},
         {"far_o2", [=](std::uint64_t n) { return r.sobol ? r.at(el::o2{9}, n, 16) : r.pair_at(el::o2{9}, n, 16); }},
         {"last", [=](std::uint64_t n) { return r.at(el::start{}, n, r.sobol ? 300 : 255); }},
+        // Every net size the dynamic sampler evaluates as a constant (with_size_fixed), one it
+        // does not (points = spp at spp 512: 1,024 points), and one point (spp 1).
+        {"net_spp",
+         [=](std::uint64_t n) {
+             return r.at(el::whitenet<>{0, 0}, n, 41);
+         }},
+        {"net4",
+         [=](std::uint64_t n) {
+             return r.at(el::whitenet<>{4, 0}, n, 42);
+         }},
+        {"net64",
+         [=](std::uint64_t n) {
+             return r.at(el::whitenet<>{64, 0}, n, 43);
+         }},
+        {"net256",
+         [=](std::uint64_t n) {
+             return r.at(el::whitenet<>{256, 0}, n, 44);
+         }},
     };
     for (std::uint64_t k = 0; k < 2; ++k)
         out["arr[" + std::to_string(k) + "]"] = [=](std::uint64_t n) { return r.at(el::start1{}, n, 10 + k); };
