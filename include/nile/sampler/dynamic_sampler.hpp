@@ -104,7 +104,7 @@ private:
         const auto b = static_cast<std::size_t>(binding);
         const binding_slot& slot = slots_[b];
         any_value out;
-        slot.evaluate(slot.element.get(), core(), slot.facts.dimension(i), slot.seeds[i], v, at, out);
+        slot.evaluate(slot, i, core(), v, at, out);
         return out;
     }
 
@@ -116,11 +116,13 @@ private:
     // one indirect call. The evaluator writes its value into the caller's any_value rather than
     // returning it: a std::variant returned in registers is built with narrow stores and reloaded
     // whole, a store-forwarding stall that cost the dynamic `raw` get about 8 ns
-    // (docs/BENCHMARKS.md). Each evaluator is flattened (everything it calls inlined into it), as
-    // the typed sampler's get is into its caller: g++ 12 otherwise calls out to an element's
-    // sample (StART's, for one), a second call per get, about 190 instructions per Fig. 1
-    // composite sample.
-    using evaluator = void (*)(const void*, const sampler_core&, std::uint64_t, const element_seeds&, const values&,
+    // (docs/BENCHMARKS.md). It takes the slot and the element's index and reads the element, its
+    // dimension and its seeds itself: six arguments, all in registers, where passing those three
+    // made seven. Each evaluator is flattened (everything it calls inlined into it), as the typed
+    // sampler's get is into its caller: g++ 12 otherwise calls out to an element's sample
+    // (StART's, for one), a second call per get, about 190 instructions per Fig. 1 composite sample.
+    struct binding_slot;
+    using evaluator = void (*)(const binding_slot&, std::size_t, const sampler_core&, const values&,
                                const sample_position&, any_value&);
     using sharer = void (*)(const void*, const sampler_core&, const binding_facts&, const element_seeds*, std::size_t,
                             values&);
@@ -134,10 +136,10 @@ private:
     using binding_bank = std::vector<binding_slot>;
 
     template <class Element, bool Pair>
-    [[gnu::flatten]] static void evaluate_as(const void* element, const sampler_core& core, std::uint64_t d,
-                                             const element_seeds& seeds, const values& v, const sample_position& at,
-                                             any_value& out) {
-        out = core.evaluate<Pair>(*static_cast<const Element*>(element), d, seeds, v, at);
+    [[gnu::flatten]] static void evaluate_as(const binding_slot& slot, std::size_t i, const sampler_core& core,
+                                             const values& v, const sample_position& at, any_value& out) {
+        out = core.evaluate<Pair>(*static_cast<const Element*>(slot.element.get()), slot.facts.dimension(i),
+                                  slot.seeds[i], v, at);
     }
 
     template <class Element>

@@ -96,12 +96,14 @@ inline std::string subspace_label(const plan_binding& b, std::size_t k) {
 /// an entry of another spec must not index this one's bindings. The check compares numbers (the
 /// digests), not labels.
 inline void check_entry(const sampler_plan& plan, const subspace_entry& entry) {
-    const auto fits = [&] {
-        if (entry.binding < 0 || static_cast<std::size_t>(entry.binding) >= plan.binding_count) return false;
-        const binding_facts& f = plan.bindings[entry.binding].facts;
-        return entry.digest == f.digest && entry.index < f.count && entry.pair == f.pair;
-    };
-    if (!fits()) throw std::invalid_argument("nile: subspace entry '" + entry.label + "' is not one of this spec's");
+    // Every comparison made, then one branch: the check runs on every get by entry. A negative
+    // binding is out of range as a size_t; an out-of-range one reads binding 0's facts (the table
+    // has room for every binding), which its own test rejects.
+    const auto binding = static_cast<std::size_t>(entry.binding);
+    const bool in_range = binding < plan.binding_count;
+    const binding_facts& f = plan.bindings[in_range ? binding : 0].facts;
+    const bool fits = in_range & (entry.digest == f.digest) & (entry.index < f.count) & (entry.pair == f.pair);
+    if (!fits) throw std::invalid_argument("nile: subspace entry '" + entry.label + "' is not one of this spec's");
 }
 
 } // namespace nile
