@@ -5,6 +5,7 @@
 #pragma once
 
 #include "nile/element/catalogue.hpp"
+#include "nile/element/whitenet.hpp"
 #include "nile/sampler/compile.hpp"
 #include "nile/sampler/dynamic_elements.hpp"
 #include "nile/sampler/front.hpp"
@@ -22,6 +23,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace nile {
@@ -173,19 +175,21 @@ private:
         return bank;
     }
 
-    /// make(element), where an element whose size is a run-time parameter (whitenet's points)
-    /// becomes the element of that size as a constant of its type, for the sizes of 4 to 256
-    /// points: its loops compile for that size, as the typed sampler's do (docs/BENCHMARKS.md).
-    /// The same values: the size is the one the element would compute, from the sampler's spp.
+    /// make(element), where whitenet (with its default jitter, StART) becomes the element of its
+    /// size as a constant of its type, for nets of 4 to 256 points: its loops compile for that
+    /// size, as the typed sampler's do, about 140 instructions a get fewer (docs/BENCHMARKS.md).
+    /// The same values: the size is the one the element computes from the sampler's spp. Each size
+    /// is a copy of the evaluator that every program building a dynamic sampler compiles (about
+    /// 0.2 s of g++ -O3 for these four), so other jitters keep the loops over a run-time size.
     template <class Element, class Make>
     static binding_slot with_size_fixed(const Element& element, int log2_spp, const Make& make) {
-        if constexpr (requires { element.template with_log2_points<0>(); }) {
+        if constexpr (std::is_same_v<Element, element::whitenet<>>) {
             switch (element.log2_points(element_context{log2_spp, 0, nullptr})) {
             case 2: return make(element.template with_log2_points<2>());
             case 4: return make(element.template with_log2_points<4>());
             case 6: return make(element.template with_log2_points<6>());
             case 8: return make(element.template with_log2_points<8>());
-            default: break; // one point, or 1,024 and more: the loops over a run-time m
+            default: break; // one point, or 1,024 and more: the loops over a run-time size
             }
         }
         return make(element);
