@@ -101,25 +101,16 @@ expected reference_values(const reference& r) {
         {"near_pair", [=](std::uint64_t n) { return r.pair_at(el::o2{0}, n, r.sobol ? 0 : 14); }},
         {"far_o2", [=](std::uint64_t n) { return r.sobol ? r.at(el::o2{9}, n, 16) : r.pair_at(el::o2{9}, n, 16); }},
         {"last", [=](std::uint64_t n) { return r.at(el::start{}, n, r.sobol ? 300 : 255); }},
-        // Every net size the dynamic sampler evaluates as a constant (with_size_fixed), one it
-        // does not (points = spp at spp 512: 1,024 points), and one point (spp 1).
-        {"net_spp",
-         [=](std::uint64_t n) {
-             return r.at(el::whitenet<>{0, 0}, n, 41);
-         }},
-        {"net4",
-         [=](std::uint64_t n) {
-             return r.at(el::whitenet<>{4, 0}, n, 42);
-         }},
-        {"net64",
-         [=](std::uint64_t n) {
-             return r.at(el::whitenet<>{64, 0}, n, 43);
-         }},
-        {"net256",
-         [=](std::uint64_t n) {
-             return r.at(el::whitenet<>{256, 0}, n, 44);
-         }},
     };
+    // Every net size the dynamic sampler evaluates as a constant (with_size_fixed), one it does
+    // not (points = spp at spp 512: 1,024 points) and one point (spp 1).
+    struct net {
+        const char* label;
+        std::uint32_t points;
+        std::uint64_t dimension;
+    };
+    for (const net w : {net{"net_spp", 0, 41}, net{"net4", 4, 42}, net{"net64", 64, 43}, net{"net256", 256, 44}})
+        out[w.label] = [=](std::uint64_t n) { return r.at(el::whitenet<>{w.points, 0}, n, w.dimension); };
     for (std::uint64_t k = 0; k < 2; ++k)
         out["arr[" + std::to_string(k) + "]"] = [=](std::uint64_t n) { return r.at(el::start1{}, n, 10 + k); };
     for (std::uint64_t k = 0; k < 4; ++k)
