@@ -15,7 +15,7 @@ namespace nile::test {
 
 namespace detail {
 
-/// The name of element `Element` of binding `Binding` (the library's, name_diagnostic.hpp).
+/// The name of element `Element` of binding `Binding` (the library's, subspace.hpp).
 template <class Sampler, std::size_t Binding, std::size_t Element>
 constexpr nile::detail::subspace_name name_text = nile::detail::subspace_name_of(Sampler::plan.bindings[Binding],
                                                                                  Element);

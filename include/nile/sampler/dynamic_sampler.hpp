@@ -178,7 +178,7 @@ private:
     /// make(element), where whitenet (with its default jitter, StART) becomes the element of its
     /// size as a constant of its type, for nets of 4 to 256 points: its loops compile for that
     /// size, as the typed sampler's do, about 140 instructions a get fewer (docs/BENCHMARKS.md).
-    /// The same values: the size is the one the element computes from the sampler's spp. Each size
+    /// The same values: the size is the one the element computes in the sampler's context. Each size
     /// is a copy of the evaluator that every program building a dynamic sampler compiles (about
     /// 0.2 s of g++ -O3 for these four), so other jitters keep the loops over a run-time size.
     template <class Element, class Make>

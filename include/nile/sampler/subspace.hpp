@@ -98,7 +98,7 @@ inline std::string subspace_label(const plan_binding& b, std::size_t k) {
 inline void check_entry(const sampler_plan& plan, const subspace_entry& entry) {
     // Every comparison made, then one branch: the check runs on every get by entry. A negative
     // binding is out of range as a size_t; an out-of-range one reads binding 0's facts (the table
-    // has room for every binding), which its own test rejects.
+    // has room for every binding), and in_range rejects it.
     const auto binding = static_cast<std::size_t>(entry.binding);
     const bool in_range = binding < plan.binding_count;
     const binding_facts& f = plan.bindings[in_range ? binding : 0].facts;
